@@ -1,1 +1,44 @@
-fn main() {}
+//! The `skyward` binary: parse arguments, run one command, map the outcome to an exit code.
+//!
+//! Exit codes: 0 success, 2 bad input (arguments, files), 1 a run that failed.
+//! `main` only calls [`run`]; every command returns `Result<(), CliError>`.
+
+mod args;
+mod commands;
+mod error;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use crate::args::{Cli, Command};
+use crate::error::CliError;
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(err) => {
+            // clap renders help/version as "errors" with exit code 0.
+            let code = err.exit_code();
+            let _ = err.print();
+            return ExitCode::from(if code == 0 { 0 } else { 2 });
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("error: {err}");
+            ExitCode::from(err.exit_code())
+        }
+    }
+}
+
+/// Dispatch one parsed command line.
+fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Atmos(a) => commands::atmos::run(&a),
+        Command::Airspeed(a) => commands::airspeed::run(&a),
+        Command::Demo(a) => commands::demo::run(&a),
+    }
+}

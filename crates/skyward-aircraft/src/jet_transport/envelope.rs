@@ -1,0 +1,41 @@
+//! Minimum and maximum TAS lines stored for the navigation logic (listing routine MIMAS;
+//! spec nav4d-707 §7.2 and Errata: decoded listing words are the reference).
+
+/// MIMAS lines, SI. `V_min(h) = vmin_sl + vmin_slope·h`;
+/// `V_max(h) = vmax_break + slope_below·(h − h_break)` below `h_break`, `slope_above·(…)` above.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Envelope {
+    /// V_min at sea level, TAS m/s (listing word 261.94 ft/s = 155.19 kt).
+    pub vmin_sl_m_s: f64,
+    /// V_min slope, (m/s TAS) per m of altitude (0.005466 kt/ft).
+    pub vmin_slope_per_s: f64,
+    /// Break altitude of V_max, m (25,000 ft).
+    pub vmax_break_altitude_m: f64,
+    /// V_max at the break, TAS m/s (874.19 ft/s = 517.94 kt).
+    pub vmax_break_m_s: f64,
+    /// V_max slope below the break, (m/s) per m (+0.008932 kt/ft).
+    pub vmax_slope_below_per_s: f64,
+    /// V_max slope above the break, (m/s) per m (−0.002399 kt/ft; spec §11 item 1).
+    pub vmax_slope_above_per_s: f64,
+}
+
+impl Envelope {
+    /// Minimum TAS, m/s, at altitude `altitude_m` (m). Listing MIMAS, spec §7.2.
+    #[doc(alias = "MIMAS")]
+    pub fn min_tas_m_s(&self, altitude_m: f64) -> f64 {
+        self.vmin_sl_m_s + self.vmin_slope_per_s * altitude_m
+    }
+
+    /// Maximum TAS, m/s, at altitude `altitude_m` (m). Listing MIMAS, spec §7.2; continuous at
+    /// the break.
+    #[doc(alias = "MIMAS")]
+    pub fn max_tas_m_s(&self, altitude_m: f64) -> f64 {
+        let dh_m = altitude_m - self.vmax_break_altitude_m;
+        let slope = if dh_m < 0.0 {
+            self.vmax_slope_below_per_s
+        } else {
+            self.vmax_slope_above_per_s
+        };
+        self.vmax_break_m_s + slope * dh_m
+    }
+}

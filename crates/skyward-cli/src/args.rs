@@ -1,0 +1,131 @@
+//! Raw command-line flags (clap). Values are parsed here; physical validation (ranges) happens
+//! in each command, which reports the offending flag.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+/// Skyward: aircraft flight simulation and analysis.
+///
+/// Every quantity on the command line carries its unit in the flag name (`--alt-ft`,
+/// `--cas-kt`). Exit codes: 0 success, 2 bad input, 1 failed run.
+#[derive(Debug, Parser)]
+#[command(name = "skyward", version, about, long_about = None, propagate_version = true)]
+pub struct Cli {
+    /// The command to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Top-level commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Standard atmosphere at one altitude, or a CSV table over a range of altitudes.
+    ///
+    /// US Standard Atmosphere 1976 (= ICAO 1993) from -5,000 m to 86,000 m geometric
+    /// altitude, exact equations; optionally an ISA+ΔT day (pressure altitude convention), or
+    /// the 707 thesis' fast approximations (`--model seed000-fast`).
+    Atmos(AtmosArgs),
+    /// Convert one airspeed (CAS, EAS, TAS or Mach) into all four at an altitude.
+    ///
+    /// Subsonic and supersonic (Rayleigh pitot formula above Mach 1), any altitude in range and
+    /// ISA+ΔT day. Also prints dynamic pressure and impact pressure.
+    Airspeed(AirspeedArgs),
+    /// A short tour on the bundled defaults (atmosphere table, airspeed examples).
+    Demo(DemoArgs),
+}
+
+/// Which atmosphere model a command uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// US Standard Atmosphere 1976, exact equations.
+    Us1976,
+    /// Seed 000 (707 thesis) fast approximations: density eq 3-2, speed of sound eq 3-4.
+    Seed000Fast,
+}
+
+/// An altitude given in feet or metres (exactly one).
+#[derive(Debug, Clone, Args)]
+#[group(required = false, multiple = false)]
+pub struct AltitudeArg {
+    /// Geometric altitude, feet.
+    #[arg(long = "alt-ft", value_name = "FT", value_parser = finite_f64, allow_hyphen_values = true)]
+    pub alt_ft: Option<f64>,
+    /// Geometric altitude, metres.
+    #[arg(long = "alt-m", value_name = "M", value_parser = finite_f64, allow_hyphen_values = true)]
+    pub alt_m: Option<f64>,
+}
+
+/// `skyward atmos`.
+#[derive(Debug, Args)]
+pub struct AtmosArgs {
+    /// The altitude (one of --alt-ft / --alt-m) unless --table is given.
+    #[command(flatten)]
+    pub altitude: AltitudeArg,
+    /// Temperature deviation from the standard day, kelvin (ISA+ΔT).
+    #[arg(long = "isa-dev-k", value_name = "K", default_value_t = 0.0, value_parser = finite_f64, allow_hyphen_values = true)]
+    pub isa_dev_k: f64,
+    /// Atmosphere model.
+    #[arg(long, value_enum, default_value_t = ModelArg::Us1976)]
+    pub model: ModelArg,
+    /// Print one JSON object: altitude_m, temperature_k, pressure_pa, density_kg_m3,
+    /// speed_of_sound_m_s, dynamic_viscosity_pa_s, model.
+    #[arg(long)]
+    pub json: bool,
+    /// Print a CSV table over START:END:STEP feet (e.g. 0:65000:1000), unit-suffixed columns.
+    #[arg(long, value_name = "START:END:STEP", conflicts_with_all = ["alt_ft", "alt_m", "json"], allow_hyphen_values = true)]
+    pub table: Option<String>,
+    /// With --table, the range is in metres instead of feet.
+    #[arg(long = "table-in-m", requires = "table")]
+    pub table_in_m: bool,
+}
+
+/// `skyward airspeed`.
+#[derive(Debug, Args)]
+pub struct AirspeedArgs {
+    /// The altitude (exactly one of --alt-ft / --alt-m).
+    #[command(flatten)]
+    pub altitude: AltitudeArg,
+    /// The given speed (exactly one).
+    #[command(flatten)]
+    pub speed: SpeedArg,
+    /// Temperature deviation from the standard day, kelvin (ISA+ΔT).
+    #[arg(long = "isa-dev-k", value_name = "K", default_value_t = 0.0, value_parser = finite_f64, allow_hyphen_values = true)]
+    pub isa_dev_k: f64,
+    /// Print one JSON object: tas_kt, eas_kt, cas_kt, mach, qbar_pa.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Exactly one airspeed.
+#[derive(Debug, Clone, Args)]
+#[group(required = true, multiple = false)]
+pub struct SpeedArg {
+    /// Calibrated airspeed, knots.
+    #[arg(long = "cas-kt", value_name = "KT", value_parser = finite_f64, allow_hyphen_values = true)]
+    pub cas_kt: Option<f64>,
+    /// Equivalent airspeed, knots.
+    #[arg(long = "eas-kt", value_name = "KT", value_parser = finite_f64, allow_hyphen_values = true)]
+    pub eas_kt: Option<f64>,
+    /// True airspeed, knots.
+    #[arg(long = "tas-kt", value_name = "KT", value_parser = finite_f64, allow_hyphen_values = true)]
+    pub tas_kt: Option<f64>,
+    /// Mach number.
+    #[arg(long, value_name = "M", value_parser = finite_f64, allow_hyphen_values = true)]
+    pub mach: Option<f64>,
+}
+
+/// `skyward demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {}
+
+/// A float that must be finite (rejects `NaN`, `inf`), for every numeric flag.
+pub fn finite_f64(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number, found '{s}'"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("expected a finite number, found '{s}'"))
+    }
+}

@@ -1,0 +1,5 @@
+//! One module per `skyward` command; each exposes `run(&Args) -> Result<(), CliError>`.
+
+pub mod airspeed;
+pub mod atmos;
+pub mod demo;

@@ -1,0 +1,205 @@
+//! Binary tests: run the real `skyward` and check values, JSON keys and exit codes.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn skyward() -> Command {
+    Command::cargo_bin("skyward").expect("binary built")
+}
+
+/// Run, expect `code`, and make sure nothing panicked.
+fn run(args: &[&str], code: i32) -> (String, String) {
+    let out = skyward().args(args).output().expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "args {args:?}\nstdout:\n{stdout}\nstderr:\n{stderr}"
+    );
+    assert!(
+        !stdout.contains("panicked") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    (stdout, stderr)
+}
+
+fn json(args: &[&str]) -> Value {
+    let (stdout, _) = run(args, 0);
+    serde_json::from_str(&stdout).expect("valid JSON")
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
+
+mod atmos {
+    use super::*;
+
+    #[test]
+    fn json_has_exactly_the_contract_keys_and_tropopause_values() {
+        let v = json(&["atmos", "--alt-ft", "36089", "--json"]);
+        let obj = v.as_object().unwrap();
+        let mut keys: Vec<&str> = obj.keys().map(|k| k.as_str()).collect();
+        keys.sort();
+        assert_eq!(
+            keys,
+            [
+                "altitude_m",
+                "density_kg_m3",
+                "dynamic_viscosity_pa_s",
+                "model",
+                "pressure_pa",
+                "speed_of_sound_m_s",
+                "temperature_k"
+            ]
+        );
+        // 36,089 ft = 10,999.9 m geometric ≈ 10,981 m geopotential: T = 288.15 − 6.5·10.981 K.
+        let z = 36_089.0 * 0.3048;
+        let h = 6_356_766.0 * z / (6_356_766.0 + z);
+        let t = 288.15 - 0.0065 * h;
+        assert!(rel(v["temperature_k"].as_f64().unwrap(), t) < 1e-12);
+        let p = 101_325.0 * (t / 288.15f64).powf(9.80665 * 28.9644 / (8314.32 * 0.0065));
+        assert!(rel(v["pressure_pa"].as_f64().unwrap(), p) < 1e-12);
+        assert_eq!(v["model"], "us1976");
+    }
+
+    #[test]
+    fn isa_deviation_warms_the_air_and_keeps_pressure() {
+        let std = json(&["atmos", "--alt-m", "5000", "--json"]);
+        let hot = json(&["atmos", "--alt-m", "5000", "--isa-dev-k", "10", "--json"]);
+        let d = hot["temperature_k"].as_f64().unwrap() - std["temperature_k"].as_f64().unwrap();
+        assert!((d - 10.0).abs() < 1e-9);
+        assert_eq!(hot["pressure_pa"], std["pressure_pa"]);
+        assert!(hot["density_kg_m3"].as_f64().unwrap() < std["density_kg_m3"].as_f64().unwrap());
+    }
+
+    #[test]
+    fn table_is_csv_with_unit_suffixed_columns() {
+        let (stdout, _) = run(&["atmos", "--table", "0:65000:1000"], 0);
+        let lines: Vec<&str> = stdout.lines().collect();
+        assert_eq!(lines.len(), 1 + 66);
+        assert!(lines[0].starts_with("altitude_ft,altitude_m,temperature_k,pressure_pa"));
+        let first: Vec<f64> = lines[1].split(',').map(|c| c.parse().unwrap()).collect();
+        assert!((first[2] - 288.15).abs() < 1e-6);
+        assert!(rel(first[3], 101_325.0) < 1e-9);
+    }
+
+    #[test]
+    fn seed000_fast_model_is_selectable() {
+        let v = json(&[
+            "atmos",
+            "--alt-ft",
+            "20000",
+            "--model",
+            "seed000-fast",
+            "--json",
+        ]);
+        assert_eq!(v["model"], "seed000-fast");
+        // eq 3-4: a = 1116.4 ft/s × (1 − 3.683e-6 × 20,000)
+        let a = 1116.4 * (1.0 - 3.683e-6 * 20_000.0) * 0.3048;
+        assert!(rel(v["speed_of_sound_m_s"].as_f64().unwrap(), a) < 1e-3);
+    }
+
+    #[test]
+    fn bad_inputs_exit_2_with_a_message_naming_the_argument() {
+        for (args, needle) in [
+            (vec!["atmos", "--alt-ft", "abc"], "--alt-ft"),
+            (vec!["atmos", "--alt-ft", "NaN"], "--alt-ft"),
+            (vec!["atmos", "--alt-ft", "1e9"], "--alt-ft"),
+            (vec!["atmos", "--alt-m", "-6000"], "--alt-m"),
+            (vec!["atmos"], "--alt-ft"),
+            (vec!["atmos", "--alt-ft", "1", "--alt-m", "1"], "--alt-m"),
+            (vec!["atmos", "--table", "0:10"], "--table"),
+            (vec!["atmos", "--table", "0:10:-1"], "--table"),
+            (vec!["atmos", "--table", "0:400000:1000"], "--table"),
+            (
+                vec!["atmos", "--alt-ft", "0", "--isa-dev-k", "-300"],
+                "--isa-dev-k",
+            ),
+            (vec!["atmos", "--alt-ft", "0", "--model", "nope"], "--model"),
+            (vec!["nonsense"], "nonsense"),
+        ] {
+            let (_, stderr) = run(&args, 2);
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
+    }
+}
+
+mod airspeed {
+    use super::*;
+
+    #[test]
+    fn json_keys_and_cas_mach_values() {
+        let v = json(&["airspeed", "--alt-ft", "30000", "--cas-kt", "300", "--json"]);
+        let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        keys.sort();
+        assert_eq!(keys, ["cas_kt", "eas_kt", "mach", "qbar_pa", "tas_kt"]);
+        assert!((v["cas_kt"].as_f64().unwrap() - 300.0).abs() < 1e-9);
+        // Independent: qc = p0[(1 + 0.2 (Vc/a0)²)^3.5 − 1], M = sqrt(5[((qc/p)+1)^(2/7) − 1]).
+        let p0 = 101_325.0f64;
+        let a0 = (1.4f64 * 287.052_87 * 288.15).sqrt();
+        let vc = 300.0 * 1852.0 / 3600.0;
+        let qc = p0 * ((1.0 + 0.2 * (vc / a0).powi(2)).powf(3.5) - 1.0);
+        let z = 30_000.0 * 0.3048;
+        let h = 6_356_766.0 * z / (6_356_766.0 + z);
+        let t = 288.15 - 0.0065 * h;
+        let p = p0 * (t / 288.15f64).powf(9.80665 * 28.9644 / (8314.32 * 0.0065));
+        let mach = (5.0 * ((qc / p + 1.0).powf(2.0 / 7.0) - 1.0)).sqrt();
+        assert!(rel(v["mach"].as_f64().unwrap(), mach) < 1e-6, "{v}");
+        let tas_kt = mach * (1.4f64 * 287.052_87 * t).sqrt() * 3600.0 / 1852.0;
+        assert!(rel(v["tas_kt"].as_f64().unwrap(), tas_kt) < 1e-6);
+    }
+
+    #[test]
+    fn supersonic_mach_round_trips_through_cas() {
+        let a = json(&["airspeed", "--alt-ft", "40000", "--mach", "2.0", "--json"]);
+        let cas = a["cas_kt"].as_f64().unwrap().to_string();
+        let b = json(&["airspeed", "--alt-ft", "40000", "--cas-kt", &cas, "--json"]);
+        assert!((b["mach"].as_f64().unwrap() - 2.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_inputs_exit_2() {
+        for (args, needle) in [
+            (vec!["airspeed", "--alt-ft", "30000"], "--cas-kt"),
+            (
+                vec![
+                    "airspeed", "--alt-ft", "30000", "--cas-kt", "300", "--mach", "0.8",
+                ],
+                "--mach",
+            ),
+            (
+                vec!["airspeed", "--alt-ft", "30000", "--cas-kt", "-5"],
+                "--cas-kt",
+            ),
+            (
+                vec!["airspeed", "--alt-ft", "30000", "--mach", "inf"],
+                "--mach",
+            ),
+            (vec!["airspeed", "--cas-kt", "300"], "--alt-ft"),
+        ] {
+            let (_, stderr) = run(&args, 2);
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
+    }
+}
+
+mod demo {
+    use super::*;
+
+    #[test]
+    fn demo_runs_and_prints_the_tour() {
+        let (stdout, _) = run(&["demo"], 0);
+        assert!(stdout.contains("US Standard Atmosphere 1976"));
+        assert!(stdout.contains("Airspeeds"));
+    }
+
+    #[test]
+    fn help_explains_each_command() {
+        let (stdout, _) = run(&["--help"], 0);
+        for cmd in ["atmos", "airspeed", "demo"] {
+            assert!(stdout.contains(cmd), "{stdout}");
+        }
+    }
+}

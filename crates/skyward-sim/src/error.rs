@@ -1,0 +1,129 @@
+//! The crate's single error type, [`SimError`], and the pipeline [`Stage`] names it reports.
+
+use skyward_atmos::AtmosError;
+
+use crate::trim::TrimFailure;
+
+/// A stage of the simulation step (spec nav4d-707 §3.10; see [`crate::step`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// 1 — control processing (limits, spoiler blow-down, flap travel).
+    Controls,
+    /// 2 — atmosphere lookup.
+    Atmosphere,
+    /// 3 — airflow: TAS, α, β, Mach, q̄.
+    Airflow,
+    /// 4 — aerodynamic and thrust loads, body axes.
+    Loads,
+    /// 5 — rigid-body equations of motion.
+    Eom,
+    /// 6 — integration (state after the step).
+    Integrate,
+}
+
+impl core::fmt::Display for Stage {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let name = match self {
+            Self::Controls => "controls",
+            Self::Atmosphere => "atmosphere",
+            Self::Airflow => "airflow",
+            Self::Loads => "loads",
+            Self::Eom => "equations of motion",
+            Self::Integrate => "integration",
+        };
+        f.write_str(name)
+    }
+}
+
+/// Everything that can stop a simulation, a trim or a run.
+///
+/// Variants carry the offending value with its unit, and the simulation time where relevant.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// A quantity became NaN or infinite at a stage boundary.
+    #[error("{stage} produced a non-finite {field} ({value}) at t = {t_s} s")]
+    NonFinite {
+        /// Stage whose output was checked.
+        stage: Stage,
+        /// Field name (SI, unit-suffixed).
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+        /// Simulation time, s.
+        t_s: f64,
+    },
+    /// The atmosphere model rejected the altitude.
+    #[error("atmosphere failed at t = {t_s} s: {source}")]
+    Atmosphere {
+        /// Simulation time, s.
+        t_s: f64,
+        /// The atmosphere error.
+        source: AtmosError,
+    },
+    /// Angle of attack left the model's valid (pre-/post-stall) range.
+    #[error("angle of attack {alpha_deg:.2}° at t = {t_s} s is outside the model range {min_deg:.1}°…{max_deg:.1}° (stall)", alpha_deg = alpha_rad.to_degrees(), min_deg = min_rad.to_degrees(), max_deg = max_rad.to_degrees())]
+    AlphaOutOfRange {
+        /// Simulation time, s.
+        t_s: f64,
+        /// Angle of attack, rad.
+        alpha_rad: f64,
+        /// Lowest valid α, rad.
+        min_rad: f64,
+        /// Highest valid α, rad.
+        max_rad: f64,
+    },
+    /// The aircraft reached the ground (altitude ≤ 0).
+    #[error("ground contact at t = {t_s} s (altitude {altitude_m:.1} m)")]
+    GroundContact {
+        /// Simulation time, s.
+        t_s: f64,
+        /// Altitude, m.
+        altitude_m: f64,
+    },
+    /// A setting or run parameter is outside its allowed range.
+    #[error("invalid setting {field} = {value}: expected {expected}")]
+    InvalidSetting {
+        /// Setting name (unit-suffixed).
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The allowed range, in words.
+        expected: &'static str,
+    },
+    /// Trim could not zero the residuals.
+    #[error(transparent)]
+    Trim(#[from] Box<TrimFailure>),
+    /// A run did not reach its end condition within its time budget.
+    #[error("{run} did not finish within {limit_s} s of simulated time ({what})")]
+    RunTimeout {
+        /// Run name.
+        run: &'static str,
+        /// Time limit, s.
+        limit_s: f64,
+        /// What was awaited.
+        what: &'static str,
+    },
+    /// An aircraft or scenario file could not be loaded or failed validation.
+    #[error(transparent)]
+    Data(#[from] skyward_aircraft::DataError),
+}
+
+/// Returns `Ok(value)` if finite, else a [`SimError::NonFinite`] naming stage, field and time.
+#[inline]
+pub(crate) fn finite(
+    stage: Stage,
+    field: &'static str,
+    value: f64,
+    t_s: f64,
+) -> Result<f64, SimError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(SimError::NonFinite {
+            stage,
+            field,
+            value,
+            t_s,
+        })
+    }
+}

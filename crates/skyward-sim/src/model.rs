@@ -1,0 +1,162 @@
+//! The simulation's view of an aircraft: the [`AircraftModel`] trait and the small SI structs
+//! that cross it ([`Controls`], [`Airflow`], [`BodyLoads`], [`Inertia`], [`ControlLimits`]).
+
+use nalgebra::{Matrix3, Vector3};
+use skyward_atmos::AirData;
+
+/// Control positions, SI (spec nav4d-707 §2.5 sign conventions, Table 2-3).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Controls {
+    /// Elevator δE, rad; trailing edge down positive (nose down).
+    pub elevator_rad: f64,
+    /// Aileron δA, rad; right trailing edge up positive (rolls right).
+    pub aileron_rad: f64,
+    /// Rudder δR, rad; trailing edge left positive (nose left).
+    pub rudder_rad: f64,
+    /// Normalised throttle τ, 0 (idle) … 1 (max continuous), spec §5 eq 2-26.
+    pub throttle_norm: f64,
+    /// Spoiler (speed brake) δB, rad; extension positive.
+    pub spoiler_rad: f64,
+    /// Flap δF, rad; extension positive.
+    pub flap_rad: f64,
+    /// Landing gear down.
+    pub gear_down: bool,
+}
+
+/// Air-relative flow at the aircraft, SI (spec §3.2, eqs 2-1, 2-2, 2-10…2-13, exact forms).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Airflow {
+    /// Geometric altitude, m.
+    pub altitude_m: f64,
+    /// True airspeed V = |(u, v, w)|, m/s (air-relative).
+    pub tas_m_s: f64,
+    /// Fuselage angle of attack α = atan2(w, u), rad.
+    pub alpha_rad: f64,
+    /// Sideslip β = asin(v / V), rad.
+    pub beta_rad: f64,
+    /// Mach number V / a.
+    pub mach: f64,
+    /// Dynamic pressure q̄ = ½ρV², Pa.
+    pub qbar_pa: f64,
+    /// Body roll rate p, rad/s.
+    pub p_rad_s: f64,
+    /// Body pitch rate q, rad/s.
+    pub q_rad_s: f64,
+    /// Body yaw rate r, rad/s.
+    pub r_rad_s: f64,
+}
+
+/// Forces and moments on the aircraft, body axes, at the CG (spec §3.3, eq 2-14).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyLoads {
+    /// Total force (aero rotated wind→body plus thrust), body axes, N. Gravity excluded.
+    pub force_body_n: Vector3<f64>,
+    /// Total moment about the CG (roll, pitch, yaw), body axes, N·m.
+    pub moment_body_n_m: Vector3<f64>,
+    /// Total thrust along body +x, N.
+    pub thrust_n: f64,
+    /// Lift, wind axes (⟂ velocity, up in the symmetry plane), N.
+    pub lift_n: f64,
+    /// Drag, wind axes (along −x_wind), N.
+    pub drag_n: f64,
+    /// Side force, wind axes (+y_wind), N.
+    pub side_n: f64,
+}
+
+impl BodyLoads {
+    /// Body-axis loads from wind-axis aero forces (eq 2-14), body moments and thrust along +x.
+    ///
+    /// Wind force vector (−D, Y, −L) rotated to body by `dcm_body_from_wind(α, β)`
+    /// (skyward-core); thrust added to the x component (spec §3.3, listing WTOB).
+    #[inline]
+    pub fn from_wind_forces(
+        flow: &Airflow,
+        lift_n: f64,
+        drag_n: f64,
+        side_n: f64,
+        moment_body_n_m: Vector3<f64>,
+        thrust_n: f64,
+    ) -> Self {
+        let (sa, ca) = flow.alpha_rad.sin_cos();
+        let (sb, cb) = flow.beta_rad.sin_cos();
+        // Columns of dcm_body_from_wind applied to (−D, Y, −L), written out (eq 2-14).
+        let fx = -drag_n * ca * cb - side_n * ca * sb + lift_n * sa;
+        let fy = -drag_n * sb + side_n * cb;
+        let fz = -drag_n * sa * cb - side_n * sa * sb - lift_n * ca;
+        Self {
+            force_body_n: Vector3::new(fx + thrust_n, fy, fz),
+            moment_body_n_m,
+            thrust_n,
+            lift_n,
+            drag_n,
+            side_n,
+        }
+    }
+}
+
+/// Moments and product of inertia about body axes, kg·m² (spec §4.1; x–z symmetry plane).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inertia {
+    /// Ixx, kg·m².
+    pub ixx_kg_m2: f64,
+    /// Iyy, kg·m².
+    pub iyy_kg_m2: f64,
+    /// Izz, kg·m².
+    pub izz_kg_m2: f64,
+    /// Ixz (product of inertia, sign convention I = [Ixx 0 −Ixz; 0 Iyy 0; −Ixz 0 Izz]), kg·m².
+    pub ixz_kg_m2: f64,
+}
+
+impl Inertia {
+    /// The inertia tensor `[Ixx 0 −Ixz; 0 Iyy 0; −Ixz 0 Izz]`, kg·m², body axes.
+    pub fn tensor(&self) -> Matrix3<f64> {
+        Matrix3::new(
+            self.ixx_kg_m2,
+            0.0,
+            -self.ixz_kg_m2,
+            0.0,
+            self.iyy_kg_m2,
+            0.0,
+            -self.ixz_kg_m2,
+            0.0,
+            self.izz_kg_m2,
+        )
+    }
+}
+
+/// Control authority, rad (spec §2.5, Table 2-3; §11 item 14).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControlLimits {
+    /// Most negative elevator (trailing edge up), rad.
+    pub elevator_min_rad: f64,
+    /// Most positive elevator (trailing edge down), rad.
+    pub elevator_max_rad: f64,
+    /// Aileron ±, rad.
+    pub aileron_max_rad: f64,
+    /// Rudder ±, rad.
+    pub rudder_max_rad: f64,
+    /// Flap full extension, rad.
+    pub flap_max_rad: f64,
+    /// Flap travel rate, rad/s.
+    pub flap_rate_rad_s: f64,
+}
+
+/// An aircraft as the 6-DOF engine sees it. Implementations must be pure (no interior state)
+/// and must not allocate in [`AircraftModel::loads`]: it is called at every RK stage.
+pub trait AircraftModel {
+    /// Mass, kg (constant during a run).
+    fn mass_kg(&self) -> f64;
+    /// Inertias about body axes at the CG, kg·m².
+    fn inertia(&self) -> Inertia;
+    /// Aerodynamic plus thrust loads, body axes (eq 2-14; thrust along body x).
+    fn loads(&self, flow: &Airflow, air: &AirData, controls: &Controls) -> BodyLoads;
+    /// Control deflection limits.
+    fn control_limits(&self) -> ControlLimits;
+    /// Largest spoiler deflection allowed at this flight condition (blow-down, eq 2-18), rad.
+    /// `cas_m_s` is the calibrated airspeed as the cockpit shows it.
+    fn spoiler_limit_rad(&self, cas_m_s: f64) -> f64;
+    /// Range of fuselage α over which the model is valid, rad (beyond it the run stops).
+    fn alpha_range_rad(&self) -> (f64, f64);
+    /// Idle and maximum total thrust at this condition, N (for reports and trim messages).
+    fn thrust_range_n(&self, altitude_m: f64, mach: f64) -> (f64, f64);
+}

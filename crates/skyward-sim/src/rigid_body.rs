@@ -1,0 +1,143 @@
+//! Rigid-body equations of motion, body axes (spec §3.4, §3.5; seed eqs 2-3, 2-4).
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::model::Inertia;
+
+/// Which moment equations to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MomentEquations {
+    /// Full coupled Euler equations with Ixz: `I·ω̇ = M − ω × (I·ω)` (default).
+    #[default]
+    Coupled,
+    /// The seed's decoupled form (listing EQMM, spec §3.5): Ixz·ṙ dropped from roll and
+    /// Ixz·ṗ from yaw; for reproduction.
+    #[doc(alias = "EQMM")]
+    Seed000Decoupled,
+}
+
+/// Mass properties with the inverse inertia precomputed (built once per run).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassProperties {
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Inertias, kg·m².
+    pub inertia: Inertia,
+    /// Inertia tensor, kg·m².
+    pub tensor_kg_m2: Matrix3<f64>,
+    /// Its inverse, 1/(kg·m²).
+    pub tensor_inverse: Matrix3<f64>,
+}
+
+impl MassProperties {
+    /// Precomputes the tensor and its inverse. Returns `None` if the tensor is singular.
+    pub fn new(mass_kg: f64, inertia: Inertia) -> Option<Self> {
+        let tensor_kg_m2 = inertia.tensor();
+        let tensor_inverse = tensor_kg_m2.try_inverse()?;
+        Some(Self {
+            mass_kg,
+            inertia,
+            tensor_kg_m2,
+            tensor_inverse,
+        })
+    }
+}
+
+/// Body-axis translational acceleration of the air-relative velocity, m/s² (eq 2-3, §3.4):
+/// `v̇ = F/m + C_body←NED·(0, 0, g) − ω × v − C_body←NED·dW/dt`.
+///
+/// `force_body_n` excludes gravity; `gravity_body_m_s2` is g expressed in body axes.
+#[inline]
+pub fn translational_accel_m_s2(
+    force_body_n: &Vector3<f64>,
+    mass_kg: f64,
+    gravity_body_m_s2: &Vector3<f64>,
+    omega_body_rad_s: &Vector3<f64>,
+    velocity_body_m_s: &Vector3<f64>,
+    wind_rate_body_m_s2: &Vector3<f64>,
+) -> Vector3<f64> {
+    force_body_n / mass_kg + gravity_body_m_s2
+        - omega_body_rad_s.cross(velocity_body_m_s)
+        - wind_rate_body_m_s2
+}
+
+/// Angular acceleration (ṗ, q̇, ṙ), rad/s², body axes (eq 2-4, §3.5).
+#[inline]
+pub fn angular_accel_rad_s2(
+    moment_body_n_m: &Vector3<f64>,
+    omega_body_rad_s: &Vector3<f64>,
+    mass: &MassProperties,
+    equations: MomentEquations,
+) -> Vector3<f64> {
+    match equations {
+        MomentEquations::Coupled => {
+            let h = mass.tensor_kg_m2 * omega_body_rad_s;
+            mass.tensor_inverse * (moment_body_n_m - omega_body_rad_s.cross(&h))
+        }
+        MomentEquations::Seed000Decoupled => {
+            let i = &mass.inertia;
+            let (p, q, r) = (omega_body_rad_s.x, omega_body_rad_s.y, omega_body_rad_s.z);
+            let (l, m, n) = (moment_body_n_m.x, moment_body_n_m.y, moment_body_n_m.z);
+            Vector3::new(
+                l / i.ixx_kg_m2 - q * r * (i.izz_kg_m2 - i.iyy_kg_m2) / i.ixx_kg_m2
+                    + p * q * i.ixz_kg_m2 / i.ixx_kg_m2,
+                m / i.iyy_kg_m2
+                    - p * r * (i.ixx_kg_m2 - i.izz_kg_m2) / i.iyy_kg_m2
+                    - (p * p - r * r) * i.ixz_kg_m2 / i.iyy_kg_m2,
+                n / i.izz_kg_m2
+                    - p * q * (i.iyy_kg_m2 - i.ixx_kg_m2) / i.izz_kg_m2
+                    - q * r * i.ixz_kg_m2 / i.izz_kg_m2,
+            )
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mass() -> MassProperties {
+        MassProperties::new(
+            1.0e5,
+            Inertia {
+                ixx_kg_m2: 5.0e6,
+                iyy_kg_m2: 6.5e6,
+                izz_kg_m2: 11.0e6,
+                ixz_kg_m2: 5.0e5,
+            },
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn coupled_matches_textbook_scalar_form() {
+        // L = Ixx ṗ − Ixz ṙ + (Izz − Iyy) q r − Ixz p q; N = Izz ṙ − Ixz ṗ + (Iyy − Ixx) p q + Ixz q r.
+        let m = mass();
+        let i = m.inertia;
+        let w = Vector3::new(0.1, -0.2, 0.3);
+        let mom = Vector3::new(1.0e5, -2.0e5, 3.0e5);
+        let a = angular_accel_rad_s2(&mom, &w, &m, MomentEquations::Coupled);
+        let (p, q, r) = (w.x, w.y, w.z);
+        let l = i.ixx_kg_m2 * a.x - i.ixz_kg_m2 * a.z + (i.izz_kg_m2 - i.iyy_kg_m2) * q * r
+            - i.ixz_kg_m2 * p * q;
+        let mm =
+            i.iyy_kg_m2 * a.y + (i.ixx_kg_m2 - i.izz_kg_m2) * p * r + i.ixz_kg_m2 * (p * p - r * r);
+        let n = i.izz_kg_m2 * a.z - i.ixz_kg_m2 * a.x
+            + (i.iyy_kg_m2 - i.ixx_kg_m2) * p * q
+            + i.ixz_kg_m2 * q * r;
+        assert!((l - mom.x).abs() < 1e-6 && (mm - mom.y).abs() < 1e-6 && (n - mom.z).abs() < 1e-6);
+    }
+
+    #[test]
+    fn decoupled_equals_coupled_when_ixz_is_zero() {
+        let mut m = mass();
+        m.inertia.ixz_kg_m2 = 0.0;
+        let m = MassProperties::new(m.mass_kg, m.inertia).unwrap();
+        let w = Vector3::new(0.1, -0.2, 0.3);
+        let mom = Vector3::new(1.0e5, -2.0e5, 3.0e5);
+        let a = angular_accel_rad_s2(&mom, &w, &m, MomentEquations::Coupled);
+        let b = angular_accel_rad_s2(&mom, &w, &m, MomentEquations::Seed000Decoupled);
+        assert!((a - b).norm() < 1e-12);
+    }
+}

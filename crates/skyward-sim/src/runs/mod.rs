@@ -1,0 +1,57 @@
+//! Validation runs as library functions (seed 000 Chapter V; spec §10.5, §10.6, §10.9):
+//! [`decel`] (Table 5-1), [`climb`] (Table 5-2), [`vmax`] (§7.2 / §10.9 item 3), [`fly`]
+//! (free run from a scenario file).
+
+pub mod climb;
+pub mod decel;
+pub mod fly;
+pub mod vmax;
+
+use crate::autopilot::{Autopilot, AutopilotGains, AutopilotTargets};
+use crate::environment::Environment;
+use crate::error::SimError;
+use crate::model::AircraftModel;
+use crate::step::{Measurements, SimSettings, Simulation};
+use crate::trim::TrimResult;
+
+/// A simulation with an engaged autopilot, started from a trim point.
+#[derive(Debug, Clone)]
+pub struct AutoFlight<M: AircraftModel> {
+    /// The simulation.
+    pub sim: Simulation<M>,
+    /// The autopilot.
+    pub autopilot: Autopilot,
+}
+
+impl<M: AircraftModel> AutoFlight<M> {
+    /// Starts at `trim.state` with the autopilot engaged on `trim.controls`.
+    ///
+    /// # Errors
+    /// Invalid settings.
+    pub fn from_trim(model: M, env: Environment, settings: SimSettings, gains: AutopilotGains, trim: &TrimResult) -> Result<Self, SimError> {
+        let sim = Simulation::new(model, env, settings, trim.state, trim.controls.flap_rad)?;
+        let m = sim.measurements()?;
+        Ok(Self { sim, autopilot: Autopilot::engage(gains, &m, &trim.controls) })
+    }
+
+    /// One autopilot update and one simulation step. Returns the measurements *before* it.
+    ///
+    /// # Errors
+    /// Any [`SimError`] of the step (state left unchanged).
+    #[inline]
+    pub fn step(&mut self, targets: &AutopilotTargets) -> Result<Measurements, SimError> {
+        let m = self.sim.measurements()?;
+        let u = self.autopilot.update(&m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
+        self.sim.step(&u, m.cas_m_s)?;
+        Ok(m)
+    }
+}
+
+/// Linear interpolation of the time at which `f` crosses `level` between two samples.
+pub(crate) fn crossing_time(t0: f64, f0: f64, t1: f64, f1: f64, level: f64) -> f64 {
+    if (f1 - f0).abs() < 1e-15 {
+        t1
+    } else {
+        t0 + (level - f0) / (f1 - f0) * (t1 - t0)
+    }
+}

@@ -1,0 +1,123 @@
+//! The 6-DOF state as a plain struct ([`AircraftState`]) and its packed form for the
+//! integrators ([`StateVector`]).
+
+use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3};
+use skyward_core::quaternion::{dcm_from_quat, euler_from_quat, quat_from_euler};
+use skyward_core::rotation::EulerAngles;
+
+/// Packed state for the integrators: `[n, e, d, u, v, w, p, q, r, q0, q1, q2, q3]`.
+pub type StateVector = SVector<f64, 13>;
+
+/// Rigid-body state on a flat, non-rotating earth (spec §3.1, with a quaternion for attitude
+/// instead of the seed's sine/cosine pairs of §3.7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AircraftState {
+    /// CG position, NED from the origin, m (down = −altitude).
+    pub position_ned_m: Vector3<f64>,
+    /// Air-relative velocity (u, v, w), body axes, m/s (the seed's u, v, w, spec §3.1).
+    pub velocity_body_m_s: Vector3<f64>,
+    /// Body rates relative to NED (p, q, r), body axes, rad/s.
+    pub omega_body_rad_s: Vector3<f64>,
+    /// Attitude quaternion, body relative to NED (skyward-core convention).
+    pub attitude: UnitQuaternion<f64>,
+}
+
+impl AircraftState {
+    /// A state from NED position (m), body velocity (m/s), body rates (rad/s) and Euler angles.
+    pub fn from_euler(
+        position_ned_m: Vector3<f64>,
+        velocity_body_m_s: Vector3<f64>,
+        omega_body_rad_s: Vector3<f64>,
+        euler: &EulerAngles,
+    ) -> Self {
+        Self {
+            position_ned_m,
+            velocity_body_m_s,
+            omega_body_rad_s,
+            attitude: quat_from_euler(euler),
+        }
+    }
+
+    /// Geometric altitude, m (= −down).
+    #[inline]
+    pub fn altitude_m(&self) -> f64 {
+        -self.position_ned_m.z
+    }
+
+    /// 3-2-1 Euler angles (φ, θ, ψ), rad.
+    pub fn euler(&self) -> EulerAngles {
+        euler_from_quat(&self.attitude)
+    }
+
+    /// Air-relative velocity in NED components, m/s (eq 2-9, §3.8).
+    #[inline]
+    pub fn air_velocity_ned_m_s(&self) -> Vector3<f64> {
+        self.attitude * self.velocity_body_m_s
+    }
+
+    /// Packs into the integrator vector.
+    #[inline]
+    pub fn to_vector(&self) -> StateVector {
+        let p = &self.position_ned_m;
+        let v = &self.velocity_body_m_s;
+        let w = &self.omega_body_rad_s;
+        let q = self.attitude.quaternion();
+        StateVector::from([
+            p.x, p.y, p.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.i, q.j, q.k,
+        ])
+    }
+
+    /// Unpacks an integrator vector; the quaternion is taken as is (call
+    /// [`AircraftState::renormalized`] after a step).
+    #[inline]
+    pub fn from_vector(x: &StateVector) -> Self {
+        Self {
+            position_ned_m: Vector3::new(x[0], x[1], x[2]),
+            velocity_body_m_s: Vector3::new(x[3], x[4], x[5]),
+            omega_body_rad_s: Vector3::new(x[6], x[7], x[8]),
+            attitude: UnitQuaternion::new_unchecked(Quaternion::new(x[9], x[10], x[11], x[12])),
+        }
+    }
+
+    /// The same state with a unit quaternion (renormalisation policy: once per step).
+    /// Returns `None` if the quaternion is degenerate (zero or non-finite).
+    pub fn renormalized(&self) -> Option<Self> {
+        let q = skyward_core::quaternion::renormalize(self.attitude.quaternion())?;
+        Some(Self {
+            attitude: q,
+            ..*self
+        })
+    }
+
+    /// Body-from-NED DCM of the attitude.
+    pub fn dcm_body_from_ned(&self) -> nalgebra::Matrix3<f64> {
+        dcm_from_quat(&self.attitude)
+    }
+}
+
+/// Time derivative of [`AircraftState`] (same layout), SI per second.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateDerivative {
+    /// Inertial velocity (air-relative + wind), NED, m/s.
+    pub velocity_ned_m_s: Vector3<f64>,
+    /// d(u, v, w)/dt, body axes, m/s².
+    pub accel_body_m_s2: Vector3<f64>,
+    /// d(p, q, r)/dt, body axes, rad/s².
+    pub omega_dot_body_rad_s2: Vector3<f64>,
+    /// Quaternion rate q̇ = ½ q ⊗ (0, ω), 1/s.
+    pub attitude_dot: Quaternion<f64>,
+}
+
+impl StateDerivative {
+    /// Packs into the integrator vector layout.
+    #[inline]
+    pub fn to_vector(&self) -> StateVector {
+        let p = &self.velocity_ned_m_s;
+        let v = &self.accel_body_m_s2;
+        let w = &self.omega_dot_body_rad_s2;
+        let q = &self.attitude_dot;
+        StateVector::from([
+            p.x, p.y, p.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.i, q.j, q.k,
+        ])
+    }
+}

@@ -1,0 +1,550 @@
+//! One simulation step as explicit stages (style §2; order from spec nav4d-707 §3.10).
+//!
+//! ```text
+//! per step (once):   1 controls  ── process_controls: limits, spoiler blow-down (eq 2-18), flap travel
+//! per RK stage:      2 atmosphere ── env.atmosphere.at(h)                → AirData
+//!                    3 airflow    ── Airflow::from_state (exact α, β)   → Airflow
+//!                    4 loads      ── model.loads (eq 2-14 + thrust)     → BodyLoads
+//!                    5 EOM        ── rigid_body (eqs 2-3, 2-4), q̇, ṗos → StateDerivative
+//! per step (once):   6 integrate  ── RK4 / Euler on the packed state, or the seed scheme
+//!                    7 checks     ── finite, α in range, altitude > 0, quaternion renormalised
+//! ```
+//!
+//! Ordering constraints: controls are sampled before the derivative and held over the step
+//! (zero-order hold, as the listing samples once per frame); the atmosphere needs altitude
+//! only; the airflow needs the atmosphere (Mach, q̄); the loads need airflow and controls; the
+//! EOM need the loads. The seed scheme integrates rates and velocities first and positions last
+//! with the just-updated velocity (listing EQMM → FORCE → EULER/SICOS → DIRCS/INTGV).
+
+use nalgebra::{Quaternion, Vector3};
+use skyward_atmos::{AirData, AtmosphereModel};
+use skyward_core::integrator::{FixedStep, Integrator, IntegratorKind};
+use skyward_core::quaternion::{quat_derivative, quat_step_exact};
+
+use crate::environment::Environment;
+use crate::error::{finite, SimError, Stage};
+use crate::model::{AircraftModel, Airflow, BodyLoads, Controls};
+use crate::rigid_body::{
+    angular_accel_rad_s2, translational_accel_m_s2, MassProperties, MomentEquations,
+};
+use crate::state::{AircraftState, StateDerivative, StateVector};
+
+/// Which CAS ↔ Mach relation the cockpit (autopilot, spoiler blow-down, reports) uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AirspeedLaw {
+    /// Exact compressible relation (eq 3-6) in the run's atmosphere.
+    #[default]
+    Exact,
+    /// The seed's linear `V_C [kt] = (656 − 0.0091·h [ft])·M` (eq 3-7, listing KIAS).
+    Seed000Linear,
+}
+
+impl AirspeedLaw {
+    /// CAS, m/s, from Mach at `air`.
+    pub fn cas_from_mach_m_s(&self, mach: f64, air: &AirData) -> f64 {
+        match self {
+            Self::Exact => skyward_atmos::airspeed::cas_from_mach(mach, air).unwrap_or(f64::NAN),
+            Self::Seed000Linear => {
+                skyward_atmos::seed000::seed000_cas_from_mach_linear(mach, air.altitude_m)
+            }
+        }
+    }
+
+    /// Mach from CAS (m/s) at `air`.
+    pub fn mach_from_cas(&self, cas_m_s: f64, air: &AirData) -> f64 {
+        match self {
+            Self::Exact => skyward_atmos::airspeed::mach_from_cas(cas_m_s, air).unwrap_or(f64::NAN),
+            Self::Seed000Linear => {
+                cas_m_s / skyward_atmos::seed000::seed000_cas_from_mach_linear(1.0, air.altitude_m)
+            }
+        }
+    }
+}
+
+/// Numerical settings of a run (immutable once built).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimSettings {
+    /// Step size, s (default 1/50 s; the seed used 1/15 s).
+    pub dt_s: f64,
+    /// Integrator: `Rk4` (default) and `Euler` act on the whole packed state; `Ab2` selects
+    /// the seed scheme (AB2 on velocities and rates, eq A-1-1; exact quaternion step with the
+    /// averaged rate, like SICOS; rectangular position with the just-updated velocity, eq A-1-2).
+    pub integrator: IntegratorKind,
+    /// Moment equations (coupled by default; seed's decoupled EQMM as an option).
+    pub moment_equations: MomentEquations,
+    /// CAS ↔ Mach relation of the cockpit.
+    pub airspeed_law: AirspeedLaw,
+}
+
+impl Default for SimSettings {
+    fn default() -> Self {
+        Self {
+            dt_s: 1.0 / 50.0,
+            integrator: IntegratorKind::Rk4,
+            moment_equations: MomentEquations::Coupled,
+            airspeed_law: AirspeedLaw::Exact,
+        }
+    }
+}
+
+impl SimSettings {
+    /// Settings for reproducing the seed: RK4 at 50 Hz with the seed's cockpit KIAS (eq 3-7).
+    pub fn seed000() -> Self {
+        Self {
+            airspeed_law: AirspeedLaw::Seed000Linear,
+            ..Self::default()
+        }
+    }
+}
+
+impl Airflow {
+    /// Stage 3: airflow from the state and air data (exact α = atan2(w, u), β = asin(v/V)).
+    #[inline]
+    pub fn from_state(x: &AircraftState, air: &AirData) -> Self {
+        let (tas_m_s, alpha_rad, beta_rad) =
+            skyward_core::rotation::wind_angles_from_body_velocity(&x.velocity_body_m_s);
+        Self {
+            altitude_m: x.altitude_m(),
+            tas_m_s,
+            alpha_rad,
+            beta_rad,
+            mach: tas_m_s / air.speed_of_sound_m_s,
+            qbar_pa: 0.5 * air.density_kg_m3 * tas_m_s * tas_m_s,
+            p_rad_s: x.omega_body_rad_s.x,
+            q_rad_s: x.omega_body_rad_s.y,
+            r_rad_s: x.omega_body_rad_s.z,
+        }
+    }
+}
+
+/// Everything the derivative needs besides state and controls.
+#[derive(Debug, Clone, Copy)]
+pub struct DerivativeContext<'a, M: AircraftModel> {
+    /// The aircraft.
+    pub model: &'a M,
+    /// Mass properties (precomputed inverse inertia).
+    pub mass: &'a MassProperties,
+    /// Environment.
+    pub env: &'a Environment,
+    /// Moment equations.
+    pub moment_equations: MomentEquations,
+}
+
+/// Output of one derivative evaluation: the derivative and the stage results behind it.
+#[derive(Debug, Clone, Copy)]
+pub struct Evaluation {
+    /// Air data (stage 2).
+    pub air: AirData,
+    /// Airflow (stage 3).
+    pub flow: Airflow,
+    /// Loads (stage 4).
+    pub loads: BodyLoads,
+    /// Derivative (stage 5).
+    pub derivative: StateDerivative,
+}
+
+/// Stages 2–5: time derivative of the 6-DOF state (seed eqs 2-1…2-9, 2-14; spec §3.10 order).
+pub fn evaluate<M: AircraftModel>(
+    ctx: &DerivativeContext<'_, M>,
+    x: &AircraftState,
+    u: &Controls,
+    t_s: f64,
+) -> Result<Evaluation, SimError> {
+    let altitude_m = x.altitude_m();
+    let air = ctx
+        .env
+        .atmosphere
+        .at(altitude_m)
+        .map_err(|source| SimError::Atmosphere { t_s, source })?; // 2
+    let flow = Airflow::from_state(x, &air); // 3
+    finite(Stage::Airflow, "alpha_rad", flow.alpha_rad, t_s)?;
+    finite(Stage::Airflow, "tas_m_s", flow.tas_m_s, t_s)?;
+    let loads = ctx.model.loads(&flow, &air, u); // 4
+    finite(Stage::Loads, "force_body_n", loads.force_body_n.sum(), t_s)?;
+    finite(
+        Stage::Loads,
+        "moment_body_n_m",
+        loads.moment_body_n_m.sum(),
+        t_s,
+    )?;
+    // 5 EOM
+    let dcm_body_from_ned = x.attitude.inverse();
+    let gravity_body = dcm_body_from_ned * Vector3::new(0.0, 0.0, ctx.env.gravity_m_s2);
+    let air_velocity_ned = x.attitude * x.velocity_body_m_s;
+    let wind_ned = ctx.env.wind.velocity_ned_m_s(altitude_m, t_s);
+    let velocity_ned_m_s = air_velocity_ned + wind_ned;
+    let wind_rate_body = dcm_body_from_ned
+        * ctx
+            .env
+            .wind
+            .rate_ned_m_s2(altitude_m, -velocity_ned_m_s.z, t_s);
+    let accel_body_m_s2 = translational_accel_m_s2(
+        &loads.force_body_n,
+        ctx.mass.mass_kg,
+        &gravity_body,
+        &x.omega_body_rad_s,
+        &x.velocity_body_m_s,
+        &wind_rate_body,
+    );
+    let omega_dot_body_rad_s2 = angular_accel_rad_s2(
+        &loads.moment_body_n_m,
+        &x.omega_body_rad_s,
+        ctx.mass,
+        ctx.moment_equations,
+    );
+    let attitude_dot: Quaternion<f64> =
+        quat_derivative(x.attitude.quaternion(), &x.omega_body_rad_s);
+    finite(Stage::Eom, "accel_body_m_s2", accel_body_m_s2.sum(), t_s)?;
+    finite(
+        Stage::Eom,
+        "omega_dot_body_rad_s2",
+        omega_dot_body_rad_s2.sum(),
+        t_s,
+    )?;
+    Ok(Evaluation {
+        air,
+        flow,
+        loads,
+        derivative: StateDerivative {
+            velocity_ned_m_s,
+            accel_body_m_s2,
+            omega_dot_body_rad_s2,
+            attitude_dot,
+        },
+    })
+}
+
+/// Stage 1: control processing (spec §3.11, listing VCD1). Clamps every surface to its limit,
+/// the throttle to [0, 1], the spoiler to the blow-down limit at `cas_m_s` (eq 2-18), and moves
+/// the flap from `flap_now_rad` toward the command at the flap rate over `dt_s`.
+pub fn process_controls<M: AircraftModel>(
+    model: &M,
+    command: &Controls,
+    cas_m_s: f64,
+    flap_now_rad: f64,
+    dt_s: f64,
+) -> Controls {
+    let l = model.control_limits();
+    let flap_target = command.flap_rad.clamp(0.0, l.flap_max_rad);
+    let max_move = l.flap_rate_rad_s * dt_s;
+    Controls {
+        elevator_rad: command
+            .elevator_rad
+            .clamp(l.elevator_min_rad, l.elevator_max_rad),
+        aileron_rad: command
+            .aileron_rad
+            .clamp(-l.aileron_max_rad, l.aileron_max_rad),
+        rudder_rad: command
+            .rudder_rad
+            .clamp(-l.rudder_max_rad, l.rudder_max_rad),
+        throttle_norm: command.throttle_norm.clamp(0.0, 1.0),
+        spoiler_rad: command
+            .spoiler_rad
+            .clamp(0.0, model.spoiler_limit_rad(cas_m_s)),
+        flap_rad: flap_now_rad + (flap_target - flap_now_rad).clamp(-max_move, max_move),
+        gear_down: command.gear_down,
+    }
+}
+
+/// What the cockpit shows (and the autopilot and the writers use), SI, derived from a state.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Measurements {
+    /// Simulation time, s.
+    pub t_s: f64,
+    /// Altitude, m.
+    pub altitude_m: f64,
+    /// Climb rate ḣ (inertial), m/s.
+    pub climb_rate_m_s: f64,
+    /// True airspeed, m/s.
+    pub tas_m_s: f64,
+    /// Calibrated airspeed (per the run's [`AirspeedLaw`]), m/s.
+    pub cas_m_s: f64,
+    /// Mach number.
+    pub mach: f64,
+    /// Ground speed, m/s.
+    pub ground_speed_m_s: f64,
+    /// Angle of attack, rad.
+    pub alpha_rad: f64,
+    /// Sideslip, rad.
+    pub beta_rad: f64,
+    /// Air-relative flight-path angle γ = asin(−V_down,air / V), rad.
+    pub flight_path_rad: f64,
+    /// Bank φ, rad.
+    pub roll_rad: f64,
+    /// Pitch θ, rad.
+    pub pitch_rad: f64,
+    /// Heading ψ, rad (0 north, clockwise).
+    pub heading_rad: f64,
+    /// Body rates, rad/s.
+    pub p_rad_s: f64,
+    /// Body pitch rate, rad/s.
+    pub q_rad_s: f64,
+    /// Body yaw rate, rad/s.
+    pub r_rad_s: f64,
+    /// Largest spoiler deflection allowed now (blow-down), rad.
+    pub spoiler_limit_rad: f64,
+    /// North position, m.
+    pub north_m: f64,
+    /// East position, m.
+    pub east_m: f64,
+}
+
+impl Measurements {
+    /// Cockpit quantities of state `x` at time `t_s`.
+    pub fn from_state<M: AircraftModel>(
+        model: &M,
+        env: &Environment,
+        law: AirspeedLaw,
+        x: &AircraftState,
+        t_s: f64,
+    ) -> Result<Self, SimError> {
+        let air = env
+            .atmosphere
+            .at(x.altitude_m())
+            .map_err(|source| SimError::Atmosphere { t_s, source })?;
+        let flow = Airflow::from_state(x, &air);
+        let v_air_ned = x.air_velocity_ned_m_s();
+        let v_ned = v_air_ned + env.wind.velocity_ned_m_s(x.altitude_m(), t_s);
+        let e = x.euler();
+        let cas_m_s = law.cas_from_mach_m_s(flow.mach, &air);
+        Ok(Self {
+            t_s,
+            altitude_m: x.altitude_m(),
+            climb_rate_m_s: -v_ned.z,
+            tas_m_s: flow.tas_m_s,
+            cas_m_s,
+            mach: flow.mach,
+            ground_speed_m_s: v_ned.x.hypot(v_ned.y),
+            alpha_rad: flow.alpha_rad,
+            beta_rad: flow.beta_rad,
+            flight_path_rad: if flow.tas_m_s > 0.0 {
+                (-v_air_ned.z / flow.tas_m_s).clamp(-1.0, 1.0).asin()
+            } else {
+                0.0
+            },
+            roll_rad: e.roll_rad,
+            pitch_rad: e.pitch_rad,
+            heading_rad: e.yaw_rad,
+            p_rad_s: flow.p_rad_s,
+            q_rad_s: flow.q_rad_s,
+            r_rad_s: flow.r_rad_s,
+            spoiler_limit_rad: model.spoiler_limit_rad(cas_m_s),
+            north_m: x.position_ned_m.x,
+            east_m: x.position_ned_m.y,
+        })
+    }
+}
+
+/// History of the seed scheme (previous accelerations), kept by [`Simulation`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct SeedHistory {
+    previous: Option<(Vector3<f64>, Vector3<f64>)>,
+}
+
+/// The convenience bundle: model, environment, settings, current state and time, and the
+/// integrator history. [`Simulation::step`] allocates nothing.
+#[derive(Debug, Clone)]
+pub struct Simulation<M: AircraftModel> {
+    /// The aircraft (immutable during the run).
+    pub model: M,
+    /// Environment.
+    pub env: Environment,
+    /// Settings.
+    pub settings: SimSettings,
+    /// Mass properties derived from the model.
+    pub mass: MassProperties,
+    /// Current state.
+    pub state: AircraftState,
+    /// Current time, s.
+    pub t_s: f64,
+    /// Actual flap position (moves at the flap rate), rad.
+    pub flap_rad: f64,
+    /// Controls applied during the last step (after processing).
+    pub applied_controls: Controls,
+    integrator: Integrator<StateVector>,
+    seed: SeedHistory,
+}
+
+impl<M: AircraftModel> Simulation<M> {
+    /// A simulation starting at `state` at t = 0.
+    ///
+    /// # Errors
+    /// `dt_s` not in (0, 1] s, or a singular inertia tensor.
+    pub fn new(
+        model: M,
+        env: Environment,
+        settings: SimSettings,
+        state: AircraftState,
+        flap_rad: f64,
+    ) -> Result<Self, SimError> {
+        if !(settings.dt_s > 0.0 && settings.dt_s <= 1.0) {
+            return Err(SimError::InvalidSetting {
+                field: "dt_s",
+                value: settings.dt_s,
+                expected: "0 < dt_s ≤ 1 s",
+            });
+        }
+        let mass = MassProperties::new(model.mass_kg(), model.inertia()).ok_or(
+            SimError::InvalidSetting {
+                field: "inertia_kg_m2",
+                value: model.inertia().ixx_kg_m2,
+                expected: "a positive-definite inertia tensor",
+            },
+        )?;
+        Ok(Self {
+            model,
+            env,
+            settings,
+            mass,
+            state,
+            t_s: 0.0,
+            flap_rad,
+            applied_controls: Controls {
+                flap_rad,
+                ..Controls::default()
+            },
+            integrator: Integrator::new(settings.integrator),
+            seed: SeedHistory::default(),
+        })
+    }
+
+    /// Cockpit quantities of the current state.
+    pub fn measurements(&self) -> Result<Measurements, SimError> {
+        Measurements::from_state(
+            &self.model,
+            &self.env,
+            self.settings.airspeed_law,
+            &self.state,
+            self.t_s,
+        )
+    }
+
+    /// Derivative (and stage outputs) at the current state with controls `u`.
+    pub fn evaluate(&self, u: &Controls) -> Result<Evaluation, SimError> {
+        let ctx = DerivativeContext {
+            model: &self.model,
+            mass: &self.mass,
+            env: &self.env,
+            moment_equations: self.settings.moment_equations,
+        };
+        evaluate(&ctx, &self.state, u, self.t_s)
+    }
+
+    /// Advances one step of `settings.dt_s` with the commanded controls (stages 1–7).
+    /// `cas_m_s` is the cockpit CAS used for the spoiler blow-down limit.
+    ///
+    /// On error the state and time are left as before the step.
+    pub fn step(&mut self, command: &Controls, cas_m_s: f64) -> Result<(), SimError> {
+        let dt_s = self.settings.dt_s;
+        let t_s = self.t_s;
+        let u = process_controls(&self.model, command, cas_m_s, self.flap_rad, dt_s); // 1
+        let ctx = DerivativeContext {
+            model: &self.model,
+            mass: &self.mass,
+            env: &self.env,
+            moment_equations: self.settings.moment_equations,
+        };
+        let next = match self.settings.integrator {
+            IntegratorKind::Ab2 => {
+                // Seed scheme (eq A-1-1 on rates and velocities, eq A-1-2 on positions).
+                let d = evaluate(&ctx, &self.state, &u, t_s)?.derivative;
+                let (v_prev, w_prev) = self
+                    .seed
+                    .previous
+                    .unwrap_or((d.accel_body_m_s2, d.omega_dot_body_rad_s2));
+                let x = &self.state;
+                let omega_new =
+                    x.omega_body_rad_s + (d.omega_dot_body_rad_s2 * 1.5 - w_prev * 0.5) * dt_s;
+                let vel_new = x.velocity_body_m_s + (d.accel_body_m_s2 * 1.5 - v_prev * 0.5) * dt_s;
+                let attitude =
+                    quat_step_exact(&x.attitude, &((x.omega_body_rad_s + omega_new) * 0.5), dt_s);
+                let wind = self.env.wind.velocity_ned_m_s(x.altitude_m(), t_s + dt_s);
+                let position = x.position_ned_m + (attitude * vel_new + wind) * dt_s;
+                self.seed.previous = Some((d.accel_body_m_s2, d.omega_dot_body_rad_s2));
+                AircraftState {
+                    position_ned_m: position,
+                    velocity_body_m_s: vel_new,
+                    omega_body_rad_s: omega_new,
+                    attitude,
+                }
+            }
+            _ => {
+                let x0 = self.state.to_vector();
+                let x1 = self.integrator.step(
+                    |t, xv: &StateVector| {
+                        Ok::<_, SimError>(
+                            evaluate(&ctx, &AircraftState::from_vector(xv), &u, t)?
+                                .derivative
+                                .to_vector(),
+                        )
+                    },
+                    t_s,
+                    &x0,
+                    dt_s,
+                )?;
+                AircraftState::from_vector(&x1)
+            }
+        };
+        let t1 = t_s + dt_s;
+        // 7 checks
+        let next = next.renormalized().ok_or(SimError::NonFinite {
+            stage: Stage::Integrate,
+            field: "attitude",
+            value: f64::NAN,
+            t_s: t1,
+        })?;
+        finite(
+            Stage::Integrate,
+            "position_ned_m",
+            next.position_ned_m.sum(),
+            t1,
+        )?;
+        finite(
+            Stage::Integrate,
+            "velocity_body_m_s",
+            next.velocity_body_m_s.sum(),
+            t1,
+        )?;
+        finite(
+            Stage::Integrate,
+            "omega_body_rad_s",
+            next.omega_body_rad_s.sum(),
+            t1,
+        )?;
+        if next.altitude_m() <= 0.0 {
+            return Err(SimError::GroundContact {
+                t_s: t1,
+                altitude_m: next.altitude_m(),
+            });
+        }
+        let alpha = next.velocity_body_m_s.z.atan2(next.velocity_body_m_s.x);
+        let (min_rad, max_rad) = self.model.alpha_range_rad();
+        if !(min_rad..=max_rad).contains(&alpha) {
+            return Err(SimError::AlphaOutOfRange {
+                t_s: t1,
+                alpha_rad: alpha,
+                min_rad,
+                max_rad,
+            });
+        }
+        self.state = next;
+        self.t_s = t1;
+        self.flap_rad = u.flap_rad;
+        self.applied_controls = u;
+        Ok(())
+    }
+
+    /// Forgets integrator history (after a discontinuity or a reset of the state).
+    pub fn reset_history(&mut self) {
+        self.integrator = Integrator::new(self.settings.integrator);
+        self.seed = SeedHistory::default();
+    }
+}
+
+/// Atmosphere at `altitude_m` as a [`SimError`] (time 0), for setup code.
+pub(crate) fn air_at(atmosphere: &AtmosphereModel, altitude_m: f64) -> Result<AirData, SimError> {
+    atmosphere
+        .at(altitude_m)
+        .map_err(|source| SimError::Atmosphere { t_s: 0.0, source })
+}
