@@ -37,6 +37,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod catalog;
 pub mod error;
 pub mod jet_transport;
 pub mod load;
@@ -44,6 +45,7 @@ pub mod point_mass;
 pub mod report;
 pub mod schema;
 
+pub use catalog::{load_aircraft, load_jet_transport, parse_aircraft, Aircraft};
 pub use error::DataError;
 pub use load::{load_toml, parse_toml, parse_toml_unvalidated};
 pub use point_mass::{PointMassAircraft, EXAMPLE_GLIDER_TOML};

@@ -8,7 +8,12 @@ use skyward_core::table::{OutOfRange, Table1D};
 use skyward_core::units::deg_to_rad;
 use skyward_core::TableError;
 
-use crate::schema::{check_table_1d, default_out_of_range, Geometry, MassProperties, Table1DSpec};
+use crate::schema::{
+    check_table_1d, default_out_of_range, AircraftId, Geometry, MassProperties, Table1DSpec,
+};
+
+/// The `aircraft.model` string of the point-mass model form.
+pub const MODEL_FORM: &str = "point_mass";
 
 /// The bundled example aircraft file (`data/aircraft/example-glider.toml`), a
 /// [`PointMassAircraft`].
@@ -18,11 +23,8 @@ pub const EXAMPLE_GLIDER_TOML: &str = include_str!("../../../data/aircraft/examp
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PointMassAircraft {
-    /// Display name.
-    pub name: String,
-    /// Free text: what the data is and where it comes from.
-    #[serde(default)]
-    pub description: Option<String>,
+    /// Identification (`[aircraft] name, model = "point_mass", description`).
+    pub aircraft: AircraftId,
     /// Reference geometry.
     pub geometry: Geometry,
     /// Mass and inertia.
@@ -98,9 +100,7 @@ impl DragPolar {
 
 impl Validate for PointMassAircraft {
     fn validate(&self, r: &mut ValidationReport) {
-        if self.name.trim().is_empty() {
-            r.push("name", "a non-empty name", "\"\"");
-        }
+        r.nested("aircraft", |r| self.aircraft.check_model(r, MODEL_FORM));
         r.check("geometry", &self.geometry);
         r.check("mass", &self.mass);
         r.check("aero", &self.aero);
@@ -150,7 +150,7 @@ mod tests {
     #[test]
     fn example_glider_is_valid_and_plausible() {
         let g: PointMassAircraft = parse_toml(EXAMPLE_GLIDER_TOML, "example-glider.toml").unwrap();
-        assert_eq!(g.name, "Example 15 m glider");
+        assert_eq!(g.aircraft.name, "Example 15 m glider");
         let geo = g.geometry.to_si();
         // 15 m class: span ≈ 15 m, aspect ratio ≈ 21.
         assert!((geo.span_m - 15.0).abs() < 0.01, "{}", geo.span_m);

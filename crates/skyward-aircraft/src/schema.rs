@@ -381,3 +381,30 @@ mod tests {
         assert!(err.to_string().contains("out_of_range"), "{err}");
     }
 }
+
+/// The `[aircraft]` table every aircraft file starts with: who it is and which model form the
+/// rest of the file follows (`point_mass`, `jet_transport_seed000`, …).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AircraftId {
+    /// Display name, e.g. "Boeing 707-320B".
+    pub name: String,
+    /// Model form; selects the schema of the rest of the file.
+    pub model: String,
+    /// Free text: what the data is and where it comes from.
+    #[serde(default)]
+    pub description: Option<String>,
+}
+
+impl AircraftId {
+    /// Check a non-empty name and that `model` is `expected` (field paths relative to the
+    /// `[aircraft]` table).
+    pub fn check_model(&self, report: &mut ValidationReport, expected: &str) {
+        if self.name.trim().is_empty() {
+            report.push("name", "a non-empty name", "\"\"");
+        }
+        if self.model != expected {
+            report.push("model", format!("\"{expected}\""), format!("\"{}\"", self.model));
+        }
+    }
+}

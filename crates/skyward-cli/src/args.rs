@@ -29,8 +29,23 @@ pub enum Command {
     /// Subsonic and supersonic (Rayleigh pitot formula above Mach 1), any altitude in range and
     /// ISA+ΔT day. Also prints dynamic pressure and impact pressure.
     Airspeed(AirspeedArgs),
+    /// Aircraft data files: list the bundled ones, check (load and validate) any file.
+    #[command(subcommand)]
+    Aircraft(AircraftCommand),
     /// A short tour on the bundled defaults (atmosphere table, airspeed examples).
     Demo(DemoArgs),
+}
+
+/// `skyward aircraft …`.
+#[derive(Debug, Subcommand)]
+pub enum AircraftCommand {
+    /// List the bundled aircraft (usable by name wherever an aircraft file is expected).
+    List,
+    /// Load and validate an aircraft file (or bundled name); report every problem at once.
+    Check {
+        /// Path to an aircraft TOML file, or a bundled name such as `b707-320b`.
+        file: String,
+    },
 }
 
 /// Which atmosphere model a command uses.

@@ -39,6 +39,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Atmos(a) => commands::atmos::run(&a),
         Command::Airspeed(a) => commands::airspeed::run(&a),
+        Command::Aircraft(a) => commands::aircraft::run(&a),
         Command::Demo(a) => commands::demo::run(&a),
     }
 }

@@ -203,3 +203,65 @@ mod demo {
         }
     }
 }
+
+mod aircraft_files {
+    use super::*;
+
+    const GLIDER: &str = include_str!("../../../data/aircraft/example-glider.toml");
+
+    fn temp_file(name: &str, text: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("skyward-cli-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    #[test]
+    fn bundled_and_example_files_check_ok() {
+        let (stdout, _) = run(&["aircraft", "check", "b707-320b"], 0);
+        assert!(stdout.contains("Boeing 707-320B"));
+        let (stdout, _) = run(&["aircraft", "check", "../../data/aircraft/example-glider.toml"], 0);
+        assert!(stdout.contains("10.50 m²"), "{stdout}");
+        let (stdout, _) = run(&["aircraft", "list"], 0);
+        assert!(stdout.contains("b707-320b") && stdout.contains("example-glider"));
+    }
+
+    #[test]
+    fn broken_files_exit_2_naming_file_line_and_field() {
+        let cases = [
+            ("missing", None, "cannot read"),
+            ("malformed.toml", Some(GLIDER.replace("[geometry]", "[geometry")), "malformed.toml:"),
+            ("wrong-type.toml", Some(GLIDER.replace("span_ft = 49.2", "span_ft = \"long\"")), "geometry.span_ft"),
+            ("unknown.toml", Some(GLIDER.replace("span_ft = 49.2", "span_ft = 49.2\nwingspan_ft = 1")), "wingspan_ft"),
+            ("missing-field.toml", Some(GLIDER.replace("cd0 = 0.010", "")), "aero.drag.cd0"),
+            (
+                "table-size.toml",
+                Some(GLIDER.replace("cl = [-0.50, -0.10,", "cl = [-0.10,")),
+                "aero.lift.cl",
+            ),
+        ];
+        for (name, text, needle) in cases {
+            let path = match &text {
+                Some(t) => temp_file(name, t),
+                None => std::env::temp_dir().join("skyward-no-such-dir/plane.toml"),
+            };
+            let (_, stderr) = run(&["aircraft", "check", path.to_str().unwrap()], 2);
+            assert!(stderr.contains(needle), "{name}: {stderr}");
+        }
+    }
+
+    #[test]
+    fn all_physical_problems_are_reported_at_once() {
+        let text = GLIDER
+            .replace("wing_area_ft2 = 113.0", "wing_area_ft2 = -113.0")
+            .replace("alpha_deg = [-8.0, -4.0,", "alpha_deg = [-8.0, -9.0,")
+            .replace("cl = [-0.50, -0.10,", "cl = [-0.10,");
+        let path = temp_file("three-problems.toml", &text);
+        let (_, stderr) = run(&["aircraft", "check", path.to_str().unwrap()], 2);
+        for needle in ["geometry.wing_area_ft2", "aero.lift.alpha_deg[1]", "aero.lift.cl"] {
+            assert!(stderr.contains(needle), "{needle}: {stderr}");
+        }
+        assert!(stderr.contains("3 problem"), "{stderr}");
+    }
+}

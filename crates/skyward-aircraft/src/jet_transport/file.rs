@@ -9,6 +9,7 @@
 use serde::Deserialize;
 
 use crate::report::{Validate, ValidationReport};
+pub use crate::schema::AircraftId;
 use crate::schema::{Geometry, MassProperties};
 
 /// Whole aircraft file (seed 000 Chapter II; spec nav4d-707 §2, §4, §5, §7.2).
@@ -29,16 +30,6 @@ pub struct JetTransportFile {
     pub engines: EnginesFile,
     /// Minimum/maximum TAS lines of the navigation logic (listing MIMAS, spec §7.2).
     pub envelope: EnvelopeFile,
-}
-
-/// Identification of the aircraft and of the model form.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AircraftId {
-    /// Display name, e.g. "Boeing 707-320B".
-    pub name: String,
-    /// Model form; only `"jet_transport_seed000"` is defined.
-    pub model: String,
 }
 
 /// All aerodynamic coefficient groups.
@@ -283,7 +274,7 @@ fn check_finite_all(report: &mut ValidationReport, fields: &[(&str, f64)]) {
 
 impl Validate for JetTransportFile {
     fn validate(&self, report: &mut ValidationReport) {
-        report.check("aircraft", &self.aircraft);
+        report.nested("aircraft", |r| self.aircraft.check_model(r, super::MODEL_FORM));
         report.check("geometry", &self.geometry);
         report.check("mass", &self.mass);
         report.check("aero", &self.aero);
@@ -293,17 +284,6 @@ impl Validate for JetTransportFile {
     }
 }
 
-impl Validate for AircraftId {
-    fn validate(&self, report: &mut ValidationReport) {
-        if self.model != super::MODEL_FORM {
-            report.push(
-                "model",
-                format!("\"{}\"", super::MODEL_FORM),
-                format!("\"{}\"", self.model),
-            );
-        }
-    }
-}
 
 impl Validate for AeroFile {
     fn validate(&self, report: &mut ValidationReport) {

@@ -1,6 +1,6 @@
 //! `skyward atmos`: the standard atmosphere at one altitude, or a CSV table.
 
-use skyward_atmos::{AirData, AtmosphereModel};
+use skyward_atmos::{AirData, AtmosError, AtmosphereModel};
 use skyward_core::units::{ft_to_m, m_to_ft};
 
 use crate::args::{AltitudeArg, AtmosArgs, ModelArg};
@@ -34,11 +34,13 @@ pub fn altitude_m_from_args(alt: &AltitudeArg) -> Result<(f64, &'static str), Cl
     }
 }
 
-/// Evaluate the model, naming `flag` when the altitude is out of range.
+/// Evaluate the model, naming `flag` when the altitude is out of range (and `--isa-dev-k`
+/// when the temperature deviation is impossible).
 pub fn air_at(model: &AtmosphereModel, altitude_m: f64, flag: &str) -> Result<AirData, CliError> {
-    model
-        .at(altitude_m)
-        .map_err(|e| CliError::bad_argument(flag, e))
+    model.at(altitude_m).map_err(|e| match e {
+        AtmosError::InvalidIsaDeviation { .. } => CliError::bad_argument("--isa-dev-k", e),
+        _ => CliError::bad_argument(flag, e),
+    })
 }
 
 /// Run `skyward atmos`.

@@ -1,5 +1,6 @@
 //! One module per `skyward` command; each exposes `run(&Args) -> Result<(), CliError>`.
 
+pub mod aircraft;
 pub mod airspeed;
 pub mod atmos;
 pub mod demo;

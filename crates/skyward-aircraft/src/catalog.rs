@@ -1,0 +1,190 @@
+//! Finding and loading any aircraft file: bundled aircraft by name, or a TOML file by path,
+//! dispatched on its `[aircraft] model` string.
+//!
+//! | `model` | schema | use |
+//! |---|---|---|
+//! | `point_mass` | [`PointMassAircraft`] | point-mass performance |
+//! | `jet_transport_seed000` | [`crate::jet_transport::JetTransportFile`] | 6-DOF (seed 000 model form) |
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::error::DataError;
+use crate::jet_transport::{self, JetTransport};
+use crate::load::{parse_toml, parse_toml_unvalidated};
+use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
+
+/// The aircraft bundled with Skyward: (name, file shown in messages, TOML text).
+pub const BUNDLED: &[(&str, &str, &str)] = &[
+    (
+        "b707-320b",
+        jet_transport::B707_320B_FILE,
+        jet_transport::B707_320B_TOML,
+    ),
+    (
+        "example-glider",
+        "data/aircraft/example-glider.toml",
+        EXAMPLE_GLIDER_TOML,
+    ),
+];
+
+/// A loaded aircraft of any model form.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Aircraft {
+    /// A point-mass aircraft (lift curve + drag polar).
+    PointMass(PointMassAircraft),
+    /// A jet transport in the seed-000 6-DOF model form (the 707-320B).
+    JetTransport(Box<JetTransport>),
+}
+
+impl Aircraft {
+    /// Display name.
+    pub fn name(&self) -> &str {
+        match self {
+            Aircraft::PointMass(a) => &a.aircraft.name,
+            Aircraft::JetTransport(a) => &a.name,
+        }
+    }
+
+    /// The model-form string of the file.
+    pub fn model_form(&self) -> &'static str {
+        match self {
+            Aircraft::PointMass(_) => point_mass::MODEL_FORM,
+            Aircraft::JetTransport(_) => jet_transport::MODEL_FORM,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+struct Header {
+    aircraft: HeaderId,
+}
+
+#[derive(Deserialize)]
+struct HeaderId {
+    model: String,
+}
+
+/// The TOML text and display name of `name_or_path`: a bundled aircraft name (see
+/// [`BUNDLED`]) or a file path. An existing file wins over a bundled name.
+///
+/// # Errors
+/// [`DataError::Io`] if it is neither a readable file nor a bundled name.
+pub fn aircraft_source(name_or_path: &str) -> Result<(String, String), DataError> {
+    let path = Path::new(name_or_path);
+    if !path.exists() {
+        if let Some((_, file, text)) = BUNDLED.iter().find(|(n, _, _)| *n == name_or_path) {
+            return Ok((file.to_string(), text.to_string()));
+        }
+    }
+    let text = std::fs::read_to_string(path).map_err(|source| DataError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok((path.display().to_string(), text))
+}
+
+/// Parse, validate and build an aircraft of any model form from TOML text.
+///
+/// # Errors
+/// [`DataError::Parse`] for TOML/schema errors (including an unknown `aircraft.model`),
+/// [`DataError::Invalid`] with every physical problem at once.
+pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
+    let header: Header = parse_toml_unvalidated(text, file)?;
+    match header.aircraft.model.as_str() {
+        point_mass::MODEL_FORM => Ok(Aircraft::PointMass(parse_toml(text, file)?)),
+        jet_transport::MODEL_FORM => Ok(Aircraft::JetTransport(Box::new(
+            JetTransport::from_toml(text, file)?,
+        ))),
+        other => {
+            let (line, column) = crate::load::locate(text, "aircraft.model").unwrap_or((0, 0));
+            Err(DataError::Parse {
+                file: file.to_string(),
+                line,
+                column,
+                field: "aircraft.model".into(),
+                message: format!(
+                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\"",
+                    point_mass::MODEL_FORM,
+                    jet_transport::MODEL_FORM
+                ),
+            })
+        }
+    }
+}
+
+/// [`aircraft_source`] then [`parse_aircraft`].
+///
+/// # Errors
+/// As both.
+pub fn load_aircraft(name_or_path: &str) -> Result<Aircraft, DataError> {
+    let (file, text) = aircraft_source(name_or_path)?;
+    parse_aircraft(&text, &file)
+}
+
+/// Load a jet transport (6-DOF) aircraft by bundled name or path.
+///
+/// # Errors
+/// As [`load_aircraft`], plus [`DataError::Parse`] naming `aircraft.model` if the file is
+/// another model form.
+pub fn load_jet_transport(name_or_path: &str) -> Result<JetTransport, DataError> {
+    let (file, text) = aircraft_source(name_or_path)?;
+    match parse_aircraft(&text, &file)? {
+        Aircraft::JetTransport(a) => Ok(*a),
+        other => Err(DataError::Parse {
+            file,
+            line: 0,
+            column: 0,
+            field: "aircraft.model".into(),
+            message: format!(
+                "this command needs a \"{}\" aircraft, found \"{}\"",
+                jet_transport::MODEL_FORM,
+                other.model_form()
+            ),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bundled_aircraft_load_by_name() {
+        assert!(matches!(
+            load_aircraft("b707-320b"),
+            Ok(Aircraft::JetTransport(_))
+        ));
+        let glider = load_aircraft("example-glider").unwrap();
+        assert_eq!(glider.name(), "Example 15 m glider");
+        assert_eq!(glider.model_form(), "point_mass");
+    }
+
+    #[test]
+    fn unknown_model_form_names_the_field_and_line() {
+        let text = EXAMPLE_GLIDER_TOML.replace("model = \"point_mass\"", "model = \"rocket\"");
+        match parse_aircraft(&text, "x.toml") {
+            Err(DataError::Parse {
+                field, line, message, ..
+            }) => {
+                assert_eq!(field, "aircraft.model");
+                assert!(line > 0);
+                assert!(message.contains("rocket"), "{message}");
+            }
+            other => panic!("expected a parse error, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn missing_file_is_an_io_error_naming_the_path() {
+        let err = load_aircraft("no/such/plane.toml").unwrap_err();
+        assert!(err.to_string().contains("no/such/plane.toml"), "{err}");
+    }
+
+    #[test]
+    fn jet_transport_loader_rejects_a_point_mass_file() {
+        let err = load_jet_transport("example-glider").unwrap_err();
+        assert!(err.to_string().contains("jet_transport_seed000"), "{err}");
+    }
+}
