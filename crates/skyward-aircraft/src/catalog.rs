@@ -33,7 +33,7 @@ pub const BUNDLED: &[(&str, &str, &str)] = &[
 #[derive(Debug, Clone, PartialEq)]
 pub enum Aircraft {
     /// A point-mass aircraft (lift curve + drag polar).
-    PointMass(PointMassAircraft),
+    PointMass(Box<PointMassAircraft>),
     /// A jet transport in the seed-000 6-DOF model form (the 707-320B).
     JetTransport(Box<JetTransport>),
 }
@@ -93,7 +93,7 @@ pub fn aircraft_source(name_or_path: &str) -> Result<(String, String), DataError
 pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
     let header: Header = parse_toml_unvalidated(text, file)?;
     match header.aircraft.model.as_str() {
-        point_mass::MODEL_FORM => Ok(Aircraft::PointMass(parse_toml(text, file)?)),
+        point_mass::MODEL_FORM => Ok(Aircraft::PointMass(Box::new(parse_toml(text, file)?))),
         jet_transport::MODEL_FORM => Ok(Aircraft::JetTransport(Box::new(
             JetTransport::from_toml(text, file)?,
         ))),

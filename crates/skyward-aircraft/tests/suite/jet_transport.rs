@@ -1,6 +1,6 @@
-//! Tests of the seed-000 jet transport (Boeing 707-320B): every coefficient formula against a
-//! hand computation written here from the seed equations (spec nav4d-707 §4, §5, §7.2), the
-//! band continuity of eq 2-17, the spec's plausibility numbers and the §7.2 cross-checks.
+// Tests of the seed-000 jet transport (Boeing 707-320B): every coefficient formula against a
+// hand computation written here from the seed equations (spec nav4d-707 §4, §5, §7.2), the
+// band continuity of eq 2-17, the spec's plausibility numbers and the §7.2 cross-checks.
 
 use skyward_aircraft::jet_transport::{
     b707_320b, AeroInput, ControlDeflections, JetTransport, B707_320B_TOML,

@@ -1,0 +1,209 @@
+//! CSV tables with unit-suffixed column names (`time_s,altitude_ft,tas_kt`).
+//!
+//! Rows are written as they come, through a [`BufWriter`]: a run that fails midway keeps
+//! every row written so far, because the buffer is flushed when the writer is dropped
+//! (including on an early `?` return or an unwinding panic). Drop cannot report an error,
+//! so call [`CsvWriter::finish`] on success to flush and see write errors; only a killed
+//! process loses the last (≤ 8 KiB) buffered rows.
+//!
+//! Numbers use Rust's shortest round-trip formatting (`{}` on `f64`): reading the text back
+//! gives the identical `f64`, no precision is chosen per column, and no exponent is used
+//! (`0.0001`, `1500`, `-3.25`). Non-finite values are refused (style §2: no NaN reaches
+//! output), as are rows whose length differs from the header.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use super::{invalid_output, output_error};
+use crate::error::CliError;
+
+/// A CSV file being written row by row. See the module docs for flushing and formatting.
+pub struct CsvWriter<W: Write = BufWriter<File>> {
+    out: W,
+    path: PathBuf,
+    columns: Vec<String>,
+    rows: usize,
+    line: String,
+}
+
+impl CsvWriter<BufWriter<File>> {
+    /// Create (truncate) `path` and write the header line. `columns` are unit-suffixed
+    /// names chosen by the caller; each must be non-empty and free of `,`, `"` and line
+    /// breaks (so no quoting is ever needed).
+    pub fn new(path: &Path, columns: &[&str]) -> Result<Self, CliError> {
+        check_columns(path, columns)?;
+        let file = File::create(path).map_err(|e| output_error(path, e))?;
+        Self::from_writer(BufWriter::new(file), path, columns)
+    }
+}
+
+impl<W: Write> CsvWriter<W> {
+    /// Write to any `Write` (stdout, a `Vec<u8>` in tests); `path` names it in errors.
+    pub fn from_writer(out: W, path: &Path, columns: &[&str]) -> Result<Self, CliError> {
+        check_columns(path, columns)?;
+        let mut writer = CsvWriter {
+            out,
+            path: path.to_path_buf(),
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows: 0,
+            line: String::new(),
+        };
+        let header = columns.join(",");
+        writeln!(writer.out, "{header}").map_err(|e| output_error(path, e))?;
+        Ok(writer)
+    }
+
+    /// Write one row; `values` must have one finite value per column, in header order.
+    pub fn row(&mut self, values: &[f64]) -> Result<(), CliError> {
+        use std::fmt::Write as _;
+        if values.len() != self.columns.len() {
+            return Err(invalid_output(
+                &self.path,
+                format!(
+                    "row {} has {} values but the header has {} columns",
+                    self.rows + 1,
+                    values.len(),
+                    self.columns.len()
+                ),
+            ));
+        }
+        if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(invalid_output(
+                &self.path,
+                format!(
+                    "row {}: column {} is {v}, expected a finite number",
+                    self.rows + 1,
+                    self.columns[i]
+                ),
+            ));
+        }
+        self.line.clear();
+        for (i, v) in values.iter().enumerate() {
+            if i > 0 {
+                self.line.push(',');
+            }
+            // `+ 0.0` turns -0 into 0 so the column never shows "-0".
+            let _ = write!(self.line, "{}", v + 0.0);
+        }
+        self.line.push('\n');
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| output_error(&self.path, e))?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Number of data rows written so far (the header not counted).
+    pub fn rows_written(&self) -> usize {
+        self.rows
+    }
+
+    /// The column names, as written in the header.
+    pub fn columns(&self) -> &[String] {
+        &self.columns
+    }
+
+    /// Flush buffered rows to the file, reporting any error.
+    pub fn flush(&mut self) -> Result<(), CliError> {
+        self.out.flush().map_err(|e| output_error(&self.path, e))
+    }
+
+    /// Flush and return the inner writer; call once on success.
+    pub fn finish(mut self) -> Result<W, CliError> {
+        self.flush()?;
+        Ok(self.out)
+    }
+}
+
+fn check_columns(path: &Path, columns: &[&str]) -> Result<(), CliError> {
+    if columns.is_empty() {
+        return Err(invalid_output(path, "a CSV file needs at least one column"));
+    }
+    if let Some(bad) = columns
+        .iter()
+        .find(|c| c.is_empty() || c.contains([',', '"', '\n', '\r']))
+    {
+        return Err(invalid_output(
+            path,
+            format!("column name {bad:?} must be non-empty without ',', '\"' or line breaks"),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::writers::test_dir;
+
+    #[test]
+    fn header_and_rows_round_trip() {
+        let dir = test_dir("csv");
+        let path = dir.join("out.csv");
+        let mut w = CsvWriter::new(&path, &["time_s", "altitude_ft", "tas_kt"]).unwrap();
+        w.row(&[0.0, 35000.0, 450.5]).unwrap();
+        w.row(&[0.1, -0.0, 1e-4]).unwrap();
+        w.row(&[0.30000000000000004, 1.0 / 3.0, 1e21]).unwrap();
+        assert_eq!(w.rows_written(), 3);
+        w.finish().unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let lines: Vec<_> = text.lines().collect();
+        assert_eq!(lines[0], "time_s,altitude_ft,tas_kt");
+        assert_eq!(lines[1], "0,35000,450.5");
+        assert_eq!(lines[2], "0.1,0,0.0001");
+        // Shortest round-trip: parsing back gives the same bits.
+        let back: Vec<f64> = lines[3].split(',').map(|s| s.parse().unwrap()).collect();
+        assert_eq!(back, [0.30000000000000004, 1.0 / 3.0, 1e21]);
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn count_mismatch_and_nan_are_output_errors() {
+        let mut w =
+            CsvWriter::from_writer(Vec::new(), Path::new("mem.csv"), &["a_m", "b_m"]).unwrap();
+        let err = w.row(&[1.0]).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "cannot write mem.csv: row 1 has 1 values but the header has 2 columns"
+        );
+        assert!(matches!(err, CliError::Output { .. }));
+        let err = w.row(&[1.0, f64::NAN]).unwrap_err();
+        assert!(err.to_string().contains("column b_m is NaN"), "{err}");
+        w.row(&[1.0, 2.0]).unwrap();
+        let bytes = w.finish().unwrap();
+        assert_eq!(String::from_utf8(bytes).unwrap(), "a_m,b_m\n1,2\n");
+    }
+
+    #[test]
+    fn bad_column_names_and_unwritable_path() {
+        let p = Path::new("x.csv");
+        assert!(CsvWriter::from_writer(Vec::new(), p, &[]).is_err());
+        assert!(CsvWriter::from_writer(Vec::new(), p, &["a,b"]).is_err());
+        assert!(CsvWriter::from_writer(Vec::new(), p, &[""]).is_err());
+        let missing = test_dir("csv-missing").join("no/such/dir/out.csv");
+        match CsvWriter::new(&missing, &["t_s"]) {
+            Err(CliError::Output { path, source }) => {
+                assert!(path.ends_with("out.csv"));
+                assert_eq!(source.kind(), std::io::ErrorKind::NotFound);
+            }
+            _ => panic!("expected Output error"),
+        }
+    }
+
+    #[test]
+    fn rows_survive_an_early_return() {
+        let dir = test_dir("csv-drop");
+        let path = dir.join("partial.csv");
+        let run = || -> Result<(), CliError> {
+            let mut w = CsvWriter::new(&path, &["t_s"])?;
+            w.row(&[1.0])?;
+            w.row(&[2.0])?;
+            w.row(&[f64::NAN])?; // the run "fails" here; no finish()
+            w.finish().map(drop)
+        };
+        assert!(run().is_err());
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), "t_s\n1\n2\n");
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+}

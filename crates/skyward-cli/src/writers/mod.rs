@@ -1,0 +1,54 @@
+//! File writers for command output: CSV tables, SVG line charts, an HTML index of figures,
+//! and a progress bar for long batches. They live in the CLI, not in the physics crates
+//! (style §1); every error is a [`crate::error::CliError::Output`] naming the file.
+//!
+//! `dead_code` is allowed here while commands adopt the writers one by one; remove the
+//! allow once every writer has a caller.
+#![allow(dead_code)]
+
+pub mod csv;
+pub mod html;
+pub mod progress;
+pub mod svg;
+
+#[allow(unused_imports)] // re-exports for the commands that use the writers
+pub use self::csv::CsvWriter;
+#[allow(unused_imports)]
+pub use self::html::{write_index, Figure};
+#[allow(unused_imports)]
+pub use self::progress::Progress;
+#[allow(unused_imports)]
+pub use self::svg::{write_svg, LineChart, Series, SeriesStyle};
+
+use crate::error::CliError;
+
+/// `CliError::Output` for `path` with an I/O error.
+pub(crate) fn output_error(path: &std::path::Path, source: std::io::Error) -> CliError {
+    CliError::Output {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// `CliError::Output` for `path` with a message (bad data for this writer, not the disk).
+pub(crate) fn invalid_output(path: &std::path::Path, message: impl Into<String>) -> CliError {
+    output_error(
+        path,
+        std::io::Error::new(std::io::ErrorKind::InvalidInput, message.into()),
+    )
+}
+
+/// A fresh, empty directory under the system temp dir for a unit test.
+#[cfg(test)]
+pub(crate) fn test_dir(name: &str) -> std::path::PathBuf {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static COUNTER: AtomicUsize = AtomicUsize::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "skyward-writers-{}-{}-{name}",
+        std::process::id(),
+        COUNTER.fetch_add(1, Ordering::Relaxed)
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create test dir");
+    dir
+}
