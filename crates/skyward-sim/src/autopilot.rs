@@ -96,7 +96,10 @@ impl Validate for AutopilotGains {
             ("spoiler_margin_m_s", self.spoiler_margin_m_s),
             ("spoiler_per_m_s", self.spoiler_per_m_s),
             ("altitude_gain_per_s", self.altitude_gain_per_s),
-            ("altitude_max_climb_rate_m_s", self.altitude_max_climb_rate_m_s),
+            (
+                "altitude_max_climb_rate_m_s",
+                self.altitude_max_climb_rate_m_s,
+            ),
             ("climb_rate_kp_rad_per_m_s", self.climb_rate_kp_rad_per_m_s),
             ("climb_rate_ki_rad_per_m", self.climb_rate_ki_rad_per_m),
             ("pitch_change_limit_rad", self.pitch_change_limit_rad),
@@ -104,8 +107,14 @@ impl Validate for AutopilotGains {
             ("pitch_kp", self.pitch_kp),
             ("pitch_ki_per_s", self.pitch_ki_per_s),
             ("pitch_rate_kd_s", self.pitch_rate_kd_s),
-            ("speed_on_pitch_kp_rad_per_m_s", self.speed_on_pitch_kp_rad_per_m_s),
-            ("speed_on_pitch_ki_rad_per_m", self.speed_on_pitch_ki_rad_per_m),
+            (
+                "speed_on_pitch_kp_rad_per_m_s",
+                self.speed_on_pitch_kp_rad_per_m_s,
+            ),
+            (
+                "speed_on_pitch_ki_rad_per_m",
+                self.speed_on_pitch_ki_rad_per_m,
+            ),
             ("heading_kp", self.heading_kp),
             ("bank_limit_rad", self.bank_limit_rad),
             ("roll_kp", self.roll_kp),
@@ -115,8 +124,18 @@ impl Validate for AutopilotGains {
         for (name, value) in fields {
             report.non_negative(name, value);
         }
-        report.in_range("bank_limit_rad", self.bank_limit_rad, 0.0, 60f64.to_radians());
-        report.in_range("pitch_change_limit_rad", self.pitch_change_limit_rad, 0.0, 20f64.to_radians());
+        report.in_range(
+            "bank_limit_rad",
+            self.bank_limit_rad,
+            0.0,
+            60f64.to_radians(),
+        );
+        report.in_range(
+            "pitch_change_limit_rad",
+            self.pitch_change_limit_rad,
+            0.0,
+            20f64.to_radians(),
+        );
     }
 }
 
@@ -200,7 +219,13 @@ impl Autopilot {
     }
 
     /// One control update (held over the next step of `dt_s`). Pure apart from `self`.
-    pub fn update(&mut self, m: &Measurements, targets: &AutopilotTargets, dt_s: f64, flap_rad: f64) -> Controls {
+    pub fn update(
+        &mut self,
+        m: &Measurements,
+        targets: &AutopilotTargets,
+        dt_s: f64,
+        flap_rad: f64,
+    ) -> Controls {
         let g = &self.gains;
         let v = m.tas_m_s.max(1.0);
         // Speed error in CAS-equivalent m/s (Mach scaled by CAS per Mach).
@@ -214,13 +239,22 @@ impl Autopilot {
             (_, VerticalTarget::SpeedOnPitch { throttle_norm }) => (throttle_norm, 0.0),
             (SpeedTarget::Throttle(t), _) => (t, 0.0),
             _ => {
-                let raw = self.throttle_base + g.speed_kp_per_m_s * speed_error_m_s + self.throttle.integral;
+                let raw = self.throttle_base
+                    + g.speed_kp_per_m_s * speed_error_m_s
+                    + self.throttle.integral;
                 let sat = raw.clamp(0.0, 1.0);
-                if (raw - sat).abs() < 1e-12 || (raw > 1.0 && speed_error_m_s < 0.0) || (raw < 0.0 && speed_error_m_s > 0.0) {
+                if (raw - sat).abs() < 1e-12
+                    || (raw > 1.0 && speed_error_m_s < 0.0)
+                    || (raw < 0.0 && speed_error_m_s > 0.0)
+                {
                     self.throttle.integral += g.speed_ki_per_m * speed_error_m_s * dt_s;
                 }
                 let excess = -speed_error_m_s - g.spoiler_margin_m_s;
-                let spoiler = if sat <= 0.0 && excess > 0.0 { (g.spoiler_per_m_s * excess).min(m.spoiler_limit_rad) } else { 0.0 };
+                let spoiler = if sat <= 0.0 && excess > 0.0 {
+                    (g.spoiler_per_m_s * excess).min(m.spoiler_limit_rad)
+                } else {
+                    0.0
+                };
                 (sat, spoiler)
             }
         };
@@ -229,21 +263,29 @@ impl Autopilot {
             VerticalTarget::SpeedOnPitch { .. } => {
                 // Too slow → lower the path. PI with the integral limited to ±20°.
                 let e = speed_error_m_s;
-                self.speed_pitch.integral = (self.speed_pitch.integral - g.speed_on_pitch_ki_rad_per_m * e * dt_s).clamp(-0.35, 0.35);
-                self.gamma_base_rad - g.speed_on_pitch_kp_rad_per_m_s * e + self.speed_pitch.integral
+                self.speed_pitch.integral = (self.speed_pitch.integral
+                    - g.speed_on_pitch_ki_rad_per_m * e * dt_s)
+                    .clamp(-0.35, 0.35);
+                self.gamma_base_rad - g.speed_on_pitch_kp_rad_per_m_s * e
+                    + self.speed_pitch.integral
             }
             vertical => {
                 let climb_cmd = match vertical {
                     VerticalTarget::VerticalSpeed(h_dot) => h_dot,
                     VerticalTarget::Altitude(h) => (g.altitude_gain_per_s * (h - m.altitude_m))
-                        .clamp(-g.altitude_max_climb_rate_m_s, g.altitude_max_climb_rate_m_s),
+                        .clamp(
+                            -g.altitude_max_climb_rate_m_s,
+                            g.altitude_max_climb_rate_m_s,
+                        ),
                     VerticalTarget::SpeedOnPitch { .. } => 0.0,
                 };
                 let e = climb_cmd - m.climb_rate_m_s;
                 let lim = g.pitch_change_limit_rad;
                 let p_term = g.climb_rate_kp_rad_per_m_s * e;
-                self.climb.integral = (self.climb.integral + g.climb_rate_ki_rad_per_m * e * dt_s).clamp(-lim, lim);
-                (climb_cmd / v).clamp(-1.0, 1.0).asin() + (p_term + self.climb.integral).clamp(-lim, lim)
+                self.climb.integral =
+                    (self.climb.integral + g.climb_rate_ki_rad_per_m * e * dt_s).clamp(-lim, lim);
+                (climb_cmd / v).clamp(-1.0, 1.0).asin()
+                    + (p_term + self.climb.integral).clamp(-lim, lim)
             }
         };
         // --- pitch loop ---
@@ -251,13 +293,26 @@ impl Autopilot {
         self.alpha_filtered_rad += k * (m.alpha_rad - self.alpha_filtered_rad);
         let theta_cmd = gamma_cmd + self.alpha_filtered_rad;
         let pitch_error = m.pitch_rad - theta_cmd; // nose high → positive → TE-down elevator
-        self.pitch.integral = (self.pitch.integral + g.pitch_ki_per_s * pitch_error * dt_s).clamp(-0.5, 0.5);
-        let elevator_rad = self.elevator_base_rad + g.pitch_kp * pitch_error + self.pitch.integral + g.pitch_rate_kd_s * m.q_rad_s;
+        self.pitch.integral =
+            (self.pitch.integral + g.pitch_ki_per_s * pitch_error * dt_s).clamp(-0.5, 0.5);
+        let elevator_rad = self.elevator_base_rad
+            + g.pitch_kp * pitch_error
+            + self.pitch.integral
+            + g.pitch_rate_kd_s * m.q_rad_s;
         // --- lateral ---
-        let bank_cmd = (g.heading_kp * wrap_pi(targets.heading_rad - m.heading_rad)).clamp(-g.bank_limit_rad, g.bank_limit_rad);
+        let bank_cmd = (g.heading_kp * wrap_pi(targets.heading_rad - m.heading_rad))
+            .clamp(-g.bank_limit_rad, g.bank_limit_rad);
         let aileron_rad = g.roll_kp * (bank_cmd - m.roll_rad) - g.roll_rate_kd_s * m.p_rad_s;
         let r_turn = 9.81 * m.roll_rad.sin() * m.pitch_rad.cos() / v;
         let rudder_rad = g.yaw_damper_s * (m.r_rad_s - r_turn);
-        Controls { elevator_rad, aileron_rad, rudder_rad, throttle_norm, spoiler_rad, flap_rad, gear_down: false }
+        Controls {
+            elevator_rad,
+            aileron_rad,
+            rudder_rad,
+            throttle_norm,
+            spoiler_rad,
+            flap_rad,
+            gear_down: false,
+        }
     }
 }

@@ -22,7 +22,11 @@ pub struct PilotImperfections {
 
 impl Default for PilotImperfections {
     fn default() -> Self {
-        Self { reaction_delay_s: 1.0, speed_dead_band_m_s: 2.0 * 1852.0 / 3600.0, display_interval_s: 1.0 / 3.0 }
+        Self {
+            reaction_delay_s: 1.0,
+            speed_dead_band_m_s: 2.0 * 1852.0 / 3600.0,
+            display_interval_s: 1.0 / 3.0,
+        }
     }
 }
 
@@ -44,12 +48,26 @@ pub struct PilotModel {
 impl PilotModel {
     /// Wraps an engaged autopilot.
     pub fn new(autopilot: Autopilot, imperfections: PilotImperfections) -> Self {
-        Self { autopilot, imperfections, shown: None, next_display_t_s: 0.0, buffer: [Controls::default(); MAX_DELAY_STEPS], head: 0, filled: 0 }
+        Self {
+            autopilot,
+            imperfections,
+            shown: None,
+            next_display_t_s: 0.0,
+            buffer: [Controls::default(); MAX_DELAY_STEPS],
+            head: 0,
+            filled: 0,
+        }
     }
 
     /// One update: returns the controls decided `reaction_delay_s` ago (the first ones until
     /// the buffer fills).
-    pub fn update(&mut self, m: &Measurements, targets: &AutopilotTargets, dt_s: f64, flap_rad: f64) -> Controls {
+    pub fn update(
+        &mut self,
+        m: &Measurements,
+        targets: &AutopilotTargets,
+        dt_s: f64,
+        flap_rad: f64,
+    ) -> Controls {
         if self.shown.is_none() || m.t_s + 1e-9 >= self.next_display_t_s {
             self.shown = Some(*m);
             self.next_display_t_s = m.t_s + self.imperfections.display_interval_s;
@@ -58,11 +76,14 @@ impl PilotModel {
         let mut t = *targets;
         let band = self.imperfections.speed_dead_band_m_s;
         t.speed = match targets.speed {
-            SpeedTarget::Cas(c) if (c - shown.cas_m_s).abs() < band => SpeedTarget::Cas(shown.cas_m_s),
+            SpeedTarget::Cas(c) if (c - shown.cas_m_s).abs() < band => {
+                SpeedTarget::Cas(shown.cas_m_s)
+            }
             other => other,
         };
         let decided = self.autopilot.update(&shown, &t, dt_s, flap_rad);
-        let delay_steps = ((self.imperfections.reaction_delay_s / dt_s).round() as usize).min(MAX_DELAY_STEPS - 1);
+        let delay_steps = ((self.imperfections.reaction_delay_s / dt_s).round() as usize)
+            .min(MAX_DELAY_STEPS - 1);
         self.buffer[self.head] = decided;
         self.head = (self.head + 1) % MAX_DELAY_STEPS;
         self.filled = (self.filled + 1).min(MAX_DELAY_STEPS);

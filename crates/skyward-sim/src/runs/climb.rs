@@ -41,8 +41,18 @@ pub fn table_5_2_rows() -> Vec<ClimbTableRow> {
         .skip(1)
         .filter(|l| !l.trim().is_empty())
         .map(|line| {
-            let f: Vec<f64> = line.split(',').skip(3).map(|s| s.trim().parse().unwrap_or(f64::NAN)).collect();
-            ClimbTableRow { altitude_kft: f[0], aircraft_time_min: f[1], simulator_time_min: f[2], aircraft_distance_nmi: f[4], simulator_distance_nmi: f[5] }
+            let f: Vec<f64> = line
+                .split(',')
+                .skip(3)
+                .map(|s| s.trim().parse().unwrap_or(f64::NAN))
+                .collect();
+            ClimbTableRow {
+                altitude_kft: f[0],
+                aircraft_time_min: f[1],
+                simulator_time_min: f[2],
+                aircraft_distance_nmi: f[4],
+                simulator_distance_nmi: f[5],
+            }
         })
         .collect()
 }
@@ -67,7 +77,9 @@ impl ClimbSchedule {
             cas_m_s: kt_to_m_s(320.0),
             mach: 0.78,
             start_altitude_m: ft_to_m(11_000.0),
-            marks_m: (0..13).map(|i| ft_to_m(11_000.0 + 2_000.0 * f64::from(i))).collect(),
+            marks_m: (0..13)
+                .map(|i| ft_to_m(11_000.0 + 2_000.0 * f64::from(i)))
+                .collect(),
         }
     }
 }
@@ -96,7 +108,11 @@ pub fn max_thrust_climb<M: AircraftModel + Clone>(
     gains: &AutopilotGains,
     schedule: &ClimbSchedule,
 ) -> Result<Vec<ClimbMark>, SimError> {
-    let mut req = TrimRequest::wings_level(schedule.start_altitude_m, TrimSpeed::Cas(schedule.cas_m_s), 0.0);
+    let mut req = TrimRequest::wings_level(
+        schedule.start_altitude_m,
+        TrimSpeed::Cas(schedule.cas_m_s),
+        0.0,
+    );
     req.thrust = TrimThrust::FixedFindPath { throttle_norm: 1.0 };
     let t = trim(model, env, settings, &req)?;
     let mut flight = AutoFlight::from_trim(model.clone(), *env, *settings, *gains, &t)?;
@@ -108,24 +124,46 @@ pub fn max_thrust_climb<M: AircraftModel + Clone>(
     let mut next = 0;
     while next < schedule.marks_m.len() {
         if flight.sim.t_s > 3_600.0 {
-            return Err(SimError::RunTimeout { run: "max-thrust climb", limit_s: 3_600.0, what: "the last altitude mark" });
+            return Err(SimError::RunTimeout {
+                run: "max-thrust climb",
+                limit_s: 3_600.0,
+                what: "the last altitude mark",
+            });
         }
         let m0 = flight.sim.measurements()?;
         mach_phase |= m0.mach >= schedule.mach;
-        let speed = if mach_phase { SpeedTarget::Mach(schedule.mach) } else { SpeedTarget::Cas(schedule.cas_m_s) };
-        let m = flight.step(&AutopilotTargets { speed, vertical, heading_rad: 0.0 })?;
+        let speed = if mach_phase {
+            SpeedTarget::Mach(schedule.mach)
+        } else {
+            SpeedTarget::Cas(schedule.cas_m_s)
+        };
+        let m = flight.step(&AutopilotTargets {
+            speed,
+            vertical,
+            heading_rad: 0.0,
+        })?;
         distance_m += m.ground_speed_m_s * flight.sim.settings.dt_s;
         let h = flight.sim.state.altitude_m();
         let t1 = flight.sim.t_s;
         if next == 0 && schedule.marks_m[0] <= schedule.start_altitude_m {
-            marks.push(ClimbMark { altitude_m: schedule.start_altitude_m, time_s: 0.0, distance_m: 0.0, mach: m0.mach });
+            marks.push(ClimbMark {
+                altitude_m: schedule.start_altitude_m,
+                time_s: 0.0,
+                distance_m: 0.0,
+                mach: m0.mach,
+            });
             next = 1;
         }
         while next < schedule.marks_m.len() && h >= schedule.marks_m[next] {
             let level = schedule.marks_m[next];
             let tc = crossing_time(prev_t, prev_h, t1, h, level);
             let dc = prev_d + (distance_m - prev_d) * (tc - prev_t) / (t1 - prev_t);
-            marks.push(ClimbMark { altitude_m: level, time_s: tc, distance_m: dc, mach: m.mach });
+            marks.push(ClimbMark {
+                altitude_m: level,
+                time_s: tc,
+                distance_m: dc,
+                mach: m.mach,
+            });
             next += 1;
         }
         prev_t = t1;

@@ -43,9 +43,17 @@ pub const TABLE_5_1_CSV: &str = include_str!("../../../../data/validation/seed00
 /// time_aa_s,time_mit_s; one row per breakpoint).
 pub fn table_5_1_cases() -> Vec<DecelCase> {
     let mut cases: Vec<DecelCase> = Vec::new();
-    for line in TABLE_5_1_CSV.lines().skip(1).filter(|l| !l.trim().is_empty()) {
+    for line in TABLE_5_1_CSV
+        .lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+    {
         let f: Vec<&str> = line.split(',').collect();
-        let num = |i: usize| f.get(i).and_then(|s| s.trim().parse::<f64>().ok()).unwrap_or(f64::NAN);
+        let num = |i: usize| {
+            f.get(i)
+                .and_then(|s| s.trim().parse::<f64>().ok())
+                .unwrap_or(f64::NAN)
+        };
         let (alt, tas, aa, mit) = (num(3), num(5), num(6), num(7));
         match cases.last_mut() {
             Some(c) if c.altitude_ft == alt => {
@@ -53,7 +61,12 @@ pub fn table_5_1_cases() -> Vec<DecelCase> {
                 c.american_airlines_s.push(aa);
                 c.mit_s.push(mit);
             }
-            _ => cases.push(DecelCase { altitude_ft: alt, tas_kt: vec![tas], mit_s: vec![mit], american_airlines_s: vec![aa] }),
+            _ => cases.push(DecelCase {
+                altitude_ft: alt,
+                tas_kt: vec![tas],
+                mit_s: vec![mit],
+                american_airlines_s: vec![aa],
+            }),
         }
     }
     cases
@@ -79,7 +92,11 @@ pub fn level_idle_deceleration<M: AircraftModel + Clone>(
     req.thrust = TrimThrust::FixedAccelerating { throttle_norm: 0.0 };
     let t = trim(model, env, settings, &req)?;
     let mut flight = AutoFlight::from_trim(model.clone(), *env, *settings, *gains, &t)?;
-    let targets = AutopilotTargets { speed: SpeedTarget::Throttle(0.0), vertical: VerticalTarget::Altitude(altitude_m), heading_rad: 0.0 };
+    let targets = AutopilotTargets {
+        speed: SpeedTarget::Throttle(0.0),
+        vertical: VerticalTarget::Altitude(altitude_m),
+        heading_rad: 0.0,
+    };
     let mut times = vec![f64::NAN; tas_m_s.len()];
     let mut t0_s = f64::NAN;
     let mut max_err = 0.0f64;
@@ -87,7 +104,11 @@ pub fn level_idle_deceleration<M: AircraftModel + Clone>(
     let mut next = 0;
     while next < tas_m_s.len() {
         if flight.sim.t_s > 900.0 {
-            return Err(SimError::RunTimeout { run: "level idle deceleration", limit_s: 900.0, what: "the last TAS breakpoint" });
+            return Err(SimError::RunTimeout {
+                run: "level idle deceleration",
+                limit_s: 900.0,
+                what: "the last TAS breakpoint",
+            });
         }
         let m = flight.step(&targets)?;
         max_err = max_err.max((m.altitude_m - altitude_m).abs());
@@ -102,7 +123,12 @@ pub fn level_idle_deceleration<M: AircraftModel + Clone>(
         prev_t = m.t_s;
         prev_v = m.tas_m_s;
     }
-    Ok(DecelResult { altitude_m, tas_m_s: tas_m_s.to_vec(), times_s: times, max_altitude_error_m: max_err })
+    Ok(DecelResult {
+        altitude_m,
+        tas_m_s: tas_m_s.to_vec(),
+        times_s: times,
+        max_altitude_error_m: max_err,
+    })
 }
 
 /// All six rows of Table 5-1 at the model's weight (the MIT simulator flew 225,000 lb).
@@ -119,7 +145,8 @@ pub fn table_5_1<M: AircraftModel + Clone>(
         .into_iter()
         .map(|c| {
             let v: Vec<f64> = c.tas_kt.iter().map(|&k| kt_to_m_s(k)).collect();
-            let r = level_idle_deceleration(model, env, settings, gains, ft_to_m(c.altitude_ft), &v)?;
+            let r =
+                level_idle_deceleration(model, env, settings, gains, ft_to_m(c.altitude_ft), &v)?;
             Ok((c, r))
         })
         .collect()

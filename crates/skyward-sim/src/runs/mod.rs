@@ -28,10 +28,19 @@ impl<M: AircraftModel> AutoFlight<M> {
     ///
     /// # Errors
     /// Invalid settings.
-    pub fn from_trim(model: M, env: Environment, settings: SimSettings, gains: AutopilotGains, trim: &TrimResult) -> Result<Self, SimError> {
+    pub fn from_trim(
+        model: M,
+        env: Environment,
+        settings: SimSettings,
+        gains: AutopilotGains,
+        trim: &TrimResult,
+    ) -> Result<Self, SimError> {
         let sim = Simulation::new(model, env, settings, trim.state, trim.controls.flap_rad)?;
         let m = sim.measurements()?;
-        Ok(Self { sim, autopilot: Autopilot::engage(gains, &m, &trim.controls) })
+        Ok(Self {
+            sim,
+            autopilot: Autopilot::engage(gains, &m, &trim.controls),
+        })
     }
 
     /// One autopilot update and one simulation step. Returns the measurements *before* it.
@@ -41,7 +50,9 @@ impl<M: AircraftModel> AutoFlight<M> {
     #[inline]
     pub fn step(&mut self, targets: &AutopilotTargets) -> Result<Measurements, SimError> {
         let m = self.sim.measurements()?;
-        let u = self.autopilot.update(&m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
+        let u = self
+            .autopilot
+            .update(&m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
         self.sim.step(&u, m.cas_m_s)?;
         Ok(m)
     }

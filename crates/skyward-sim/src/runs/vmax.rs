@@ -18,7 +18,13 @@ pub struct MaxSpeed {
 }
 
 /// Flight-path angle of a max-thrust steady trim at `mach` (positive: excess thrust).
-fn excess_path_rad<M: AircraftModel>(model: &M, env: &Environment, settings: &SimSettings, altitude_m: f64, mach: f64) -> Result<f64, SimError> {
+fn excess_path_rad<M: AircraftModel>(
+    model: &M,
+    env: &Environment,
+    settings: &SimSettings,
+    altitude_m: f64,
+    mach: f64,
+) -> Result<f64, SimError> {
     let mut req = TrimRequest::wings_level(altitude_m, TrimSpeed::Mach(mach), 0.0);
     req.thrust = TrimThrust::FixedFindPath { throttle_norm: 1.0 };
     Ok(trim(model, env, settings, &req)?.flight_path_rad)
@@ -29,7 +35,12 @@ fn excess_path_rad<M: AircraftModel>(model: &M, env: &Environment, settings: &Si
 ///
 /// # Errors
 /// [`SimError::InvalidSetting`] if no Mach in the range can hold level flight.
-pub fn level_max_speed<M: AircraftModel>(model: &M, env: &Environment, settings: &SimSettings, altitude_m: f64) -> Result<MaxSpeed, SimError> {
+pub fn level_max_speed<M: AircraftModel>(
+    model: &M,
+    env: &Environment,
+    settings: &SimSettings,
+    altitude_m: f64,
+) -> Result<MaxSpeed, SimError> {
     let f = |mach: f64| excess_path_rad(model, env, settings, altitude_m, mach).unwrap_or(-1.0);
     let mut hi = 0.98;
     let mut lo = hi;
@@ -41,7 +52,11 @@ pub fn level_max_speed<M: AircraftModel>(model: &M, env: &Environment, settings:
         hi = lo;
     }
     if f(lo) <= 0.0 {
-        return Err(SimError::InvalidSetting { field: "altitude_m", value: altitude_m, expected: "an altitude where level flight is possible at max thrust" });
+        return Err(SimError::InvalidSetting {
+            field: "altitude_m",
+            value: altitude_m,
+            expected: "an altitude where level flight is possible at max thrust",
+        });
     }
     while hi - lo > 1e-5 {
         let mid = 0.5 * (lo + hi);
@@ -53,5 +68,9 @@ pub fn level_max_speed<M: AircraftModel>(model: &M, env: &Environment, settings:
     }
     let mach = 0.5 * (lo + hi);
     let a = crate::step::air_at(&env.atmosphere, altitude_m)?.speed_of_sound_m_s;
-    Ok(MaxSpeed { altitude_m, mach, tas_m_s: mach * a })
+    Ok(MaxSpeed {
+        altitude_m,
+        mach,
+        tas_m_s: mach * a,
+    })
 }
