@@ -29,6 +29,9 @@ pub enum Command {
     /// Subsonic and supersonic (Rayleigh pitot formula above Mach 1), any altitude in range and
     /// ISA+ΔT day. Also prints dynamic pressure and impact pressure.
     Airspeed(AirspeedArgs),
+    /// The Boeing 707-320B 6-DOF model (seed 000): trim, vmax, Table 5-1/5-2 runs, free flight.
+    #[command(subcommand)]
+    B707(crate::commands::b707::B707Command),
     /// Aircraft data files: list the bundled ones, check (load and validate) any file.
     #[command(subcommand)]
     Aircraft(AircraftCommand),

@@ -41,6 +41,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Atmos(a) => commands::atmos::run(&a),
         Command::Airspeed(a) => commands::airspeed::run(&a),
         Command::Aircraft(a) => commands::aircraft::run(&a),
+        Command::B707(a) => commands::b707::run(&a),
         Command::Demo(a) => commands::demo::run(&a),
     }
 }

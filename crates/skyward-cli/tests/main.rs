@@ -265,3 +265,135 @@ mod aircraft_files {
         assert!(stderr.contains("3 problem"), "{stderr}");
     }
 }
+
+mod b707 {
+    use super::*;
+
+    #[test]
+    fn trim_json_contract_and_residual() {
+        let v = json(&["b707", "trim", "--alt-ft", "35000", "--mach", "0.78", "--json"]);
+        let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        keys.sort();
+        assert_eq!(
+            keys,
+            [
+                "alpha_deg",
+                "converged",
+                "drag_lbf",
+                "elevator_deg",
+                "residual_g",
+                "spoiler_deg",
+                "theta_deg",
+                "throttle",
+                "thrust_lbf"
+            ]
+        );
+        assert_eq!(v["converged"], true);
+        assert!(v["residual_g"].as_f64().unwrap() < 1e-6);
+        // Level flight, thrust along body x: T·cos α = D (independent of the model's details).
+        let (t, d, a) = (
+            v["thrust_lbf"].as_f64().unwrap(),
+            v["drag_lbf"].as_f64().unwrap(),
+            v["alpha_deg"].as_f64().unwrap().to_radians(),
+        );
+        assert!(rel(t * a.cos(), d) < 1e-6, "T {t} D {d}");
+        // Lift = weight within the thrust component: L/D of a 707 at cruise ≈ 17–20.
+        assert!((15.0..21.0).contains(&(225_000.0 / d)), "L/D {}", 225_000.0 / d);
+    }
+
+    #[test]
+    fn vmax_is_about_mach_0_86_at_25000_and_35000_ft() {
+        for alt in ["25000", "35000"] {
+            let v = json(&["b707", "vmax", "--alt-ft", alt, "--json"]);
+            let m = v["mach"].as_f64().unwrap();
+            assert!((0.84..0.88).contains(&m), "{alt}: {v}");
+            assert!(v["tas_kt"].as_f64().unwrap() > v["cas_kt"].as_f64().unwrap());
+        }
+    }
+
+    #[test]
+    fn decel_json_contract_and_thesis_columns() {
+        let v = json(&[
+            "b707", "decel", "--alt-ft", "10000", "--from-kt", "433", "--to-kt", "240", "--json",
+        ]);
+        assert_eq!(v["altitude_ft"], 10000.0);
+        let b = v["breakpoints"].as_array().unwrap();
+        let kts: Vec<f64> = b.iter().map(|p| p["tas_kt"].as_f64().unwrap()).collect();
+        assert_eq!(kts, [433.0, 348.0, 258.0, 240.0]);
+        let mit: Vec<f64> = b.iter().map(|p| p["thesis_mit_s"].as_f64().unwrap()).collect();
+        assert_eq!(mit, [0.0, 62.0, 159.0, 176.0]);
+        assert_eq!(b[3]["thesis_airline_s"], 155.0);
+        for p in &b[1..] {
+            let (ours, m) = (p["time_s"].as_f64().unwrap(), p["thesis_mit_s"].as_f64().unwrap());
+            assert!(((ours - m) / m).abs() <= 0.10, "{p}");
+        }
+    }
+
+    #[test]
+    fn decel_table_5_1_has_six_rows() {
+        let v = json(&["b707", "decel", "--table-5-1", "--json"]);
+        let rows = v["rows"].as_array().unwrap();
+        let alts: Vec<f64> = rows.iter().map(|r| r["altitude_ft"].as_f64().unwrap()).collect();
+        assert_eq!(alts, [35000.0, 25000.0, 20000.0, 15000.0, 10000.0, 5000.0]);
+    }
+
+    #[test]
+    fn climb_table_5_2_meets_the_acceptance_band() {
+        let v = json(&["b707", "climb", "--table-5-2", "--json"]);
+        let rows = v["rows"].as_array().unwrap();
+        let last = rows.last().unwrap();
+        assert_eq!(last["altitude_ft"], 35000.0);
+        let (t, d) = (last["time_min"].as_f64().unwrap(), last["distance_nmi"].as_f64().unwrap());
+        assert!((13.0..=16.0).contains(&t), "{t} min");
+        assert!((95.0..=110.0).contains(&d), "{d} nmi");
+        assert_eq!(last["thesis_sim_min"], 15.0);
+        assert_eq!(last["manual_nmi"], 103.0);
+        for key in ["time_min", "distance_nmi", "thesis_sim_min", "thesis_sim_nmi", "manual_min", "manual_nmi"] {
+            assert!(last.get(key).is_some(), "{key}");
+        }
+    }
+
+    #[test]
+    fn fly_writes_a_unit_suffixed_history() {
+        let dir = std::env::temp_dir().join(format!("skyward-fly-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("fly.csv");
+        let (stdout, _) = run(
+            &["b707", "fly", "../../examples/b707/cruise-descent.toml", "--csv", csv.to_str().unwrap()],
+            0,
+        );
+        assert!(stdout.contains("601 samples"), "{stdout}");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(&header[..4], ["time_s", "north_m", "east_m", "altitude_ft"]);
+        let last: Vec<f64> = lines.last().unwrap().split(',').map(|c| c.parse().unwrap()).collect();
+        // 600 s at the commanded −2,000 ft/min from 35,000 ft ends near 15,000 ft (the first
+        // seconds are the push-over), at the commanded 300 KCAS.
+        assert!((last[3] - 15_000.0).abs() < 300.0, "{}", last[3]);
+        assert!((last[5] - 300.0).abs() < 5.0, "{}", last[5]);
+    }
+
+    #[test]
+    fn bad_707_inputs_exit_2() {
+        for (args, needle) in [
+            (vec!["b707", "trim", "--alt-ft", "35000", "--mach", "3"], "--mach"),
+            (vec!["b707", "trim", "--alt-ft", "90000", "--mach", "0.8"], "--alt-ft"),
+            (vec!["b707", "vmax", "--alt-ft", "25000", "--aircraft", "example-glider"], "aircraft.model"),
+            (vec!["b707", "decel", "--alt-ft", "10000", "--from-kt", "200", "--to-kt", "300"], "--from-kt"),
+            (vec!["b707", "decel"], "--alt-ft"),
+            (vec!["b707", "fly", "no-such-scenario.toml"], "no-such-scenario.toml"),
+            (vec!["b707", "trim", "--alt-ft", "35000", "--mach", "0.8", "--weight-lb", "-5"], "--weight-lb"),
+        ] {
+            let (_, stderr) = run(&args, 2);
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
+    }
+
+    #[test]
+    fn an_impossible_trim_fails_with_exit_1_and_says_why() {
+        let (_, stderr) = run(&["b707", "trim", "--alt-ft", "35000", "--mach", "0.95"], 1);
+        assert!(stderr.contains("cannot trim"), "{stderr}");
+        assert!(stderr.contains("throttle"), "{stderr}");
+    }
+}

@@ -2,5 +2,6 @@
 
 pub mod aircraft;
 pub mod airspeed;
+pub mod b707;
 pub mod atmos;
 pub mod demo;

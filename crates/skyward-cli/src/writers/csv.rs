@@ -7,8 +7,8 @@
 //! process loses the last (≤ 8 KiB) buffered rows.
 //!
 //! Numbers use Rust's shortest round-trip formatting (`{}` on `f64`): reading the text back
-//! gives the identical `f64`, no precision is chosen per column, and no exponent is used
-//! (`0.0001`, `1500`, `-3.25`). Non-finite values are refused (style §2: no NaN reaches
+//! gives the identical `f64` and no precision is chosen per column (`0.0001`, `1500`, `-3.25`);
+//! magnitudes below 1e-4 or from 1e15 up use exponent form (`9.94e-17`). Non-finite values are refused (style §2: no NaN reaches
 //! output), as are rows whose length differs from the header.
 
 use std::fs::File;
@@ -83,8 +83,16 @@ impl<W: Write> CsvWriter<W> {
             if i > 0 {
                 self.line.push(',');
             }
-            // `+ 0.0` turns -0 into 0 so the column never shows "-0".
-            let _ = write!(self.line, "{}", v + 0.0);
+            // `+ 0.0` turns -0 into 0 so the column never shows "-0". Shortest round-trip
+            // digits; exponent form for tiny or huge magnitudes so a 1e-17 rounding residue
+            // stays short (`9.94e-17`, not 33 characters of zeros).
+            let v = v + 0.0;
+            let a = v.abs();
+            if a != 0.0 && !(1e-4..1e15).contains(&a) {
+                let _ = write!(self.line, "{v:e}");
+            } else {
+                let _ = write!(self.line, "{v}");
+            }
         }
         self.line.push('\n');
         self.out

@@ -3,7 +3,6 @@
 use std::path::Path;
 
 use serde::Deserialize;
-use skyward_aircraft::jet_transport::JetTransport;
 use skyward_aircraft::{Validate, ValidationReport};
 use skyward_atmos::AtmosphereModel;
 use skyward_core::integrator::IntegratorKind;
@@ -218,18 +217,19 @@ impl Scenario {
         Ok(skyward_aircraft::load_toml(path)?)
     }
 
-    /// Loads the scenario's aircraft (path relative to `scenario_dir`), at its weight.
+    /// Loads the scenario's aircraft at its weight: `aircraft.file` is a path relative to
+    /// `scenario_dir`, or the name of a bundled aircraft (`b707-320b`) when no such file exists.
     ///
     /// # Errors
     /// [`SimError::Data`] if the aircraft file fails to load or validate.
     pub fn load_aircraft(&self, scenario_dir: &Path) -> Result<JetTransportSim, SimError> {
         let path = scenario_dir.join(&self.aircraft.file);
-        let text =
-            std::fs::read_to_string(&path).map_err(|source| skyward_aircraft::DataError::Io {
-                path: path.clone(),
-                source,
-            })?;
-        let ac = JetTransportSim::new(JetTransport::from_toml(&text, &path.display().to_string())?);
+        let source = if path.exists() {
+            path.display().to_string()
+        } else {
+            self.aircraft.file.clone()
+        };
+        let ac = JetTransportSim::new(skyward_aircraft::load_jet_transport(&source)?);
         Ok(match self.aircraft.weight_lb {
             Some(w) => ac.with_weight_lb(w),
             None => ac,
