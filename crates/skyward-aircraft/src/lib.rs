@@ -37,6 +37,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod autopilot_gains;
 pub mod catalog;
 pub mod error;
 pub mod jet_transport;

@@ -44,6 +44,10 @@ impl JetTransportSim {
 }
 
 impl AircraftModel for JetTransportSim {
+    fn autopilot_gains(&self) -> crate::autopilot::AutopilotGains {
+        self.aircraft.autopilot
+    }
+
     fn mass_kg(&self) -> f64 {
         self.mass_kg
     }
@@ -59,7 +63,9 @@ impl AircraftModel for JetTransportSim {
     }
 
     /// Seed eqs 2-15…2-22 (aero), 2-24…2-26 (thrust along body x), eq 2-14 (wind → body).
-    #[inline]
+    /// Reads only the density of `air`. Always inlined into the derivative, so the fields it
+    /// does not read need not be computed there.
+    #[inline(always)]
     fn loads(&self, flow: &Airflow, air: &AirData, controls: &Controls) -> BodyLoads {
         let input = AeroInput {
             mach: flow.mach,

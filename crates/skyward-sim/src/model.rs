@@ -24,7 +24,14 @@ pub struct Controls {
 }
 
 /// Air-relative flow at the aircraft, SI (spec §3.2, eqs 2-1, 2-2, 2-10…2-13, exact forms).
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+///
+/// Besides the angles it carries their sines and cosines (`sin_alpha` … `cos_beta`), taken
+/// from the velocity components by [`Airflow::from_state`] (cos α cos β = u/V, sin β = v/V,
+/// …) so that the wind→body rotation of [`BodyLoads::from_wind_forces`] needs no trigonometry.
+/// They must agree with `alpha_rad`/`beta_rad`: build an `Airflow` with
+/// [`Airflow::from_state`], or set the angles through [`Airflow::set_angles`]. They are not
+/// serialised.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Airflow {
     /// Geometric altitude, m.
     pub altitude_m: f64,
@@ -44,6 +51,49 @@ pub struct Airflow {
     pub q_rad_s: f64,
     /// Body yaw rate r, rad/s.
     pub r_rad_s: f64,
+    /// sin α (dimensionless), consistent with `alpha_rad`.
+    #[serde(skip)]
+    pub sin_alpha: f64,
+    /// cos α (dimensionless), consistent with `alpha_rad`.
+    #[serde(skip)]
+    pub cos_alpha: f64,
+    /// sin β (dimensionless), consistent with `beta_rad`.
+    #[serde(skip)]
+    pub sin_beta: f64,
+    /// cos β (dimensionless), consistent with `beta_rad`.
+    #[serde(skip)]
+    pub cos_beta: f64,
+}
+
+impl Default for Airflow {
+    /// All zero (α = β = 0, so cos α = cos β = 1).
+    fn default() -> Self {
+        Self {
+            altitude_m: 0.0,
+            tas_m_s: 0.0,
+            alpha_rad: 0.0,
+            beta_rad: 0.0,
+            mach: 0.0,
+            qbar_pa: 0.0,
+            p_rad_s: 0.0,
+            q_rad_s: 0.0,
+            r_rad_s: 0.0,
+            sin_alpha: 0.0,
+            cos_alpha: 1.0,
+            sin_beta: 0.0,
+            cos_beta: 1.0,
+        }
+    }
+}
+
+impl Airflow {
+    /// Sets α and β (rad) together with their sines and cosines (by `sin_cos`).
+    pub fn set_angles(&mut self, alpha_rad: f64, beta_rad: f64) {
+        self.alpha_rad = alpha_rad;
+        self.beta_rad = beta_rad;
+        (self.sin_alpha, self.cos_alpha) = alpha_rad.sin_cos();
+        (self.sin_beta, self.cos_beta) = beta_rad.sin_cos();
+    }
 }
 
 /// Forces and moments on the aircraft, body axes, at the CG (spec §3.3, eq 2-14).
@@ -67,7 +117,8 @@ impl BodyLoads {
     /// Body-axis loads from wind-axis aero forces (eq 2-14), body moments and thrust along +x.
     ///
     /// Wind force vector (−D, Y, −L) rotated to body by `dcm_body_from_wind(α, β)`
-    /// (skyward-core); thrust added to the x component (spec §3.3, listing WTOB).
+    /// (skyward-core); thrust added to the x component (spec §3.3, listing WTOB). The sines
+    /// and cosines are the flow's own (`flow.sin_alpha` …), not recomputed from the angles.
     #[inline]
     pub fn from_wind_forces(
         flow: &Airflow,
@@ -77,8 +128,8 @@ impl BodyLoads {
         moment_body_n_m: Vector3<f64>,
         thrust_n: f64,
     ) -> Self {
-        let (sa, ca) = flow.alpha_rad.sin_cos();
-        let (sb, cb) = flow.beta_rad.sin_cos();
+        let (sa, ca) = (flow.sin_alpha, flow.cos_alpha);
+        let (sb, cb) = (flow.sin_beta, flow.cos_beta);
         // Columns of dcm_body_from_wind applied to (−D, Y, −L), written out (eq 2-14).
         let fx = -drag_n * ca * cb - side_n * ca * sb + lift_n * sa;
         let fy = -drag_n * sb + side_n * cb;
@@ -159,4 +210,9 @@ pub trait AircraftModel {
     fn alpha_range_rad(&self) -> (f64, f64);
     /// Idle and maximum total thrust at this condition, N (for reports and trim messages).
     fn thrust_range_n(&self, altitude_m: f64, mach: f64) -> (f64, f64);
+    /// The autopilot gains this aircraft is flown with (its data file's `[autopilot]` table);
+    /// the generic defaults unless the model overrides it.
+    fn autopilot_gains(&self) -> crate::autopilot::AutopilotGains {
+        crate::autopilot::AutopilotGains::default()
+    }
 }

@@ -173,18 +173,21 @@ pub struct StaticMomentCoefficients {
 
 impl AeroModel {
     /// Lift-curve slope C_Lα(M), per rad (seed eq 2-16): 4.584 − 2.220·M + 5.387·M².
+    #[inline]
     pub fn cl_alpha_per_rad(&self, mach: f64) -> f64 {
         let [c0, c1, c2] = self.lift.cl_alpha_poly_per_rad;
         c0 + c1 * mach + c2 * mach * mach
     }
 
     /// Wing zero-lift angle α0 = α + incidence, rad (spec §2.4; listing 1.9°).
+    #[inline]
     pub fn wing_alpha0_rad(&self, alpha_rad: f64) -> f64 {
         alpha_rad + self.lift.incidence_rad
     }
 
     /// Effective wing angle after the stall law (spec §4.3, §11 item 9), rad: unchanged up to
     /// α0,s; above, `2·α0,s − α0` (mirror) or `α0,s` (clamp). Negative stall is not modelled.
+    #[inline]
     pub fn effective_alpha0_rad(&self, alpha0_rad: f64) -> f64 {
         let stall = self.lift.stall_alpha0_rad;
         if alpha0_rad <= stall {
@@ -199,6 +202,7 @@ impl AeroModel {
     /// Lift coefficient C_L (seed eq 2-15), dimensionless, wind axes:
     /// `(C_Lα(M) + ΔC_Lα,F)·α0,eff + C_LδE·δE + C_LδF·(δF − 6°)`, flap terms only for δF > 6°.
     /// `alpha_rad` is the fuselage α; `elevator_rad`, `flap_rad` in rad.
+    #[inline]
     pub fn lift_coefficient(
         &self,
         mach: f64,
@@ -225,11 +229,13 @@ impl AeroModel {
     }
 
     /// Minimum drag coefficient C_Dmin(M) (seed eq 2-17, Mach bands), dimensionless.
+    #[inline]
     pub fn cd_min(&self, mach: f64) -> f64 {
         self.drag.cd_min.eval(mach)
     }
 
     /// Induced-drag factor k(M) (seed eq 2-17, Mach bands), dimensionless.
+    #[inline]
     pub fn induced_drag_factor(&self, mach: f64) -> f64 {
         self.drag.k.eval(mach)
     }
@@ -237,6 +243,7 @@ impl AeroModel {
     /// Drag coefficient C_D (seed eq 2-17), dimensionless, wind axes:
     /// `C_Dmin(M) + k(M)·C_L² + ΔC_D,gear + C_DδF·(δF − 6°)⁺ + C_DδB·δB`, with `cl` the total
     /// lift coefficient (flap and elevator terms included, spec §4.3). Angles rad.
+    #[inline]
     pub fn drag_coefficient(
         &self,
         mach: f64,
@@ -260,12 +267,14 @@ impl AeroModel {
     }
 
     /// Side-force coefficient C_y = C_yβ·β + C_yδR·δR (seed eq 2-19), wind axes. Angles rad.
+    #[inline]
     pub fn side_force_coefficient(&self, beta_rad: f64, rudder_rad: f64) -> f64 {
         self.moments.cy_beta_per_rad * beta_rad + self.moments.cy_rudder_per_rad * rudder_rad
     }
 
     /// The static bracketed terms of the moment equations (seed eqs 2-20…2-22), body axes.
     /// Pitch uses the **fuselage** α (spec §4.6). Angles rad.
+    #[inline]
     pub fn static_moment_coefficients(&self, input: &AeroInput) -> StaticMomentCoefficients {
         let m = &self.moments;
         let c = &input.controls;
@@ -289,6 +298,7 @@ impl AeroModel {
 
     /// All six coefficients (forces wind axes, moments body axes; see [`AeroCoefficients`]).
     /// Seed eqs 2-15…2-22. Damping uses p̂ = pb/2V, q̂ = qc̄/2V, r̂ = rb/2V (0 when V ≤ 0).
+    #[inline]
     pub fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
         let c = &input.controls;
         let cl = self.lift_coefficient(input.mach, input.alpha_rad, c.elevator_rad, c.flap_rad);
@@ -316,6 +326,7 @@ impl AeroModel {
     /// (spec §4.2, eqs 2-15…2-22): forces q̄S·C; roll and yaw q̄Sb·[static] + ¼ρVSb²·C·(p or r);
     /// pitch q̄Sc̄·[static] + ¼ρVSc̄²·(C_mq + C_mα̇)·q, q̄ = ½ρV². The damping groups are
     /// applied directly (no division by V), so the loads are finite at V = 0.
+    #[inline]
     pub fn loads(&self, input: &AeroInput) -> AeroLoads {
         let c = &input.controls;
         let rho = input.density_kg_m3;

@@ -23,6 +23,7 @@ pub struct LinearBands {
 
 impl LinearBands {
     /// Index of the band containing `x` (first band below the first edge; NaN → first band).
+    #[inline]
     pub fn band_index(&self, x: f64) -> usize {
         // Bands are few (≤ 4 in the seed); a linear scan is clearest and allocation-free.
         let mut index = 0;
@@ -35,21 +36,25 @@ impl LinearBands {
     }
 
     /// Evaluate the law at `x`: `offset + slope·(x − reference)` of the band containing `x`.
+    #[inline]
     pub fn eval(&self, x: f64) -> f64 {
         self.eval_band(self.band_index(x), x)
     }
 
     /// Evaluate band `i`'s line at `x` (used by the tests to take one-sided limits at an edge).
+    #[inline]
     pub fn eval_band(&self, i: usize, x: f64) -> f64 {
         self.offset[i] + self.slope[i] * (x - self.reference[i])
     }
 
     /// Number of bands.
+    #[inline]
     pub fn len(&self) -> usize {
         self.from.len()
     }
 
     /// `true` when there are no bands (never for a built model).
+    #[inline]
     pub fn is_empty(&self) -> bool {
         self.from.is_empty()
     }

@@ -39,6 +39,7 @@ impl SpoilerBlowdown {
     /// Maximum spoiler deflection, rad, at calibrated airspeed `cas_m_s` (m/s; the seed's KIAS,
     /// position error ignored). Seed 000 eq 2-18. In the seed the KIAS comes from the linear
     /// eq 3-7; see [`super::JetTransport::spoiler_limit_at_rad`].
+    #[inline]
     pub fn max_spoiler_rad(&self, cas_m_s: f64) -> f64 {
         let excess_m_s = (cas_m_s - self.onset_cas_m_s).max(0.0);
         (self.full_rad - self.slope_rad_per_m_s * excess_m_s).max(0.0)

@@ -18,6 +18,7 @@ pub struct ThrustFit {
 
 impl ThrustFit {
     /// Raw fit value, N per engine, at `altitude_m` (m) and `mach`; unguarded (may be < 0).
+    #[inline]
     pub fn raw_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.static_sl_n
             + self.static_lapse_n_per_m * altitude_m
@@ -43,12 +44,14 @@ pub struct Engines {
 
 impl Engines {
     /// Idle thrust per engine, N: `max(0, fit)` (eq 2-25). `altitude_m` m, `mach` dimensionless.
+    #[inline]
     pub fn idle_thrust_per_engine_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.idle_fit.raw_n(altitude_m, mach).max(0.0)
     }
 
     /// Maximum thrust per engine, N (eq 2-24), guarded `T_max ≥ T_idle ≥ 0` (spec Errata §5:
     /// the raw fit goes negative above ~49,000 ft).
+    #[inline]
     pub fn max_thrust_per_engine_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.max_fit
             .raw_n(altitude_m, mach)
@@ -56,12 +59,14 @@ impl Engines {
     }
 
     /// Total idle thrust of all engines, N, along body +x.
+    #[inline]
     pub fn idle_thrust_n(&self, altitude_m: f64, mach: f64) -> f64 {
         f64::from(self.count) * self.idle_thrust_per_engine_n(altitude_m, mach)
     }
 
     /// Total maximum thrust of all engines, N, along body +x (guarded, see
     /// [`Engines::max_thrust_per_engine_n`]).
+    #[inline]
     pub fn max_thrust_n(&self, altitude_m: f64, mach: f64) -> f64 {
         f64::from(self.count) * self.max_thrust_per_engine_n(altitude_m, mach)
     }
@@ -71,6 +76,7 @@ impl Engines {
     /// `altitude_m` (m) and `mach`. Seed 000 eq 2-26: `T = T_idle + (T_max − T_idle)·τⁿ`,
     /// n = `throttle_exponent` (2 in the seed: airflow ∝ rpm ∝ throttle, 70 % rpm ≈ 50 %
     /// thrust). A NaN throttle is treated as idle.
+    #[inline]
     pub fn thrust_n(&self, throttle_norm: f64, altitude_m: f64, mach: f64) -> f64 {
         let tau = if throttle_norm.is_nan() {
             0.0
@@ -78,7 +84,37 @@ impl Engines {
             throttle_norm.clamp(0.0, 1.0)
         };
         let idle = self.idle_thrust_per_engine_n(altitude_m, mach);
-        let max = self.max_thrust_per_engine_n(altitude_m, mach);
-        f64::from(self.count) * (idle + (max - idle) * tau.powf(self.throttle_exponent))
+        // Same guard as `max_thrust_per_engine_n`, reusing the idle value.
+        let max = self.max_fit.raw_n(altitude_m, mach).max(idle);
+        f64::from(self.count) * (idle + (max - idle) * throttle_law(tau, self.throttle_exponent))
+    }
+}
+
+/// `τⁿ` for τ ∈ [0, 1]; the seed's n = 2 (and n = 1) by multiplication instead of `powf`
+/// (equal to `powf` within its rounding, ≤ 1 ulp).
+#[inline(always)]
+fn throttle_law(tau: f64, exponent: f64) -> f64 {
+    if exponent == 2.0 {
+        tau * tau
+    } else if exponent == 1.0 {
+        tau
+    } else {
+        tau.powf(exponent)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::throttle_law;
+
+    #[test]
+    fn throttle_law_matches_powf() {
+        for i in 0..=100 {
+            let tau = i as f64 / 100.0;
+            for n in [1.0, 2.0, 1.5, 3.0] {
+                let (a, b) = (throttle_law(tau, n), tau.powf(n));
+                assert!((a - b).abs() <= f64::EPSILON * b, "{tau} {n}: {a} vs {b}");
+            }
+        }
     }
 }

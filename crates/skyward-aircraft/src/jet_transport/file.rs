@@ -30,6 +30,9 @@ pub struct JetTransportFile {
     pub engines: EnginesFile,
     /// Minimum/maximum TAS lines of the navigation logic (listing MIMAS, spec §7.2).
     pub envelope: EnvelopeFile,
+    /// Autopilot/pilot-model gains (spec §9 design proposal); every field defaults.
+    #[serde(default)]
+    pub autopilot: crate::autopilot_gains::AutopilotGains,
 }
 
 /// All aerodynamic coefficient groups.
@@ -281,6 +284,7 @@ impl Validate for JetTransportFile {
         report.check("controls", &self.controls);
         report.check("engines", &self.engines);
         report.check("envelope", &self.envelope);
+        report.check("autopilot", &self.autopilot);
     }
 }
 

@@ -83,6 +83,8 @@ pub struct JetTransport {
     pub engines: Engines,
     /// MIMAS TAS lines.
     pub envelope: Envelope,
+    /// Autopilot gains from the file's `[autopilot]` table (defaults where absent).
+    pub autopilot: crate::autopilot_gains::AutopilotGains,
 }
 
 /// Per-degree coefficient → per-radian.
@@ -215,6 +217,7 @@ impl JetTransportFile {
                 vmax_slope_below_per_s: kt_per_ft_to_per_s(env.vmax_slope_below_kt_per_ft),
                 vmax_slope_above_per_s: kt_per_ft_to_per_s(env.vmax_slope_above_kt_per_ft),
             },
+            autopilot: self.autopilot,
         })
     }
 }
@@ -241,28 +244,33 @@ impl JetTransport {
 
     /// Aerodynamic coefficients (seed eqs 2-15…2-22): forces wind axes, moments body axes.
     /// See [`AeroModel::coefficients`].
+    #[inline]
     pub fn aero_coefficients(&self, input: &AeroInput) -> AeroCoefficients {
         self.aero.coefficients(input)
     }
 
     /// Aerodynamic loads, N (wind axes) and N·m (body axes), with the seed's q̄S, q̄Sb, q̄Sc̄
     /// and ¼ρVSb², ¼ρVSc̄² groups (spec §4.2). See [`AeroModel::loads`].
+    #[inline]
     pub fn aero_loads(&self, input: &AeroInput) -> AeroLoads {
         self.aero.loads(input)
     }
 
     /// Total maximum thrust of all engines, N, body +x (eq 2-24, guard T_max ≥ T_idle ≥ 0).
+    #[inline]
     pub fn max_thrust_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.engines.max_thrust_n(altitude_m, mach)
     }
 
     /// Total idle thrust of all engines, N, body +x (eq 2-25, ≥ 0).
+    #[inline]
     pub fn idle_thrust_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.engines.idle_thrust_n(altitude_m, mach)
     }
 
     /// Total thrust of all engines, N, body +x, at normalised throttle `throttle_norm` ∈ [0, 1]
     /// (eq 2-26, square law). See [`Engines::thrust_n`].
+    #[inline]
     pub fn thrust_n(&self, throttle_norm: f64, altitude_m: f64, mach: f64) -> f64 {
         self.engines.thrust_n(throttle_norm, altitude_m, mach)
     }
@@ -281,6 +289,7 @@ impl JetTransport {
 
     /// Maximum spoiler deflection, rad, at calibrated (≡ indicated) airspeed `cas_m_s`
     /// (seed eq 2-18).
+    #[inline]
     pub fn spoiler_limit_rad(&self, cas_m_s: f64) -> f64 {
         self.controls.spoiler.max_spoiler_rad(cas_m_s)
     }

@@ -762,3 +762,17 @@ fn unknown_field_is_a_parse_error() {
         other => panic!("expected Parse, got {other:?}"),
     }
 }
+
+#[test]
+fn autopilot_gains_come_from_the_file() {
+    let a = ac();
+    assert!((a.autopilot.bank_limit_rad - 25.0 * DEG).abs() < 1e-9);
+    assert!((a.autopilot.pitch_change_limit_rad - 5.0 * DEG).abs() < 1e-9);
+    let text = B707_320B_TOML.replace("bank_limit_rad = 0.436332313", "bank_limit_rad = 2.0");
+    match JetTransport::from_toml(&text, "b.toml") {
+        Err(DataError::Invalid { report, .. }) => {
+            assert!(report.problems().iter().any(|p| p.field == "autopilot.bank_limit_rad"));
+        }
+        other => panic!("expected a validation error, got {other:?}"),
+    }
+}

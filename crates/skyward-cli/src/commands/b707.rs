@@ -17,7 +17,7 @@ use skyward_sim::runs::decel::{level_idle_deceleration, table_5_1_cases, DecelCa
 use skyward_sim::runs::fly::{fly, Scenario};
 use skyward_sim::runs::vmax::level_max_speed;
 use skyward_sim::{
-    trim, AutopilotGains, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
+    trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
     TrimSpeed, TrimTurn,
 };
 
@@ -291,7 +291,7 @@ fn decel_row(
         model,
         env,
         settings,
-        &AutopilotGains::default(),
+        &model.autopilot_gains(),
         ft_to_m(alt_ft),
         &tas,
     )
@@ -390,7 +390,7 @@ fn decel(a: &DecelArgs) -> Result<(), CliError> {
 fn climb(a: &ClimbArgs) -> Result<(), CliError> {
     let (model, env, settings) = setup(&a.model, Some(230_000.0))?;
     let schedule = ClimbSchedule::table_5_2();
-    let marks = max_thrust_climb(&model, &env, &settings, &AutopilotGains::default(), &schedule)
+    let marks = max_thrust_climb(&model, &env, &settings, &model.autopilot_gains(), &schedule)
         .map_err(sim_error)?;
     let table = table_5_2_rows();
     let base = table.first().copied();

@@ -101,9 +101,10 @@ pub struct ScenarioAutopilot {
     /// Heading, deg.
     #[serde(default)]
     pub heading_deg: f64,
-    /// Gains (all optional).
+    /// Gains overriding the aircraft file's `[autopilot]` table (all fields optional; absent =
+    /// the aircraft's gains).
     #[serde(default)]
-    pub gains: AutopilotGains,
+    pub gains: Option<AutopilotGains>,
 }
 
 fn exactly_one(report: &mut ValidationReport, field: &str, names: &str, present: &[bool]) {
@@ -299,8 +300,12 @@ pub fn fly<M: AircraftModel + Clone>(
     let env = scenario.environment();
     let settings = scenario.settings();
     let t = trim(model, &env, &settings, &scenario.trim_request())?;
+    let gains = scenario
+        .autopilot
+        .gains
+        .unwrap_or_else(|| model.autopilot_gains());
     let mut flight =
-        AutoFlight::from_trim(model.clone(), env, settings, scenario.autopilot.gains, &t)?;
+        AutoFlight::from_trim(model.clone(), env, settings, gains, &t)?;
     let targets = scenario.targets();
     let steps = (scenario.duration_s / settings.dt_s).round() as usize;
     let every = ((scenario.output_interval_s / settings.dt_s).round() as usize).max(1);
