@@ -98,11 +98,12 @@ pub struct ScenarioAutopilot {
     /// Altitude hold, ft.
     #[serde(default)]
     pub altitude_ft: Option<f64>,
-    /// Heading, deg.
+    /// Heading to hold, deg (absent: the initial heading).
     #[serde(default)]
-    pub heading_deg: f64,
-    /// Gains overriding the aircraft file's `[autopilot]` table (all fields optional; absent =
-    /// the aircraft's gains).
+    pub heading_deg: Option<f64>,
+    /// A complete gain set replacing the aircraft file's `[autopilot]` table for this run
+    /// (absent: the aircraft's gains). Fields left out of this table take the built-in
+    /// defaults, not the aircraft file's values.
     #[serde(default)]
     pub gains: Option<AutopilotGains>,
 }
@@ -159,10 +160,15 @@ impl Validate for Scenario {
 impl Scenario {
     /// Settings of the run.
     pub fn settings(&self) -> SimSettings {
+        // The seed atmosphere goes with the seed's cockpit CAS law (eq 3-7), as in `b707`.
+        let base = match self.atmosphere {
+            Some(AtmosphereModel::Seed000Fast) => SimSettings::seed000(),
+            _ => SimSettings::default(),
+        };
         SimSettings {
             dt_s: self.dt_s,
             integrator: self.integrator.unwrap_or_default(),
-            ..SimSettings::default()
+            ..base
         }
     }
 
@@ -192,7 +198,7 @@ impl Scenario {
                 (None, Some(h)) => VerticalTarget::Altitude(ft_to_m(h)),
                 (None, None) => VerticalTarget::VerticalSpeed(0.0),
             },
-            heading_rad: deg_to_rad(a.heading_deg),
+            heading_rad: deg_to_rad(a.heading_deg.unwrap_or(self.initial.heading_deg)),
         }
     }
 
