@@ -94,9 +94,9 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
     let header: Header = parse_toml_unvalidated(text, file)?;
     match header.aircraft.model.as_str() {
         point_mass::MODEL_FORM => Ok(Aircraft::PointMass(Box::new(parse_toml(text, file)?))),
-        jet_transport::MODEL_FORM => Ok(Aircraft::JetTransport(Box::new(
-            JetTransport::from_toml(text, file)?,
-        ))),
+        jet_transport::MODEL_FORM => Ok(Aircraft::JetTransport(Box::new(JetTransport::from_toml(
+            text, file,
+        )?))),
         other => {
             let (line, column) = crate::load::locate(text, "aircraft.model").unwrap_or((0, 0));
             Err(DataError::Parse {
@@ -166,7 +166,10 @@ mod tests {
         let text = EXAMPLE_GLIDER_TOML.replace("model = \"point_mass\"", "model = \"rocket\"");
         match parse_aircraft(&text, "x.toml") {
             Err(DataError::Parse {
-                field, line, message, ..
+                field,
+                line,
+                message,
+                ..
             }) => {
                 assert_eq!(field, "aircraft.model");
                 assert!(line > 0);

@@ -404,7 +404,11 @@ impl AircraftId {
             report.push("name", "a non-empty name", "\"\"");
         }
         if self.model != expected {
-            report.push("model", format!("\"{expected}\""), format!("\"{}\"", self.model));
+            report.push(
+                "model",
+                format!("\"{expected}\""),
+                format!("\"{}\"", self.model),
+            );
         }
     }
 }

@@ -1,7 +1,6 @@
 //! Integration tests for skyward-aircraft: the bundled example, and broken files giving
 //! errors that name file, line, column, field, expected and found.
 
-
 /// The seed-000 jet transport (707-320B) tests.
 #[path = "suite/jet_transport.rs"]
 mod jet_transport;

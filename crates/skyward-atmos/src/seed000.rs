@@ -21,7 +21,7 @@
 
 use skyward_core::units::{kt_to_m_s, m_s_to_kt, m_to_ft, KG_M3_PER_SLUG_FT3, M_PER_FT};
 
-use crate::{us1976, AirData, AtmosError};
+use crate::{AirData, AtmosError};
 
 /// Seed 000 sea-level density ρ0, kg/m³ (seed §3.1: 0.002378 slug/ft³; listing 0.0023766).
 pub const DENSITY_SL_SEED000_KG_M3: f64 = 0.002_378 * KG_M3_PER_SLUG_FT3;
@@ -93,7 +93,7 @@ pub fn speed_of_sound_m_s(altitude_m: f64, fit: SoundSpeedFit) -> f64 {
 ///
 /// # Errors
 /// [`AtmosError::AltitudeOutOfRange`] outside the range or for non-finite altitude.
-#[inline]
+#[inline(always)]
 pub fn seed000_fast(altitude_m: f64) -> Result<AirData, AtmosError> {
     if !(ALTITUDE_MIN_M..=ALTITUDE_MAX_M).contains(&altitude_m) {
         return Err(AtmosError::AltitudeOutOfRange {
@@ -102,11 +102,19 @@ pub fn seed000_fast(altitude_m: f64) -> Result<AirData, AtmosError> {
             max_m: ALTITUDE_MAX_M,
         });
     }
-    let std = us1976(altitude_m, 0.0)?;
+    // Same values as `us1976(altitude_m, 0.0)` for T, p and μ (T_std + 0 K = T_std), without
+    // its second range check and ISA-deviation check. Everything here is inlined, so a caller
+    // that reads only density and speed of sound (the 6-DOF derivative) lets the optimiser
+    // drop the pressure's `powf` and the viscosity's square root.
+    let (temperature_k, pressure_pa) =
+        crate::us1976::standard_temperature_pressure_in_range(altitude_m);
     Ok(AirData {
+        altitude_m,
+        temperature_k,
+        pressure_pa,
         density_kg_m3: density_kg_m3(altitude_m),
         speed_of_sound_m_s: speed_of_sound_m_s(altitude_m, SoundSpeedFit::LISTING),
-        ..std
+        dynamic_viscosity_pa_s: crate::us1976::dynamic_viscosity_pa_s(temperature_k),
     })
 }
 
@@ -137,6 +145,7 @@ pub fn seed000_nav_mach_from_ias_linear(ias_m_s: f64, altitude_m: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::us1976;
     use skyward_core::units::ft_to_m;
 
     /// Max relative error of the seed model vs US 1976 over [lo, hi] ft, (density, sound).
@@ -222,6 +231,19 @@ mod tests {
     fn linear_cas_at_sea_level() {
         // eq 3-7 at h = 0: 656 kt per Mach.
         assert!((m_s_to_kt(seed000_cas_from_mach_linear(0.5, 0.0)) - 328.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn temperature_pressure_viscosity_are_us1976_bit_for_bit() {
+        for i in 0..=1_000 {
+            let z = ALTITUDE_MIN_M + (ALTITUDE_MAX_M - ALTITUDE_MIN_M) * i as f64 / 1_000.0;
+            let s = seed000_fast(z).unwrap();
+            let r = us1976(z, 0.0).unwrap();
+            assert_eq!(s.altitude_m, r.altitude_m);
+            assert_eq!(s.temperature_k, r.temperature_k, "{z}");
+            assert_eq!(s.pressure_pa, r.pressure_pa, "{z}");
+            assert_eq!(s.dynamic_viscosity_pa_s, r.dynamic_viscosity_pa_s, "{z}");
+        }
     }
 
     #[test]

@@ -73,6 +73,32 @@ struct Layer {
     exponent: f64,
 }
 
+/// The first (tropospheric) layer as a constant, so the common case needs no [`LazyLock`]
+/// access (identical values: the table below starts from the same constants).
+const LAYER_0: Layer = Layer {
+    base_h_m: 0.0,
+    base_t_k: TEMPERATURE_SL_STD_K,
+    lapse_k_m: LAYER_LAPSE_K_M[0],
+    base_p_pa: PRESSURE_SL_STD_PA,
+    exponent: HYDROSTATIC_K_M / LAYER_LAPSE_K_M[0],
+};
+
+/// The second (isothermal, 11–20 km') layer as a constant. Its base pressure is the value the
+/// table computes (`101 325·(288.15/T_b1)^(g0·M0/(R*·L_0))`, printed to round-trip exactly);
+/// a unit test checks every field against the table bit for bit. With the first two layers
+/// constant, the whole seed 000 range (−1 km … 13.7 km) is a pure function of altitude.
+const LAYER_1: Layer = {
+    let base_h_m = LAYER_BASE_GEOPOTENTIAL_M[1];
+    let base_t_k = TEMPERATURE_SL_STD_K + LAYER_LAPSE_K_M[0] * base_h_m;
+    Layer {
+        base_h_m,
+        base_t_k,
+        lapse_k_m: LAYER_LAPSE_K_M[1],
+        base_p_pa: 22_632.063_973_462_91,
+        exponent: HYDROSTATIC_K_M / base_t_k,
+    }
+};
+
 static LAYERS: LazyLock<[Layer; 7]> = LazyLock::new(|| {
     let mut layers = [Layer {
         base_h_m: 0.0,
@@ -118,7 +144,7 @@ fn layer_pressure(layer: &Layer, t_k: f64, dh_m: f64) -> f64 {
 }
 
 /// Geopotential height H, m', of geometric altitude `altitude_m`, m (NOAA-S/T 76-1562 eq 18).
-#[inline]
+#[inline(always)]
 pub fn geopotential_height_m(altitude_m: f64) -> f64 {
     EARTH_RADIUS_M * altitude_m / (EARTH_RADIUS_M + altitude_m)
 }
@@ -136,11 +162,27 @@ pub fn standard_temperature_pressure(altitude_m: f64) -> Result<(f64, f64), Atmo
             max_m: ALTITUDE_MAX_M,
         });
     }
+    Ok(standard_temperature_pressure_in_range(altitude_m))
+}
+
+/// [`standard_temperature_pressure`] without the range check, for callers that have checked
+/// `altitude_m` against a range inside −5 000 … 86 000 m themselves (the seed 000 model).
+/// Always inlined so that a caller that uses only the temperature lets the optimiser drop the
+/// pressure's `powf`.
+#[inline(always)]
+pub(crate) fn standard_temperature_pressure_in_range(altitude_m: f64) -> (f64, f64) {
     let h = geopotential_height_m(altitude_m);
+    if h < 11_000.0 {
+        let t = LAYER_0.base_t_k + LAYER_0.lapse_k_m * h;
+        return (t, layer_pressure(&LAYER_0, t, h));
+    }
+    if h < 20_000.0 {
+        let dh = h - LAYER_1.base_h_m;
+        let t = LAYER_1.base_t_k + LAYER_1.lapse_k_m * dh;
+        return (t, layer_pressure(&LAYER_1, t, dh));
+    }
     let layers = &*LAYERS;
     let i = match h {
-        h if h < 11_000.0 => 0,
-        h if h < 20_000.0 => 1,
         h if h < 32_000.0 => 2,
         h if h < 47_000.0 => 3,
         h if h < 51_000.0 => 4,
@@ -150,7 +192,7 @@ pub fn standard_temperature_pressure(altitude_m: f64) -> Result<(f64, f64), Atmo
     let layer = &layers[i];
     let dh = h - layer.base_h_m;
     let t = layer.base_t_k + layer.lapse_k_m * dh;
-    Ok((t, layer_pressure(layer, t, dh)))
+    (t, layer_pressure(layer, t, dh))
 }
 
 /// Speed of sound `a = sqrt(γ·R·T)`, m/s, at temperature `temperature_k`, K (eq 50).
@@ -161,7 +203,7 @@ pub fn speed_of_sound_m_s(temperature_k: f64) -> f64 {
 
 /// Dynamic viscosity `μ = β·T^1.5/(T + S)`, Pa·s, at temperature `temperature_k`, K
 /// (Sutherland's law, eq 51).
-#[inline]
+#[inline(always)]
 pub fn dynamic_viscosity_pa_s(temperature_k: f64) -> f64 {
     SUTHERLAND_BETA * temperature_k * temperature_k.sqrt() / (temperature_k + SUTHERLAND_S_K)
 }
@@ -241,6 +283,17 @@ mod tests {
             println!("H = {h:>6} m'  T {t:.6} vs {t_pub}  p {p:.7} vs {p_pub}");
             assert!(rel(t, t_pub) < 1e-12);
             assert!(rel(p, p_pub) < 5e-7, "p at {h}: {p} vs {p_pub}");
+        }
+    }
+
+    #[test]
+    fn constant_first_layers_equal_table() {
+        for (a, b) in [(LAYER_0, LAYERS[0]), (LAYER_1, LAYERS[1])] {
+            assert_eq!(a.base_h_m.to_bits(), b.base_h_m.to_bits());
+            assert_eq!(a.base_t_k.to_bits(), b.base_t_k.to_bits());
+            assert_eq!(a.lapse_k_m.to_bits(), b.lapse_k_m.to_bits());
+            assert_eq!(a.base_p_pa.to_bits(), b.base_p_pa.to_bits());
+            assert_eq!(a.exponent.to_bits(), b.exponent.to_bits());
         }
     }
 

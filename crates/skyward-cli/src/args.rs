@@ -32,10 +32,15 @@ pub enum Command {
     /// The Boeing 707-320B 6-DOF model (seed 000): trim, vmax, Table 5-1/5-2 runs, free flight.
     #[command(subcommand)]
     B707(crate::commands::b707::B707Command),
+    /// Time-controlled 4-D navigation (seed 000): EPTA/LPTA, speed and descent bugs, closed
+    /// loop with the 707; one scenario, Table 5-3, Monte Carlo batches.
+    #[command(subcommand)]
+    Nav(crate::commands::nav::NavCommand),
     /// Aircraft data files: list the bundled ones, check (load and validate) any file.
     #[command(subcommand)]
     Aircraft(AircraftCommand),
-    /// A short tour on the bundled defaults (atmosphere table, airspeed examples).
+    /// The main job on the bundled defaults: atmosphere and airspeeds, the 707 against the
+    /// thesis' Table 5-1, thesis test 1A in closed loop; writes plots and index.html to --out.
     Demo(DemoArgs),
 }
 
@@ -133,7 +138,11 @@ pub struct SpeedArg {
 
 /// `skyward demo`.
 #[derive(Debug, Args)]
-pub struct DemoArgs {}
+pub struct DemoArgs {
+    /// Directory for the demo's plots, CSV and index.html.
+    #[arg(long, value_name = "DIR", default_value = "skyward-demo")]
+    pub out: std::path::PathBuf,
+}
 
 /// A float that must be finite (rejects `NaN`, `inf`), for every numeric flag.
 pub fn finite_f64(s: &str) -> Result<f64, String> {

@@ -221,7 +221,14 @@ mod aircraft_files {
     fn bundled_and_example_files_check_ok() {
         let (stdout, _) = run(&["aircraft", "check", "b707-320b"], 0);
         assert!(stdout.contains("Boeing 707-320B"));
-        let (stdout, _) = run(&["aircraft", "check", "../../data/aircraft/example-glider.toml"], 0);
+        let (stdout, _) = run(
+            &[
+                "aircraft",
+                "check",
+                "../../data/aircraft/example-glider.toml",
+            ],
+            0,
+        );
         assert!(stdout.contains("10.50 m²"), "{stdout}");
         let (stdout, _) = run(&["aircraft", "list"], 0);
         assert!(stdout.contains("b707-320b") && stdout.contains("example-glider"));
@@ -231,10 +238,26 @@ mod aircraft_files {
     fn broken_files_exit_2_naming_file_line_and_field() {
         let cases = [
             ("missing", None, "cannot read"),
-            ("malformed.toml", Some(GLIDER.replace("[geometry]", "[geometry")), "malformed.toml:"),
-            ("wrong-type.toml", Some(GLIDER.replace("span_ft = 49.2", "span_ft = \"long\"")), "geometry.span_ft"),
-            ("unknown.toml", Some(GLIDER.replace("span_ft = 49.2", "span_ft = 49.2\nwingspan_ft = 1")), "wingspan_ft"),
-            ("missing-field.toml", Some(GLIDER.replace("cd0 = 0.010", "")), "aero.drag.cd0"),
+            (
+                "malformed.toml",
+                Some(GLIDER.replace("[geometry]", "[geometry")),
+                "malformed.toml:",
+            ),
+            (
+                "wrong-type.toml",
+                Some(GLIDER.replace("span_ft = 49.2", "span_ft = \"long\"")),
+                "geometry.span_ft",
+            ),
+            (
+                "unknown.toml",
+                Some(GLIDER.replace("span_ft = 49.2", "span_ft = 49.2\nwingspan_ft = 1")),
+                "wingspan_ft",
+            ),
+            (
+                "missing-field.toml",
+                Some(GLIDER.replace("cd0 = 0.010", "")),
+                "aero.drag.cd0",
+            ),
             (
                 "table-size.toml",
                 Some(GLIDER.replace("cl = [-0.50, -0.10,", "cl = [-0.10,")),
@@ -259,7 +282,11 @@ mod aircraft_files {
             .replace("cl = [-0.50, -0.10,", "cl = [-0.10,");
         let path = temp_file("three-problems.toml", &text);
         let (_, stderr) = run(&["aircraft", "check", path.to_str().unwrap()], 2);
-        for needle in ["geometry.wing_area_ft2", "aero.lift.alpha_deg[1]", "aero.lift.cl"] {
+        for needle in [
+            "geometry.wing_area_ft2",
+            "aero.lift.alpha_deg[1]",
+            "aero.lift.cl",
+        ] {
             assert!(stderr.contains(needle), "{needle}: {stderr}");
         }
         assert!(stderr.contains("3 problem"), "{stderr}");
@@ -271,7 +298,9 @@ mod b707 {
 
     #[test]
     fn trim_json_contract_and_residual() {
-        let v = json(&["b707", "trim", "--alt-ft", "35000", "--mach", "0.78", "--json"]);
+        let v = json(&[
+            "b707", "trim", "--alt-ft", "35000", "--mach", "0.78", "--json",
+        ]);
         let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
         keys.sort();
         assert_eq!(
@@ -298,7 +327,11 @@ mod b707 {
         );
         assert!(rel(t * a.cos(), d) < 1e-6, "T {t} D {d}");
         // Lift = weight within the thrust component: L/D of a 707 at cruise ≈ 17–20.
-        assert!((15.0..21.0).contains(&(225_000.0 / d)), "L/D {}", 225_000.0 / d);
+        assert!(
+            (15.0..21.0).contains(&(225_000.0 / d)),
+            "L/D {}",
+            225_000.0 / d
+        );
     }
 
     #[test]
@@ -314,17 +347,31 @@ mod b707 {
     #[test]
     fn decel_json_contract_and_thesis_columns() {
         let v = json(&[
-            "b707", "decel", "--alt-ft", "10000", "--from-kt", "433", "--to-kt", "240", "--json",
+            "b707",
+            "decel",
+            "--alt-ft",
+            "10000",
+            "--from-kt",
+            "433",
+            "--to-kt",
+            "240",
+            "--json",
         ]);
         assert_eq!(v["altitude_ft"], 10000.0);
         let b = v["breakpoints"].as_array().unwrap();
         let kts: Vec<f64> = b.iter().map(|p| p["tas_kt"].as_f64().unwrap()).collect();
         assert_eq!(kts, [433.0, 348.0, 258.0, 240.0]);
-        let mit: Vec<f64> = b.iter().map(|p| p["thesis_mit_s"].as_f64().unwrap()).collect();
+        let mit: Vec<f64> = b
+            .iter()
+            .map(|p| p["thesis_mit_s"].as_f64().unwrap())
+            .collect();
         assert_eq!(mit, [0.0, 62.0, 159.0, 176.0]);
         assert_eq!(b[3]["thesis_airline_s"], 155.0);
         for p in &b[1..] {
-            let (ours, m) = (p["time_s"].as_f64().unwrap(), p["thesis_mit_s"].as_f64().unwrap());
+            let (ours, m) = (
+                p["time_s"].as_f64().unwrap(),
+                p["thesis_mit_s"].as_f64().unwrap(),
+            );
             assert!(((ours - m) / m).abs() <= 0.10, "{p}");
         }
     }
@@ -333,7 +380,10 @@ mod b707 {
     fn decel_table_5_1_has_six_rows() {
         let v = json(&["b707", "decel", "--table-5-1", "--json"]);
         let rows = v["rows"].as_array().unwrap();
-        let alts: Vec<f64> = rows.iter().map(|r| r["altitude_ft"].as_f64().unwrap()).collect();
+        let alts: Vec<f64> = rows
+            .iter()
+            .map(|r| r["altitude_ft"].as_f64().unwrap())
+            .collect();
         assert_eq!(alts, [35000.0, 25000.0, 20000.0, 15000.0, 10000.0, 5000.0]);
     }
 
@@ -343,12 +393,22 @@ mod b707 {
         let rows = v["rows"].as_array().unwrap();
         let last = rows.last().unwrap();
         assert_eq!(last["altitude_ft"], 35000.0);
-        let (t, d) = (last["time_min"].as_f64().unwrap(), last["distance_nmi"].as_f64().unwrap());
+        let (t, d) = (
+            last["time_min"].as_f64().unwrap(),
+            last["distance_nmi"].as_f64().unwrap(),
+        );
         assert!((13.0..=16.0).contains(&t), "{t} min");
         assert!((95.0..=110.0).contains(&d), "{d} nmi");
         assert_eq!(last["thesis_sim_min"], 15.0);
         assert_eq!(last["manual_nmi"], 103.0);
-        for key in ["time_min", "distance_nmi", "thesis_sim_min", "thesis_sim_nmi", "manual_min", "manual_nmi"] {
+        for key in [
+            "time_min",
+            "distance_nmi",
+            "thesis_sim_min",
+            "thesis_sim_nmi",
+            "manual_min",
+            "manual_nmi",
+        ] {
             assert!(last.get(key).is_some(), "{key}");
         }
     }
@@ -359,7 +419,13 @@ mod b707 {
         std::fs::create_dir_all(&dir).unwrap();
         let csv = dir.join("fly.csv");
         let (stdout, _) = run(
-            &["b707", "fly", "../../examples/b707/cruise-descent.toml", "--csv", csv.to_str().unwrap()],
+            &[
+                "b707",
+                "fly",
+                "../../examples/b707/cruise-descent.toml",
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
             0,
         );
         assert!(stdout.contains("601 samples"), "{stdout}");
@@ -367,7 +433,12 @@ mod b707 {
         let mut lines = text.lines();
         let header: Vec<&str> = lines.next().unwrap().split(',').collect();
         assert_eq!(&header[..4], ["time_s", "north_m", "east_m", "altitude_ft"]);
-        let last: Vec<f64> = lines.last().unwrap().split(',').map(|c| c.parse().unwrap()).collect();
+        let last: Vec<f64> = lines
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|c| c.parse().unwrap())
+            .collect();
         // 600 s at the commanded −2,000 ft/min from 35,000 ft ends near 15,000 ft (the first
         // seconds are the push-over), at the commanded 300 KCAS.
         assert!((last[3] - 15_000.0).abs() < 300.0, "{}", last[3]);
@@ -377,13 +448,56 @@ mod b707 {
     #[test]
     fn bad_707_inputs_exit_2() {
         for (args, needle) in [
-            (vec!["b707", "trim", "--alt-ft", "35000", "--mach", "3"], "--mach"),
-            (vec!["b707", "trim", "--alt-ft", "90000", "--mach", "0.8"], "--alt-ft"),
-            (vec!["b707", "vmax", "--alt-ft", "25000", "--aircraft", "example-glider"], "aircraft.model"),
-            (vec!["b707", "decel", "--alt-ft", "10000", "--from-kt", "200", "--to-kt", "300"], "--from-kt"),
+            (
+                vec!["b707", "trim", "--alt-ft", "35000", "--mach", "3"],
+                "--mach",
+            ),
+            (
+                vec!["b707", "trim", "--alt-ft", "90000", "--mach", "0.8"],
+                "--alt-ft",
+            ),
+            (
+                vec![
+                    "b707",
+                    "vmax",
+                    "--alt-ft",
+                    "25000",
+                    "--aircraft",
+                    "example-glider",
+                ],
+                "aircraft.model",
+            ),
+            (
+                vec![
+                    "b707",
+                    "decel",
+                    "--alt-ft",
+                    "10000",
+                    "--from-kt",
+                    "200",
+                    "--to-kt",
+                    "300",
+                ],
+                "--from-kt",
+            ),
             (vec!["b707", "decel"], "--alt-ft"),
-            (vec!["b707", "fly", "no-such-scenario.toml"], "no-such-scenario.toml"),
-            (vec!["b707", "trim", "--alt-ft", "35000", "--mach", "0.8", "--weight-lb", "-5"], "--weight-lb"),
+            (
+                vec!["b707", "fly", "no-such-scenario.toml"],
+                "no-such-scenario.toml",
+            ),
+            (
+                vec![
+                    "b707",
+                    "trim",
+                    "--alt-ft",
+                    "35000",
+                    "--mach",
+                    "0.8",
+                    "--weight-lb",
+                    "-5",
+                ],
+                "--weight-lb",
+            ),
         ] {
             let (_, stderr) = run(&args, 2);
             assert!(stderr.contains(needle), "{args:?}: {stderr}");

@@ -116,6 +116,7 @@ pub fn quat_step_exact(
 /// Normalises a quaternion to unit length, e.g. after integrating [`quat_derivative`].
 ///
 /// Returns `None` if the norm is zero, subnormal or not finite (no attitude can be recovered).
+#[inline]
 pub fn renormalize(q: &Quaternion<f64>) -> Option<UnitQuaternion<f64>> {
     let n = q.norm();
     if n.is_finite() && n > f64::MIN_POSITIVE {

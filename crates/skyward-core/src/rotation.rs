@@ -141,11 +141,18 @@ pub fn dcm_body_from_stability(alpha_rad: f64) -> Matrix3<f64> {
 ///
 /// At V = 0 the angles are undefined; this returns `(0, 0, 0)` (α = atan2(0, 0) = 0 and β is
 /// set to 0) rather than NaN.
+#[inline]
 pub fn wind_angles_from_body_velocity(v_body_m_s: &Vector3<f64>) -> (f64, f64, f64) {
     let tas_m_s = v_body_m_s.norm();
     let alpha_rad = v_body_m_s.z.atan2(v_body_m_s.x);
     let beta_rad = if tas_m_s > 0.0 {
-        (v_body_m_s.y / tas_m_s).clamp(-1.0, 1.0).asin()
+        let sin_beta = (v_body_m_s.y / tas_m_s).clamp(-1.0, 1.0);
+        // asin(±0) = ±0: symmetric flight (v = 0) skips the libm call, same value.
+        if sin_beta == 0.0 {
+            sin_beta
+        } else {
+            sin_beta.asin()
+        }
     } else {
         0.0
     };

@@ -1,10 +1,15 @@
 //! # skyward-nav4d
 //!
 //! Time-controlled (4-D) descent navigation after seed 000 (Corley, MIT 1974, Chapter IV and
-//! Appendix B, program FOURD), specified in spec nav4d-707 §8. Pure, simulation-independent code:
-//! an immutable [`NavController`], a plain [`NavState`], and
+//! Appendix B, program FOURD), specified in spec nav4d-707 §8. The controller is pure,
+//! simulation-independent code: an immutable [`NavController`], a plain [`NavState`], and
 //! [`NavController::update`]`(&self, &mut NavState, &Measurement) -> Result<Guidance, NavError>`.
 //! All quantities are SI inside; the configuration file uses the seed's imperial units.
+//!
+//! The [`closed_loop`] area (the only part that depends on skyward-sim, skyward-aircraft and
+//! skyward-batch) flies the controller on the 6-DOF 707-320B with the bug-following autopilot:
+//! [`closed_loop::run_closed_loop`], scenario files ([`closed_loop::NavScenario`], bundled in
+//! `examples/nav/`), the Table 5-3 closed-loop runner and Monte Carlo batches.
 //!
 //! ```text
 //!  Measurement (t, position or DME, h, TAS[, GS, track])
@@ -25,6 +30,7 @@
 //! | eq 4-6, 4-7 | [`arrival_window::descent_average_m_s`] |
 //! | eq 4-8 | [`speed_command::commanded_tas`] |
 //! | Table 5-3 | [`table_5_3::table_5_3`] |
+//! | Chapter V piloted tests, §9 pilot stand-in, §8.9 wind | [`closed_loop`] |
 //!
 //! ```
 //! use skyward_nav4d::*;
@@ -45,6 +51,7 @@
 
 pub mod airspeed;
 pub mod arrival_window;
+pub mod closed_loop;
 pub mod config;
 pub mod controller;
 pub mod error;

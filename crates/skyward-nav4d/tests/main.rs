@@ -367,3 +367,255 @@ fn zero_length_deceleration_segment() {
     assert!(g.epta_s.is_finite() && g.epta_s < g.lpta_s);
     let _ = M_PER_FT;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Closed loop (6-DOF 707 + autopilot flying the bugs): issue 4 acceptance, spec §10.9 item 8.
+// ---------------------------------------------------------------------------------------------
+
+mod closed_loop {
+    use skyward_core::units::{kt_to_m_s, m_s_to_kt};
+    use skyward_nav4d::closed_loop::table::table_5_3_setup;
+    use skyward_nav4d::closed_loop::*;
+    use skyward_nav4d::table_5_3::table_5_3;
+    use std::path::{Path, PathBuf};
+
+    fn examples_dir() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/nav")
+    }
+
+    fn load(name: &str) -> (NavScenario, ClosedLoopSetup) {
+        let path = examples_dir().join(name);
+        let sc = NavScenario::load(&path).unwrap();
+        let setup = sc.setup(path.parent().unwrap()).unwrap();
+        (sc, setup)
+    }
+
+    fn mean_sd(xs: &[f64]) -> (f64, f64) {
+        let n = xs.len() as f64;
+        let m = xs.iter().sum::<f64>() / n;
+        let v = xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0);
+        (m, v.sqrt())
+    }
+
+    /// Seed 000 Table 5-3 flown in closed loop, zero wind (spec §10.9 item 8; issue 4 gate):
+    /// every valid test |arrival error| ≤ 15 s and arrival CAS within ±10 kt of 250 KIAS.
+    /// Ours (mean, sd) is printed beside the thesis pilots' +19 s ± 5 s (not a gate).
+    #[test]
+    fn val_seed000_table_5_3_closed_loop_zero_wind() {
+        let rows = table_5_3_closed_loop(&Table53Options::default()).unwrap();
+        println!("test  D_nmi | EPTA ours/thesis | LPTA ours/thesis |  ATA | arrival err ours/thesis | IAS err ours/thesis kt");
+        let mut failures = Vec::new();
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for r in &rows {
+            println!(
+                "{:4} {:6.1} | {:7.0} / {:6.0} | {:7.0} / {:6.0} | {:4.0} | {:+9.2} / {:+4.0}{} | {:+6.2} / {:+4.0}",
+                r.test, r.distance_nmi, r.epta_s, r.thesis_epta_s, r.lpta_s, r.thesis_lpta_s,
+                r.ata_s, r.arrival_error_s, r.thesis_arrival_error_s,
+                if r.valid { "" } else { " (invalid in thesis)" },
+                r.airspeed_error_kt, r.thesis_airspeed_error_kt
+            );
+            assert!(r.feasible_at_start, "{}", r.test);
+            if !r.valid {
+                continue;
+            }
+            ours.push(r.arrival_error_s);
+            theirs.push(r.thesis_arrival_error_s);
+            if r.arrival_error_s.abs() > 15.0 {
+                failures.push(format!(
+                    "{}: arrival error {:+.1} s > ±15 s",
+                    r.test, r.arrival_error_s
+                ));
+            }
+            if r.airspeed_error_kt.abs() > 10.0 {
+                failures.push(format!(
+                    "{}: airspeed error {:+.1} kt > ±10 kt",
+                    r.test, r.airspeed_error_kt
+                ));
+            }
+        }
+        let (m, s) = mean_sd(&ours);
+        let (tm, ts) = mean_sd(&theirs);
+        println!("14 valid tests: ours {m:+.2} s ± {s:.2} s; thesis pilots {tm:+.1} s ± {ts:.1} s (+19 ± 5)");
+        assert!(failures.is_empty(), "{failures:#?}");
+    }
+
+    /// Wind (spec §8.9): 40-kt headwind forecast as 10 kt (30-kt error), feasible ATA.
+    #[test]
+    fn closed_loop_headwind_with_30_kt_forecast_error_meets_time() {
+        let (sc, setup) = load("headwind.toml");
+        assert!(setup.wind_aware);
+        let err_kt = sc.wind.along_track_kt.unwrap() - sc.wind.forecast_along_track_kt.unwrap();
+        assert_eq!(err_kt, -30.0);
+        let run = run_closed_loop(&setup).unwrap();
+        run.outcome.as_ref().unwrap();
+        let a = run.arrival.unwrap();
+        println!(
+            "headwind 40 kt, forecast 10 kt: start EPTA {:.0} LPTA {:.0} (ATA {:.0}, feasible {}); \
+             arrival error {:+.2} s, IAS error {:+.2} kt",
+            run.start.epta_s, run.start.lpta_s, setup.waypoint.ata_s, run.start.feasible,
+            a.arrival_error_s, m_s_to_kt(a.airspeed_error_m_s)
+        );
+        assert!(run.start.feasible);
+        assert!(a.arrival_error_s.abs() <= 15.0, "{}", a.arrival_error_s);
+        assert!(m_s_to_kt(a.airspeed_error_m_s).abs() <= 10.0);
+    }
+
+    /// Layered wind (altitude profile) in the sim; thesis controller (no forecast) and a
+    /// wind-aware controller whose layered forecast is 30 kt too weak at every layer.
+    #[test]
+    fn closed_loop_layered_wind_forecast_wrong_by_30_kt() {
+        let rows = table_5_3().unwrap();
+        let row = rows.iter().find(|r| r.test == "1B").unwrap();
+        let layers = |k: f64| {
+            WindForecastLayers::build(&[
+                (0.0, 20.0 * k),
+                (15_000.0, 40.0 * k),
+                (30_000.0, 60.0 * k),
+            ])
+        };
+        for (name, aware, forecast) in [
+            (
+                "thesis controller, no forecast",
+                false,
+                skyward_nav4d::WindForecast::None,
+            ),
+            ("wind-aware, forecast 30 kt weak", true, layers_minus_30()),
+        ] {
+            let mut s = table_5_3_setup(row, &Table53Options::default()).unwrap();
+            // Headwind: the wind blows from the course (107°).
+            s.actual_wind = layers(1.0);
+            s.forecast_wind = forecast;
+            s.wind_aware = aware;
+            let run = run_closed_loop(&s).unwrap();
+            run.outcome.as_ref().unwrap();
+            let a = run.arrival.unwrap();
+            println!(
+                "{name}: start feasible {} EPTA {:.0} LPTA {:.0}; arrival error {:+.2} s, IAS {:+.2} kt",
+                run.start.feasible, run.start.epta_s, run.start.lpta_s, a.arrival_error_s,
+                m_s_to_kt(a.airspeed_error_m_s)
+            );
+            assert!(
+                a.arrival_error_s.abs() <= 15.0,
+                "{name}: {}",
+                a.arrival_error_s
+            );
+        }
+    }
+
+    struct WindForecastLayers;
+    impl WindForecastLayers {
+        fn build(alt_ft_speed_kt: &[(f64, f64)]) -> skyward_nav4d::WindForecast {
+            skyward_nav4d::WindForecast::Layers(
+                skyward_nav4d::WindProfile::new(
+                    alt_ft_speed_kt
+                        .iter()
+                        .map(|&(h, v)| skyward_nav4d::WindLayer {
+                            altitude_m: h * skyward_core::units::M_PER_FT,
+                            speed_m_s: kt_to_m_s(v),
+                            from_rad: 107f64.to_radians(),
+                        })
+                        .collect(),
+                )
+                .unwrap(),
+            )
+        }
+    }
+    fn layers_minus_30() -> skyward_nav4d::WindForecast {
+        WindForecastLayers::build(&[(0.0, 0.0), (15_000.0, 10.0), (30_000.0, 30.0)])
+    }
+
+    /// Spec §11 item 16: an ATA before EPTA (or after LPTA) is flagged at the start with the
+    /// predicted miss, and the run still completes.
+    #[test]
+    fn infeasible_ata_flagged_at_start_and_run_completes() {
+        let rows = table_5_3().unwrap();
+        let row = rows.iter().find(|r| r.test == "1B").unwrap();
+        for ata_s in [600.0, 1500.0] {
+            let mut s = table_5_3_setup(row, &Table53Options::default()).unwrap();
+            s.waypoint.ata_s = ata_s;
+            let run = run_closed_loop(&s).unwrap();
+            run.outcome.as_ref().unwrap();
+            let a = run.arrival.unwrap();
+            println!(
+                "ATA {ata_s}: feasible {} predicted miss {:+.1} s, actual {:+.1} s (EPTA {:.0}, LPTA {:.0})",
+                run.start.feasible, run.start.predicted_miss_s, a.arrival_error_s,
+                run.start.epta_s, run.start.lpta_s
+            );
+            assert!(!run.start.feasible);
+            if ata_s < run.start.epta_s {
+                assert!(run.start.predicted_miss_s > 0.0 && a.arrival_error_s > 0.0);
+            } else {
+                assert!(run.start.predicted_miss_s < 0.0 && a.arrival_error_s < 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn stopped_run_keeps_its_history_and_error() {
+        let rows = table_5_3().unwrap();
+        let mut s = table_5_3_setup(&rows[1], &Table53Options::default()).unwrap();
+        s.time_limit_s = 60.5;
+        s.output_interval_s = 10.0;
+        let run = run_closed_loop(&s).unwrap();
+        assert!(matches!(run.outcome, Err(ClosedLoopError::Timeout { .. })));
+        assert!(run.arrival.is_none());
+        assert_eq!(run.history.len(), 7); // t = 0, 10, …, 60 s
+    }
+
+    /// Style §6 determinism: same seed ⇒ bit-identical batch on 1 and on 2 threads.
+    #[test]
+    fn det_monte_carlo_same_on_1_and_2_threads() {
+        let (sc, setup) = load("monte-carlo.toml");
+        let go = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| run_monte_carlo(&setup, &sc.random, 8, 99, None).unwrap())
+        };
+        let (a, b) = (go(1), go(2));
+        println!("8-run batch: {a:?}");
+        assert_eq!(a.runs + a.failed_runs, 8);
+        assert_eq!(a, b);
+        let bits = |s: &MonteCarloSummary| {
+            s.errors_s
+                .iter()
+                .map(|e| e.map(f64::to_bits))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&a), bits(&b));
+    }
+
+    #[test]
+    fn bundled_scenarios_load_and_test_1a_is_embedded() {
+        for f in ["test-1a.toml", "headwind.toml", "monte-carlo.toml"] {
+            load(f);
+        }
+        let sc = NavScenario::parse(scenario::TEST_1A_TOML, "test-1a.toml").unwrap();
+        assert_eq!(sc.waypoint.assigned_time_s, 1320.0);
+        let (_, mc) = load("monte-carlo.toml");
+        assert!(mc.pilot.is_some());
+    }
+
+    #[test]
+    fn scenario_errors_name_line_and_field_and_come_all_at_once() {
+        let text =
+            scenario::TEST_1A_TOML.replace("tas_kt = 476.36", "tas_kt = 476.36\nspeed_kt = 3.0");
+        let e = NavScenario::parse(&text, "x.toml").unwrap_err().to_string();
+        assert!(e.contains("x.toml:") && e.contains("speed_kt"), "{e}");
+        let text = scenario::TEST_1A_TOML
+            .replace("tas_kt = 476.36", "tas_kt = 476.36\nmach = 0.8")
+            .replace("cas_kt = 250.0", "cas_kt = 9.0")
+            + "\n[wind]\nalong_track_kt = 10.0\nforecast_along_track_kt = 0.0\nwind_aware = false\n\
+               [random]\nposition_noise_ft = { distribution = \"uniform\", min = 0.0, max = 1.0 }\n";
+        let e = NavScenario::parse(&text, "x.toml").unwrap_err().to_string();
+        for field in [
+            "initial",
+            "waypoint.cas_kt",
+            "wind.wind_aware",
+            "random.position_noise_ft",
+        ] {
+            assert!(e.contains(field), "{field} missing in {e}");
+        }
+    }
+}

@@ -15,7 +15,6 @@ use crate::step::Measurements;
 
 pub use skyward_aircraft::autopilot_gains::AutopilotGains;
 
-
 /// Speed target (the 4-D controller's speed bug).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SpeedTarget {

@@ -4,6 +4,8 @@ use nalgebra::Vector3;
 use skyward_atmos::AtmosphereModel;
 use skyward_core::units::{G0_M_S2, M_PER_FT};
 
+use crate::error::SimError;
+
 /// Gravity used by the seed: 32.2 ft/s² (spec §2.1; listing constant 32.199).
 pub const G_SEED000_M_S2: f64 = 32.2 * M_PER_FT;
 
@@ -22,23 +24,125 @@ pub enum Wind {
         /// Wind velocity toward which the air moves, NED, m/s.
         velocity_ned_m_s: [f64; 3],
     },
+    /// Horizontal wind by altitude: up to [`MAX_WIND_LAYERS`] layers, linearly interpolated
+    /// in altitude and held constant beyond the end layers (spec nav4d-707 §8.9, the thesis'
+    /// first recommendation). Build with [`Wind::from_layers`]; a fixed array keeps `Wind`
+    /// `Copy` and the step allocation-free.
+    Layers {
+        /// Layers, lowest first; only the first `count` are used.
+        layers: [WindLayerNed; MAX_WIND_LAYERS],
+        /// Number of layers in use, 1…[`MAX_WIND_LAYERS`].
+        count: usize,
+    },
+}
+
+/// Largest number of layers of a [`Wind::Layers`] profile.
+pub const MAX_WIND_LAYERS: usize = 8;
+
+/// One layer of a [`Wind::Layers`] profile: horizontal wind at an altitude.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindLayerNed {
+    /// Layer altitude, m.
+    pub altitude_m: f64,
+    /// Wind velocity toward which the air moves, (north, east), m/s.
+    pub velocity_ne_m_s: [f64; 2],
 }
 
 impl Wind {
+    /// A layered profile from layers lowest first (1…[`MAX_WIND_LAYERS`], altitudes strictly
+    /// increasing, everything finite).
+    ///
+    /// # Errors
+    /// [`SimError::InvalidSetting`] naming the first offending field.
+    pub fn from_layers(layers: &[WindLayerNed]) -> Result<Self, SimError> {
+        let bad = |field, value, expected| SimError::InvalidSetting {
+            field,
+            value,
+            expected,
+        };
+        if layers.is_empty() || layers.len() > MAX_WIND_LAYERS {
+            return Err(bad(
+                "wind.layers",
+                layers.len() as f64,
+                "1 to 8 wind layers",
+            ));
+        }
+        let mut out = [WindLayerNed::default(); MAX_WIND_LAYERS];
+        for (i, l) in layers.iter().enumerate() {
+            if !l.altitude_m.is_finite() {
+                return Err(bad("wind.layers.altitude_m", l.altitude_m, "finite"));
+            }
+            for v in l.velocity_ne_m_s {
+                if !v.is_finite() {
+                    return Err(bad("wind.layers.velocity_ne_m_s", v, "finite"));
+                }
+            }
+            if i > 0 && l.altitude_m <= layers[i - 1].altitude_m {
+                return Err(bad(
+                    "wind.layers.altitude_m",
+                    l.altitude_m,
+                    "strictly above the previous layer",
+                ));
+            }
+            out[i] = *l;
+        }
+        Ok(Self::Layers {
+            layers: out,
+            count: layers.len(),
+        })
+    }
+
+    /// Interpolated (north, east) velocity and its altitude gradient for a layer profile.
+    #[inline]
+    fn layer_velocity(layers: &[WindLayerNed], altitude_m: f64) -> ([f64; 2], [f64; 2]) {
+        let (first, last) = (&layers[0], &layers[layers.len() - 1]);
+        if layers.len() == 1 || altitude_m <= first.altitude_m {
+            return (first.velocity_ne_m_s, [0.0; 2]);
+        }
+        if altitude_m >= last.altitude_m {
+            return (last.velocity_ne_m_s, [0.0; 2]);
+        }
+        let i = layers.partition_point(|l| l.altitude_m <= altitude_m);
+        let (lo, hi) = (&layers[i - 1], &layers[i]);
+        let dh = hi.altitude_m - lo.altitude_m;
+        let f = (altitude_m - lo.altitude_m) / dh;
+        let mut v = [0.0; 2];
+        let mut g = [0.0; 2];
+        for k in 0..2 {
+            let d = hi.velocity_ne_m_s[k] - lo.velocity_ne_m_s[k];
+            v[k] = lo.velocity_ne_m_s[k] + f * d;
+            g[k] = d / dh;
+        }
+        (v, g)
+    }
+
     /// Wind velocity at `altitude_m` (m) and time `t_s` (s), NED, m/s.
     #[inline]
-    pub fn velocity_ned_m_s(&self, _altitude_m: f64, _t_s: f64) -> Vector3<f64> {
+    pub fn velocity_ned_m_s(&self, altitude_m: f64, _t_s: f64) -> Vector3<f64> {
         match self {
             Self::Calm => Vector3::zeros(),
             Self::Constant { velocity_ned_m_s } => Vector3::from(*velocity_ned_m_s),
+            Self::Layers { layers, count } => {
+                let (v, _) =
+                    Self::layer_velocity(&layers[..(*count).clamp(1, MAX_WIND_LAYERS)], altitude_m);
+                Vector3::new(v[0], v[1], 0.0)
+            }
         }
     }
 
     /// Rate of change of the wind seen by the aircraft, dW/dt = ∂W/∂t + ∂W/∂h·ḣ, NED, m/s².
     /// Enters the air-relative force equation as −C_body←NED·dW/dt; zero for uniform steady wind.
     #[inline]
-    pub fn rate_ned_m_s2(&self, _altitude_m: f64, _climb_rate_m_s: f64, _t_s: f64) -> Vector3<f64> {
-        Vector3::zeros()
+    pub fn rate_ned_m_s2(&self, altitude_m: f64, climb_rate_m_s: f64, _t_s: f64) -> Vector3<f64> {
+        match self {
+            Self::Calm | Self::Constant { .. } => Vector3::zeros(),
+            Self::Layers { layers, count } => {
+                let (_, g) =
+                    Self::layer_velocity(&layers[..(*count).clamp(1, MAX_WIND_LAYERS)], altitude_m);
+                Vector3::new(g[0] * climb_rate_m_s, g[1] * climb_rate_m_s, 0.0)
+            }
+        }
     }
 }
 
@@ -72,5 +176,36 @@ impl Environment {
             wind: Wind::Calm,
             gravity_m_s2: G_SEED000_M_S2,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn layers_interpolate_hold_and_give_shear_rate() {
+        let w = Wind::from_layers(&[
+            WindLayerNed {
+                altitude_m: 1000.0,
+                velocity_ne_m_s: [0.0, 10.0],
+            },
+            WindLayerNed {
+                altitude_m: 3000.0,
+                velocity_ne_m_s: [-20.0, 30.0],
+            },
+        ])
+        .unwrap();
+        let v = w.velocity_ned_m_s(2000.0, 0.0);
+        assert!((v.x + 10.0).abs() < 1e-12 && (v.y - 20.0).abs() < 1e-12 && v.z == 0.0);
+        assert_eq!(w.velocity_ned_m_s(0.0, 0.0), Vector3::new(0.0, 10.0, 0.0));
+        assert_eq!(w.velocity_ned_m_s(9e3, 0.0), Vector3::new(-20.0, 30.0, 0.0));
+        // Descending at 10 m/s through a shear of (−0.01, +0.01) 1/s.
+        let r = w.rate_ned_m_s2(2000.0, -10.0, 0.0);
+        assert!((r.x - 0.1).abs() < 1e-12 && (r.y + 0.1).abs() < 1e-12);
+        assert_eq!(w.rate_ned_m_s2(9e3, -10.0, 0.0), Vector3::zeros());
+        assert!(Wind::from_layers(&[]).is_err());
+        let l = WindLayerNed::default();
+        assert!(Wind::from_layers(&[l, l]).is_err());
     }
 }

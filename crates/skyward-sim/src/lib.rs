@@ -58,7 +58,7 @@ pub mod step;
 pub mod trim;
 
 pub use b707::JetTransportSim;
-pub use environment::{Environment, Wind, G_SEED000_M_S2};
+pub use environment::{Environment, Wind, WindLayerNed, G_SEED000_M_S2, MAX_WIND_LAYERS};
 pub use error::{SimError, Stage};
 pub use model::{AircraftModel, Airflow, BodyLoads, ControlLimits, Controls, Inertia};
 pub use rigid_body::{MassProperties, MomentEquations};

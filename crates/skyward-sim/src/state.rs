@@ -81,6 +81,7 @@ impl AircraftState {
 
     /// The same state with a unit quaternion (renormalisation policy: once per step).
     /// Returns `None` if the quaternion is degenerate (zero or non-finite).
+    #[inline]
     pub fn renormalized(&self) -> Option<Self> {
         let q = skyward_core::quaternion::renormalize(self.attitude.quaternion())?;
         Some(Self {

@@ -100,10 +100,29 @@ impl SimSettings {
 
 impl Airflow {
     /// Stage 3: airflow from the state and air data (exact α = atan2(w, u), β = asin(v/V)).
-    #[inline]
+    ///
+    /// The sines and cosines of α and β come straight from the velocity components
+    /// (cos α = u/√(u²+w²), sin α = w/√(u²+w²), sin β = v/V, cos β = √(u²+w²)/V), equal to
+    /// `sin_cos` of the angles within rounding.
+    #[inline(always)]
     pub fn from_state(x: &AircraftState, air: &AirData) -> Self {
+        let v = &x.velocity_body_m_s;
         let (tas_m_s, alpha_rad, beta_rad) =
-            skyward_core::rotation::wind_angles_from_body_velocity(&x.velocity_body_m_s);
+            skyward_core::rotation::wind_angles_from_body_velocity(v);
+        let v_xz_m_s = (v.x * v.x + v.z * v.z).sqrt();
+        let (sin_alpha, cos_alpha) = if v_xz_m_s > 0.0 {
+            (v.z / v_xz_m_s, v.x / v_xz_m_s)
+        } else {
+            alpha_rad.sin_cos()
+        };
+        let (sin_beta, cos_beta) = if tas_m_s > 0.0 {
+            (
+                (v.y / tas_m_s).clamp(-1.0, 1.0),
+                (v_xz_m_s / tas_m_s).min(1.0),
+            )
+        } else {
+            (0.0, 1.0)
+        };
         Self {
             altitude_m: x.altitude_m(),
             tas_m_s,
@@ -114,6 +133,10 @@ impl Airflow {
             p_rad_s: x.omega_body_rad_s.x,
             q_rad_s: x.omega_body_rad_s.y,
             r_rad_s: x.omega_body_rad_s.z,
+            sin_alpha,
+            cos_alpha,
+            sin_beta,
+            cos_beta,
         }
     }
 }
@@ -151,6 +174,19 @@ pub fn evaluate<M: AircraftModel>(
     u: &Controls,
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
+    evaluate_inlined(ctx, x, u, t_s)
+}
+
+/// [`evaluate`], always inlined: the integrators call it at every stage and keep only the
+/// derivative, so inlining lets the optimiser drop what the derivative does not use (for the
+/// seed atmosphere: the pressure, temperature and viscosity of [`AirData`]).
+#[inline(always)]
+fn evaluate_inlined<M: AircraftModel>(
+    ctx: &DerivativeContext<'_, M>,
+    x: &AircraftState,
+    u: &Controls,
+    t_s: f64,
+) -> Result<Evaluation, SimError> {
     let altitude_m = x.altitude_m();
     let air = ctx
         .env
@@ -174,11 +210,16 @@ pub fn evaluate<M: AircraftModel>(
     let air_velocity_ned = x.attitude * x.velocity_body_m_s;
     let wind_ned = ctx.env.wind.velocity_ned_m_s(altitude_m, t_s);
     let velocity_ned_m_s = air_velocity_ned + wind_ned;
-    let wind_rate_body = dcm_body_from_ned
-        * ctx
-            .env
-            .wind
-            .rate_ned_m_s2(altitude_m, -velocity_ned_m_s.z, t_s);
+    let wind_rate_ned = ctx
+        .env
+        .wind
+        .rate_ned_m_s2(altitude_m, -velocity_ned_m_s.z, t_s);
+    // Steady uniform wind (and calm air) has no rate: skip the rotation of a zero vector.
+    let wind_rate_body = if wind_rate_ned == Vector3::zeros() {
+        Vector3::zeros()
+    } else {
+        dcm_body_from_ned * wind_rate_ned
+    };
     let accel_body_m_s2 = translational_accel_m_s2(
         &loads.force_body_n,
         ctx.mass.mass_kg,
@@ -336,6 +377,50 @@ impl Measurements {
     }
 }
 
+/// The α-range check of stage 7 without `atan2` in the common case: for u > 0,
+/// α = atan2(w, u) lies in [min, max] when w/u lies in [tan min, tan max]; the tangents are
+/// taken once and shrunk by a relative 1e-9 (far above their rounding), so a state that passes
+/// [`AlphaCheck::clearly_inside`] is inside the range for certain. Anything else falls back to
+/// the exact `atan2` comparison, so the outcome is that of the exact check.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct AlphaCheck {
+    /// The range the tangents belong to, rad.
+    range_rad: (f64, f64),
+    /// Shrunk tan(min), tan(max); NaN (never inside) when the range is not within ±90°.
+    tan_lo: f64,
+    tan_hi: f64,
+}
+
+impl AlphaCheck {
+    const MARGIN: f64 = 1e-9;
+
+    fn new(min_rad: f64, max_rad: f64) -> Self {
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        let usable = min_rad > -half_pi + 1e-6 && max_rad < half_pi - 1e-6 && min_rad <= max_rad;
+        let (tan_lo, tan_hi) = if usable {
+            let (lo, hi) = (min_rad.tan(), max_rad.tan());
+            (
+                lo + Self::MARGIN * (1.0 + lo.abs()),
+                hi - Self::MARGIN * (1.0 + hi.abs()),
+            )
+        } else {
+            (f64::NAN, f64::NAN)
+        };
+        Self {
+            range_rad: (min_rad, max_rad),
+            tan_lo,
+            tan_hi,
+        }
+    }
+
+    /// `true` only if atan2(w, u) is certainly within the range (NaN velocity → `false`).
+    #[inline]
+    fn clearly_inside(&self, velocity_body_m_s: &Vector3<f64>) -> bool {
+        let (u, w) = (velocity_body_m_s.x, velocity_body_m_s.z);
+        u > 0.0 && w >= u * self.tan_lo && w <= u * self.tan_hi
+    }
+}
+
 /// History of the seed scheme (previous accelerations), kept by [`Simulation`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 struct SeedHistory {
@@ -364,6 +449,7 @@ pub struct Simulation<M: AircraftModel> {
     pub applied_controls: Controls,
     integrator: Integrator<StateVector>,
     seed: SeedHistory,
+    alpha_check: AlphaCheck,
 }
 
 impl<M: AircraftModel> Simulation<M> {
@@ -392,7 +478,9 @@ impl<M: AircraftModel> Simulation<M> {
                 expected: "a positive-definite inertia tensor",
             },
         )?;
+        let (min_rad, max_rad) = model.alpha_range_rad();
         Ok(Self {
+            alpha_check: AlphaCheck::new(min_rad, max_rad),
             model,
             env,
             settings,
@@ -448,7 +536,7 @@ impl<M: AircraftModel> Simulation<M> {
         let next = match self.settings.integrator {
             IntegratorKind::Ab2 => {
                 // Seed scheme (eq A-1-1 on rates and velocities, eq A-1-2 on positions).
-                let d = evaluate(&ctx, &self.state, &u, t_s)?.derivative;
+                let d = evaluate_inlined(&ctx, &self.state, &u, t_s)?.derivative;
                 let (v_prev, w_prev) = self
                     .seed
                     .previous
@@ -474,7 +562,7 @@ impl<M: AircraftModel> Simulation<M> {
                 let x1 = self.integrator.step(
                     |t, xv: &StateVector| {
                         Ok::<_, SimError>(
-                            evaluate(&ctx, &AircraftState::from_vector(xv), &u, t)?
+                            evaluate_inlined(&ctx, &AircraftState::from_vector(xv), &u, t)?
                                 .derivative
                                 .to_vector(),
                         )
@@ -518,15 +606,20 @@ impl<M: AircraftModel> Simulation<M> {
                 altitude_m: next.altitude_m(),
             });
         }
-        let alpha = next.velocity_body_m_s.z.atan2(next.velocity_body_m_s.x);
         let (min_rad, max_rad) = self.model.alpha_range_rad();
-        if !(min_rad..=max_rad).contains(&alpha) {
-            return Err(SimError::AlphaOutOfRange {
-                t_s: t1,
-                alpha_rad: alpha,
-                min_rad,
-                max_rad,
-            });
+        if self.alpha_check.range_rad != (min_rad, max_rad) {
+            self.alpha_check = AlphaCheck::new(min_rad, max_rad);
+        }
+        if !self.alpha_check.clearly_inside(&next.velocity_body_m_s) {
+            let alpha = next.velocity_body_m_s.z.atan2(next.velocity_body_m_s.x);
+            if !(min_rad..=max_rad).contains(&alpha) {
+                return Err(SimError::AlphaOutOfRange {
+                    t_s: t1,
+                    alpha_rad: alpha,
+                    min_rad,
+                    max_rad,
+                });
+            }
         }
         self.state = next;
         self.t_s = t1;
@@ -547,4 +640,32 @@ pub(crate) fn air_at(atmosphere: &AtmosphereModel, altitude_m: f64) -> Result<Ai
     atmosphere
         .at(altitude_m)
         .map_err(|source| SimError::Atmosphere { t_s: 0.0, source })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn alpha_check_fast_path_never_accepts_outside_and_accepts_inside() {
+        let (min, max) = (-10f64.to_radians(), 18f64.to_radians());
+        let c = AlphaCheck::new(min, max);
+        let mut inside_fast = 0;
+        for i in 0..=20_000 {
+            let alpha = -1.2 + 2.4 * i as f64 / 20_000.0;
+            for (u_scale, v) in [(1.0, 0.0), (250.0, 3.0), (1e-3, 0.0)] {
+                let vel = Vector3::new(u_scale * alpha.cos(), v, u_scale * alpha.sin());
+                let exact = (min..=max).contains(&vel.z.atan2(vel.x));
+                if c.clearly_inside(&vel) {
+                    assert!(exact, "fast path accepted α = {alpha}");
+                    inside_fast += 1;
+                }
+            }
+        }
+        assert!(inside_fast > 3 * 4_000);
+        // Exactly at the edges the fast path declines and the exact check decides.
+        assert!(!c.clearly_inside(&Vector3::new(max.cos(), 0.0, max.sin())));
+        assert!(!c.clearly_inside(&Vector3::new(f64::NAN, 0.0, 0.0)));
+        assert!(!AlphaCheck::new(-2.0, 2.0).clearly_inside(&Vector3::new(1.0, 0.0, 0.0)));
+    }
 }

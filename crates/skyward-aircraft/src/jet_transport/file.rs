@@ -277,7 +277,9 @@ fn check_finite_all(report: &mut ValidationReport, fields: &[(&str, f64)]) {
 
 impl Validate for JetTransportFile {
     fn validate(&self, report: &mut ValidationReport) {
-        report.nested("aircraft", |r| self.aircraft.check_model(r, super::MODEL_FORM));
+        report.nested("aircraft", |r| {
+            self.aircraft.check_model(r, super::MODEL_FORM)
+        });
         report.check("geometry", &self.geometry);
         report.check("mass", &self.mass);
         report.check("aero", &self.aero);
@@ -287,7 +289,6 @@ impl Validate for JetTransportFile {
         report.check("autopilot", &self.autopilot);
     }
 }
-
 
 impl Validate for AeroFile {
     fn validate(&self, report: &mut ValidationReport) {

@@ -771,7 +771,10 @@ fn autopilot_gains_come_from_the_file() {
     let text = B707_320B_TOML.replace("bank_limit_rad = 0.436332313", "bank_limit_rad = 2.0");
     match JetTransport::from_toml(&text, "b.toml") {
         Err(DataError::Invalid { report, .. }) => {
-            assert!(report.problems().iter().any(|p| p.field == "autopilot.bank_limit_rad"));
+            assert!(report
+                .problems()
+                .iter()
+                .any(|p| p.field == "autopilot.bank_limit_rad"));
         }
         other => panic!("expected a validation error, got {other:?}"),
     }

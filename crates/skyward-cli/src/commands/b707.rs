@@ -445,10 +445,30 @@ fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
         (Some(m), None, None) if m > 0.05 && m < 0.98 => TrimSpeed::Mach(m),
         (None, Some(c), None) if c > 30.0 && c < 600.0 => TrimSpeed::Cas(kt_to_m_s(c)),
         (None, None, Some(t)) if t > 30.0 && t < 700.0 => TrimSpeed::Tas(kt_to_m_s(t)),
-        (Some(m), ..) => return Err(CliError::bad_argument("--mach", format!("expected 0.05…0.98, found {m}"))),
-        (_, Some(c), _) => return Err(CliError::bad_argument("--cas-kt", format!("expected 30…600 kt, found {c}"))),
-        (.., Some(t)) => return Err(CliError::bad_argument("--tas-kt", format!("expected 30…700 kt, found {t}"))),
-        _ => return Err(CliError::bad_argument("--mach/--cas-kt/--tas-kt", "give exactly one")),
+        (Some(m), ..) => {
+            return Err(CliError::bad_argument(
+                "--mach",
+                format!("expected 0.05…0.98, found {m}"),
+            ))
+        }
+        (_, Some(c), _) => {
+            return Err(CliError::bad_argument(
+                "--cas-kt",
+                format!("expected 30…600 kt, found {c}"),
+            ))
+        }
+        (.., Some(t)) => {
+            return Err(CliError::bad_argument(
+                "--tas-kt",
+                format!("expected 30…700 kt, found {t}"),
+            ))
+        }
+        _ => {
+            return Err(CliError::bad_argument(
+                "--mach/--cas-kt/--tas-kt",
+                "give exactly one",
+            ))
+        }
     };
     if a.gamma_deg.abs() > 15.0 {
         return Err(CliError::bad_argument(

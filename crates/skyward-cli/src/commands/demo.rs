@@ -3,14 +3,150 @@
 use skyward_atmos::{Airspeeds, AtmosphereModel};
 use skyward_core::units::{ft_to_m, kt_to_m_s, m_s_to_kt};
 
+use std::path::Path;
+
+use skyward_nav4d::closed_loop::scenario::TEST_1A_TOML;
+use skyward_nav4d::closed_loop::NavScenario;
+use skyward_sim::runs::decel::table_5_1;
+use skyward_sim::{
+    trim, AircraftModel, Environment, JetTransportSim, SimSettings, TrimRequest, TrimSpeed,
+};
+
 use crate::args::DemoArgs;
 use crate::commands::atmos::air_at;
+use crate::commands::b707::sim_error;
+use crate::commands::nav::{fly_parsed, summary, write_history, write_plots};
 use crate::error::CliError;
 use crate::output::Stdout;
+use crate::writers::{write_index, write_svg, Figure, LegendCorner, LineChart, SeriesStyle};
 
-/// Run `skyward demo`.
-pub fn run(_args: &DemoArgs) -> Result<(), CliError> {
+/// Run `skyward demo`: the atmosphere and airspeed tour, the 707 against the thesis' Table
+/// 5-1, and thesis test 1A in closed loop; plots and an `index.html` go to `--out`.
+pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     let mut out = Stdout::new();
+    tour(&mut out)?;
+    let mut figures = b707_section(&mut out, &args.out)?;
+    figures.extend(nav_section(&mut out, &args.out)?);
+    let index = write_index(
+        &args.out,
+        "Skyward demo",
+        "Skyward runs the systems of its seed documents on their bundled defaults. Here: the \
+         Boeing 707-320B six-degree-of-freedom model of the 1974 MIT thesis against the thesis' \
+         deceleration table, and the thesis' time-controlled 4-D descent (test 1A: 35,000 ft, \
+         125 nmi out, arrive at 10,000 ft and 250 KIAS at 22+00) flown in closed loop by the \
+         controller and a bug-following autopilot.",
+        &figures,
+    )?;
+    out.line("")?;
+    out.line(&format!("Plots and index written to {}", index.display()))?;
+    out.finish()
+}
+
+/// The 707 part: a cruise trim and Table 5-1 beside the thesis, with its chart.
+fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
+    let model = JetTransportSim::b707_320b().map_err(CliError::Data)?;
+    let (env, settings) = (Environment::seed000(), SimSettings::seed000());
+    out.line("")?;
+    out.line("3. Boeing 707-320B 6-DOF model (seed 000)")?;
+    let req = TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0);
+    let t = trim(&model, &env, &settings, &req).map_err(sim_error)?;
+    out.line(&format!(
+        "   trim at FL350, M 0.78: α {:.2}°, elevator {:.2}°, throttle {:.3}, thrust {:.0} lbf",
+        t.alpha_rad.to_degrees(),
+        t.elevator_rad.to_degrees(),
+        t.throttle_norm,
+        skyward_core::units::n_to_lbf(t.thrust_n)
+    ))?;
+    let rows = table_5_1(&model, &env, &settings, &model.autopilot_gains()).map_err(sim_error)?;
+    out.line("   Table 5-1 idle deceleration, total time ours / thesis MIT simulator:")?;
+    let mut chart = LineChart::new(
+        "707-320B level idle deceleration: ours (lines) vs thesis MIT simulator (dots), Table 5-1",
+        "true airspeed, kt",
+        "cumulative time, s",
+    );
+    chart.x_reversed = true;
+    chart.legend = LegendCorner::UpperLeft;
+    for (i, (case, result)) in rows.iter().enumerate() {
+        let last = result.times_s.len() - 1;
+        out.line(&format!(
+            "     {:>6.0} ft  {:>4.0} → {:>3.0} kt: {:>6.1} s / {:>4.0} s ({:+.1} %)",
+            case.altitude_ft,
+            case.tas_kt[0],
+            case.tas_kt[last],
+            result.times_s[last],
+            case.mit_s[last],
+            100.0 * (result.times_s[last] / case.mit_s[last] - 1.0)
+        ))?;
+        let label = format!("{:.0} ft", case.altitude_ft);
+        chart = chart
+            .with_series(
+                &format!("{label} ours"),
+                case.tas_kt
+                    .iter()
+                    .copied()
+                    .zip(result.times_s.iter().copied())
+                    .collect(),
+                SeriesStyle::Solid { color: i },
+            )
+            .with_series(
+                &format!("{label} thesis"),
+                case.tas_kt
+                    .iter()
+                    .copied()
+                    .zip(case.mit_s.iter().copied())
+                    .collect(),
+                SeriesStyle::Points { color: i },
+            );
+    }
+    std::fs::create_dir_all(dir).map_err(|source| CliError::Output {
+        path: dir.display().to_string(),
+        source,
+    })?;
+    write_svg(&chart, &dir.join("table_5_1.svg"))?;
+    Ok(vec![Figure {
+        file: "table_5_1.svg".into(),
+        caption: chart.title.clone(),
+        explanation: "The thesis measured how fast its 707 model slows down in level flight \
+            with the throttles at idle, at six altitudes (Table 5-1). Each line is Skyward's \
+            6-DOF 707 flying the same test with the autopilot holding altitude; the dots are the \
+            thesis' MIT-simulator times at the same speeds. All but one point lie within 8 %; \
+            the first 35,000-ft interval is 11 % slower, a known discrepancy of the thesis' \
+            manually flown data (VALIDATION.md)."
+            .into(),
+    }])
+}
+
+/// The 4-D navigation part: thesis test 1A in closed loop, with its plots and history.
+fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
+    let scenario = NavScenario::parse(TEST_1A_TOML, "examples/nav/test-1a.toml")
+        .map_err(super::nav::nav_error)?;
+    let run = fly_parsed(&scenario, Path::new("."))?;
+    let ata_s = scenario.waypoint.assigned_time_s;
+    let v = summary(&run, ata_s);
+    out.line("")?;
+    out.line("4. Time-controlled 4-D descent, thesis test 1A (examples/nav/test-1a.toml)")?;
+    let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    out.line(&format!(
+        "   EPTA {:.0} s, LPTA {:.0} s (thesis 1030 / 1570); ATA {:.0} s",
+        f("epta_s"),
+        f("lpta_s"),
+        ata_s
+    ))?;
+    out.line(&format!(
+        "   arrival error {:+.2} s (thesis pilot +26 s), arrival {:.1} KCAS, {:.0} ft",
+        f("arrival_error_s"),
+        f("arrival_cas_kt"),
+        f("arrival_altitude_ft")
+    ))?;
+    if let Err(e) = &run.outcome {
+        return Err(CliError::RunFailed(e.to_string()));
+    }
+    write_history(&dir.join("test-1a.csv"), &run.history)?;
+    write_plots(dir, &run, ata_s)
+}
+
+/// Sections 1 and 2: atmosphere and airspeeds.
+fn tour(out: &mut Stdout) -> Result<(), CliError> {
     let std_day = AtmosphereModel::default();
     let fast = AtmosphereModel::Seed000Fast;
     out.line("Skyward demo")?;
@@ -62,9 +198,5 @@ pub fn run(_args: &DemoArgs) -> Result<(), CliError> {
             v.qbar_pa
         ))?;
     }
-    out.line("")?;
-    out.line(
-        "Try: skyward atmos --alt-ft 36089 --json | skyward airspeed --alt-ft 30000 --cas-kt 300",
-    )?;
-    out.finish()
+    Ok(())
 }

@@ -2,6 +2,7 @@
 
 pub mod aircraft;
 pub mod airspeed;
-pub mod b707;
 pub mod atmos;
+pub mod b707;
 pub mod demo;
+pub mod nav;

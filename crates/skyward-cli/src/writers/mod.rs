@@ -18,7 +18,7 @@ pub use self::html::{write_index, Figure};
 #[allow(unused_imports)]
 pub use self::progress::Progress;
 #[allow(unused_imports)]
-pub use self::svg::{write_svg, LineChart, Series, SeriesStyle};
+pub use self::svg::{write_svg, LegendCorner, LineChart, Series, SeriesStyle};
 
 use crate::error::CliError;
 

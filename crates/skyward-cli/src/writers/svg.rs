@@ -91,6 +91,22 @@ pub struct LineChart {
     pub x_range: Option<(f64, f64)>,
     /// Fixed y range `(min, max)`; `None` fits the data with a 5 % margin.
     pub y_range: Option<(f64, f64)>,
+    /// Corner of the legend box (default upper right).
+    pub legend: LegendCorner,
+}
+
+/// Where the legend box goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LegendCorner {
+    /// Upper right (default).
+    #[default]
+    UpperRight,
+    /// Upper left.
+    UpperLeft,
+    /// Lower right.
+    LowerRight,
+    /// Lower left.
+    LowerLeft,
 }
 
 impl LineChart {
@@ -104,6 +120,7 @@ impl LineChart {
             x_reversed: false,
             x_range: None,
             y_range: None,
+            legend: LegendCorner::UpperRight,
         }
     }
 
@@ -252,7 +269,12 @@ fn draw<DB: DrawingBackend>(
     }
     if any_label {
         ctx.configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(match chart.legend {
+                LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
+                LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
+                LegendCorner::LowerRight => SeriesLabelPosition::LowerRight,
+                LegendCorner::LowerLeft => SeriesLabelPosition::LowerLeft,
+            })
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 15))

@@ -310,8 +310,7 @@ pub fn fly<M: AircraftModel + Clone>(
         .autopilot
         .gains
         .unwrap_or_else(|| model.autopilot_gains());
-    let mut flight =
-        AutoFlight::from_trim(model.clone(), env, settings, gains, &t)?;
+    let mut flight = AutoFlight::from_trim(model.clone(), env, settings, gains, &t)?;
     let targets = scenario.targets();
     let steps = (scenario.duration_s / settings.dt_s).round() as usize;
     let every = ((scenario.output_interval_s / settings.dt_s).round() as usize).max(1);

@@ -1,0 +1,55 @@
+//! The closed loop's error type.
+//!
+//! Kept apart from [`NavError`] on purpose: the pure controller's error is `Clone + PartialEq`
+//! (plain data that tests compare), while the closed loop wraps the simulation's and the data
+//! loader's errors, which carry I/O sources and are neither.
+
+use crate::error::NavError;
+use skyward_aircraft::DataError;
+use skyward_batch::BatchError;
+use skyward_sim::SimError;
+
+/// Everything a closed-loop run, scenario, Table 5-3 run or batch can fail with.
+#[derive(Debug, thiserror::Error)]
+pub enum ClosedLoopError {
+    /// The 6-DOF simulation (trim or a step) failed.
+    #[error("simulation: {0}")]
+    Sim(#[from] SimError),
+    /// The navigation controller rejected its configuration or a measurement.
+    #[error("navigation controller: {0}")]
+    Nav(#[from] NavError),
+    /// A scenario or aircraft file could not be read, parsed or validated.
+    #[error(transparent)]
+    Data(#[from] DataError),
+    /// A random input of a batch has bad parameters.
+    #[error("batch: {0}")]
+    Batch(#[from] BatchError),
+    /// A setup value is outside its allowed range.
+    #[error("invalid closed-loop setting {field} = {value}: expected {expected}")]
+    InvalidSetting {
+        /// Field name (unit-suffixed).
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The allowed range, in words.
+        expected: &'static str,
+    },
+    /// The waypoint was not passed within the time limit.
+    #[error(
+        "the waypoint was not passed within {limit_s} s (distance to go {distance_to_go_m:.0} m)"
+    )]
+    Timeout {
+        /// Time limit, s.
+        limit_s: f64,
+        /// Along-course distance to go when the limit was reached, m.
+        distance_to_go_m: f64,
+    },
+    /// One test of the Table 5-3 closed-loop runner failed.
+    #[error("Table 5-3 test {test}: {source}")]
+    TableTest {
+        /// Test name (e.g. `1B`).
+        test: String,
+        /// What went wrong.
+        source: Box<ClosedLoopError>,
+    },
+}

@@ -1,0 +1,446 @@
+//! One closed-loop run: the 6-DOF 707 with the bug-following autopilot flying the 4-D
+//! controller's bugs (seed 000 Chapter V, spec nav4d-707 §9, §10.9 item 8).
+//!
+//! ```text
+//!  trim (level, ψ0) ─► Simulation + Autopilot (or PilotModel)
+//!  every step (dt):   measurements ─► waypoint passed? (along-course distance ≤ 0) ─► stop
+//!  every 1/3 s:       Measurement (+ bias/noise, ChaCha8) ─► NavController::update ─► Guidance
+//!  every step:        bugs ─► AutopilotTargets ─► controls ─► Simulation::step
+//!                     speed:    commanded TAS as Mach above 25,000 ft, CAS below (sim's law)
+//!                     vertical: Altitude(h_sel) in SEG1; VerticalSpeed(−ḣ_C) on the ramp and in
+//!                               SEG3; Altitude(h_wp) once within the capture height of h_wp
+//!                     heading:  bearing to the waypoint corrected for the measured drift
+//! ```
+//! The arrival time is interpolated linearly between the two steps that straddle the fix.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::Serialize;
+use skyward_sim::{
+    trim, Autopilot, AutopilotTargets, Controls, JetTransportSim, Measurements, PilotModel,
+    SimError, Simulation, SpeedTarget, TrimRequest, VerticalTarget,
+};
+
+use crate::arrival_window::WindowStage;
+use crate::closed_loop::error::ClosedLoopError;
+use crate::closed_loop::setup::ClosedLoopSetup;
+use crate::controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};
+use crate::profile::{Route, Segment};
+use crate::speed_command::CockpitSpeed;
+
+/// Inside this distance the heading command is frozen (the bearing to a fix being passed
+/// abeam swings fast; a pilot holds the heading), m.
+const HEADING_FREEZE_M: f64 = 2.0 * 1852.0;
+
+/// One history sample (SI; the CLI writes unit-suffixed columns from these names).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct HistorySample {
+    /// Time, s.
+    pub t_s: f64,
+    /// True along-course distance to go, m.
+    pub distance_to_go_m: f64,
+    /// Altitude, m.
+    pub altitude_m: f64,
+    /// TAS, m/s.
+    pub tas_m_s: f64,
+    /// Cockpit CAS (the run's airspeed law), m/s.
+    pub cas_m_s: f64,
+    /// Mach.
+    pub mach: f64,
+    /// Ground speed, m/s.
+    pub ground_speed_m_s: f64,
+    /// The speed bug as the controller shows it (Mach or CAS).
+    pub commanded_cockpit: CockpitSpeed,
+    /// Commanded TAS, m/s.
+    pub commanded_tas_m_s: f64,
+    /// Commanded descent rate, m/s (positive down).
+    pub commanded_descent_rate_m_s: f64,
+    /// Actual descent rate, m/s (positive down).
+    pub descent_rate_m_s: f64,
+    /// EPTA, s.
+    pub epta_s: f64,
+    /// LPTA, s.
+    pub lpta_s: f64,
+    /// EPTA stage.
+    pub epta_stage: WindowStage,
+    /// LPTA stage.
+    pub lpta_stage: WindowStage,
+    /// Profile segment.
+    pub segment: Segment,
+    /// Planned profile altitude at this distance, m.
+    pub profile_altitude_m: f64,
+    /// EPTA ≤ ATA ≤ LPTA at the last cycle.
+    pub feasible: bool,
+    /// Throttle τ applied.
+    pub throttle_norm: f64,
+    /// Spoiler applied, rad.
+    pub spoiler_rad: f64,
+}
+
+/// The controller's view at the start (first navigation cycle, t = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StartWindow {
+    /// EPTA, s.
+    pub epta_s: f64,
+    /// LPTA, s.
+    pub lpta_s: f64,
+    /// EPTA ≤ ATA ≤ LPTA.
+    pub feasible: bool,
+    /// Predicted arrival error when infeasible (+ late), s; 0 when feasible.
+    pub predicted_miss_s: f64,
+    /// First commanded TAS, m/s.
+    pub commanded_tas_m_s: f64,
+}
+
+/// Arrival at the waypoint (the along-course distance crossing zero).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Arrival {
+    /// Arrival time, s.
+    pub arrival_time_s: f64,
+    /// Arrival − ATA, s (+ late).
+    pub arrival_error_s: f64,
+    /// Cockpit CAS at arrival, m/s.
+    pub arrival_cas_m_s: f64,
+    /// Arrival CAS − the waypoint CAS, m/s.
+    pub airspeed_error_m_s: f64,
+    /// Altitude at arrival, m.
+    pub arrival_altitude_m: f64,
+    /// TAS at arrival, m/s.
+    pub arrival_tas_m_s: f64,
+    /// Lateral miss at the fix (cross-course distance, + right of course), m.
+    pub cross_track_m: f64,
+}
+
+/// A closed-loop run: start window, arrival (if reached), history, and how it ended.
+#[derive(Debug)]
+pub struct ClosedLoopRun {
+    /// The controller's window at the start.
+    pub start: StartWindow,
+    /// Arrival at the waypoint; `None` if the run stopped before.
+    pub arrival: Option<Arrival>,
+    /// History, one sample per output interval from t = 0, plus the arrival instant.
+    pub history: Vec<HistorySample>,
+    /// `Ok` if the waypoint was passed, else the error that stopped the run (history kept).
+    pub outcome: Result<(), ClosedLoopError>,
+}
+
+impl ClosedLoopRun {
+    /// Arrival error, s, if the waypoint was reached.
+    pub fn arrival_error_s(&self) -> Option<f64> {
+        self.arrival.map(|a| a.arrival_error_s)
+    }
+}
+
+/// The autopilot, bare or inside the pilot model.
+enum Flyer {
+    Auto(Box<Autopilot>),
+    Pilot(Box<PilotModel>),
+}
+
+impl Flyer {
+    fn update(
+        &mut self,
+        m: &Measurements,
+        t: &AutopilotTargets,
+        dt_s: f64,
+        flap_rad: f64,
+    ) -> Controls {
+        match self {
+            Flyer::Auto(a) => a.update(m, t, dt_s, flap_rad),
+            Flyer::Pilot(p) => p.update(m, t, dt_s, flap_rad),
+        }
+    }
+}
+
+/// Kinematics of the true state needed by the loop.
+#[derive(Debug, Clone, Copy)]
+struct Snap {
+    t_s: f64,
+    along_m: f64,
+    cross_m: f64,
+    cas_m_s: f64,
+    tas_m_s: f64,
+    altitude_m: f64,
+}
+
+/// Flies `setup` until the waypoint is passed.
+///
+/// # Errors
+/// Setup errors (settings, wind, controller, trim, the first navigation cycle) are returned
+/// directly; errors during the flight end up in [`ClosedLoopRun::outcome`] with the history
+/// so far.
+pub fn run_closed_loop(setup: &ClosedLoopSetup) -> Result<ClosedLoopRun, ClosedLoopError> {
+    setup.check()?;
+    let env = setup.environment()?;
+    let nav = NavController::new(
+        setup.controller.clone(),
+        Route::direct(setup.timed_waypoint()),
+        setup.controller_forecast(),
+    )?;
+    let mut req = TrimRequest::wings_level(setup.initial.altitude_m, setup.initial.speed, 0.0);
+    req.heading_rad = setup.initial.heading_rad;
+    let t = trim(&setup.aircraft, &env, &setup.settings, &req)?;
+    let sim = Simulation::new(
+        setup.aircraft.clone(),
+        env,
+        setup.settings,
+        t.state,
+        t.controls.flap_rad,
+    )?;
+    let m0 = sim.measurements()?;
+    let ap = Autopilot::engage(setup.gains, &m0, &t.controls);
+    let flyer = match setup.pilot {
+        Some(p) => Flyer::Pilot(Box::new(PilotModel::new(ap, p))),
+        None => Flyer::Auto(Box::new(ap)),
+    };
+    let mut flight = Flight {
+        setup,
+        nav,
+        nav_state: NavState::default(),
+        sim,
+        flyer,
+        rng: ChaCha8Rng::seed_from_u64(setup.noise_seed),
+        wp_en: setup.waypoint_en_m(),
+        course: setup.course_rad().sin_cos(),
+        heading_cmd_rad: setup.initial.heading_rad,
+        captured: false,
+        history: Vec::new(),
+        throttle_norm: t.controls.throttle_norm,
+    };
+    let first = flight.navigate(&m0)?;
+    let start = StartWindow {
+        epta_s: first.epta_s,
+        lpta_s: first.lpta_s,
+        feasible: first.feasible,
+        predicted_miss_s: first.predicted_miss_s,
+        commanded_tas_m_s: first.commanded_tas_m_s,
+    };
+    let (arrival, outcome) = match flight.fly(first) {
+        Ok(a) => (Some(a), Ok(())),
+        Err(e) => (None, Err(e)),
+    };
+    Ok(ClosedLoopRun {
+        start,
+        arrival,
+        history: flight.history,
+        outcome,
+    })
+}
+
+struct Flight<'a> {
+    setup: &'a ClosedLoopSetup,
+    nav: NavController,
+    nav_state: NavState,
+    sim: Simulation<JetTransportSim>,
+    flyer: Flyer,
+    rng: ChaCha8Rng,
+    wp_en: (f64, f64),
+    /// (sin, cos) of the inbound course.
+    course: (f64, f64),
+    heading_cmd_rad: f64,
+    captured: bool,
+    history: Vec<HistorySample>,
+    throttle_norm: f64,
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let t = (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI);
+    t - std::f64::consts::PI
+}
+
+impl Flight<'_> {
+    fn gauss(&mut self, sd: f64) -> f64 {
+        if sd > 0.0 {
+            let z: f64 = StandardNormal.sample(&mut self.rng);
+            sd * z
+        } else {
+            0.0
+        }
+    }
+
+    /// True ground velocity (north, east), m/s.
+    fn ground_velocity_ne(&self) -> (f64, f64) {
+        let x = &self.sim.state;
+        let v = x.air_velocity_ned_m_s()
+            + self
+                .sim
+                .env
+                .wind
+                .velocity_ned_m_s(x.altitude_m(), self.sim.t_s);
+        (v.x, v.y)
+    }
+
+    fn snap(&self, m: &Measurements) -> Snap {
+        let (s, c) = self.course;
+        let (de, dn) = (self.wp_en.0 - m.east_m, self.wp_en.1 - m.north_m);
+        Snap {
+            t_s: m.t_s,
+            along_m: de * s + dn * c,
+            // Right of course = positive: position relative to the fix, across the course.
+            cross_m: -(de * c - dn * s),
+            cas_m_s: m.cas_m_s,
+            tas_m_s: m.tas_m_s,
+            altitude_m: m.altitude_m,
+        }
+    }
+
+    /// A navigation cycle with measurement errors; also updates the heading command.
+    fn navigate(&mut self, m: &Measurements) -> Result<Guidance, ClosedLoopError> {
+        let e = self.setup.errors;
+        let (s, c) = self.course;
+        let pos_bias = e.position_m.bias;
+        let east_m = m.east_m + pos_bias * s + self.gauss(e.position_m.sd);
+        let north_m = m.north_m + pos_bias * c + self.gauss(e.position_m.sd);
+        let altitude_m = m.altitude_m + e.altitude_m.bias + self.gauss(e.altitude_m.sd);
+        let tas_m_s = m.tas_m_s + e.airspeed_m_s.bias + self.gauss(e.airspeed_m_s.sd);
+        let (vn, ve) = self.ground_velocity_ne();
+        let track_rad = ve.atan2(vn);
+        let meas = Measurement {
+            t_s: m.t_s,
+            fix: HorizontalFix::Position { east_m, north_m },
+            altitude_m,
+            tas_m_s,
+            ground_speed_m_s: self.setup.wind_aware.then_some(vn.hypot(ve)),
+            track_rad: self.setup.wind_aware.then_some(track_rad),
+        };
+        let g = self.nav.update(&mut self.nav_state, &meas)?;
+        let (de, dn) = (self.wp_en.0 - east_m, self.wp_en.1 - north_m);
+        if de.hypot(dn) > HEADING_FREEZE_M {
+            let crab = wrap_pi(track_rad - m.heading_rad);
+            self.heading_cmd_rad = wrap_pi(de.atan2(dn) - crab);
+        }
+        Ok(g)
+    }
+
+    fn due(&self, t_s: f64) -> bool {
+        self.nav_state.last.is_none() || t_s >= self.nav_state.next_cycle_s - 1e-6
+    }
+
+    /// Autopilot targets from the bugs.
+    fn targets(&mut self, g: &Guidance, m: &Measurements) -> Result<AutopilotTargets, SimError> {
+        let air = self
+            .sim
+            .env
+            .atmosphere
+            .at(m.altitude_m)
+            .map_err(|source| SimError::Atmosphere { t_s: m.t_s, source })?;
+        // The commanded TAS in the simulation's cockpit law (for the seed settings this is the
+        // controller's own bug value to < 0.1 %), in the bug's mode.
+        let mach = g.commanded_tas_m_s / air.speed_of_sound_m_s;
+        let speed = match g.cockpit {
+            CockpitSpeed::Mach(_) => SpeedTarget::Mach(mach),
+            CockpitSpeed::CasMS(_) => {
+                SpeedTarget::Cas(self.sim.settings.airspeed_law.cas_from_mach_m_s(mach, &air))
+            }
+        };
+        let h_wp = self.setup.waypoint.altitude_m;
+        let vertical = match g.segment {
+            Segment::Cruise if !self.captured => VerticalTarget::Altitude(g.target_altitude_m),
+            _ => {
+                if m.altitude_m - h_wp < self.setup.altitude_capture_m {
+                    self.captured = true;
+                }
+                if self.captured {
+                    VerticalTarget::Altitude(h_wp)
+                } else {
+                    VerticalTarget::VerticalSpeed(-g.commanded_descent_rate_m_s)
+                }
+            }
+        };
+        Ok(AutopilotTargets {
+            speed,
+            vertical,
+            heading_rad: self.heading_cmd_rad,
+        })
+    }
+
+    fn record(&mut self, m: &Measurements, s: &Snap, g: &Guidance) {
+        let (vn, ve) = self.ground_velocity_ne();
+        let c = self.sim.applied_controls;
+        self.history.push(HistorySample {
+            t_s: m.t_s,
+            distance_to_go_m: s.along_m,
+            altitude_m: m.altitude_m,
+            tas_m_s: m.tas_m_s,
+            cas_m_s: m.cas_m_s,
+            mach: m.mach,
+            ground_speed_m_s: vn.hypot(ve),
+            commanded_cockpit: g.cockpit,
+            commanded_tas_m_s: g.commanded_tas_m_s,
+            commanded_descent_rate_m_s: g.commanded_descent_rate_m_s,
+            descent_rate_m_s: -m.climb_rate_m_s,
+            epta_s: g.epta_s,
+            lpta_s: g.lpta_s,
+            epta_stage: g.epta_stage,
+            lpta_stage: g.lpta_stage,
+            segment: g.segment,
+            profile_altitude_m: g.target_altitude_m,
+            feasible: g.feasible,
+            throttle_norm: if m.t_s == 0.0 {
+                self.throttle_norm
+            } else {
+                c.throttle_norm
+            },
+            spoiler_rad: c.spoiler_rad,
+        });
+    }
+
+    fn fly(&mut self, first: Guidance) -> Result<Arrival, ClosedLoopError> {
+        let setup = self.setup;
+        let dt_s = self.sim.settings.dt_s;
+        let bias = setup.errors.airspeed_m_s.bias;
+        let mut g = first;
+        let mut next_output_s = 0.0;
+        let mut prev: Option<Snap> = None;
+        loop {
+            let m = self.sim.measurements()?;
+            let s = self.snap(&m);
+            if let (Some(p), true) = (prev, s.along_m <= 0.0) {
+                let f = if p.along_m - s.along_m > 0.0 {
+                    p.along_m / (p.along_m - s.along_m)
+                } else {
+                    1.0
+                };
+                let lerp = |a: f64, b: f64| a + f * (b - a);
+                let arrival_time_s = lerp(p.t_s, s.t_s);
+                let cas = lerp(p.cas_m_s, s.cas_m_s);
+                self.record(&m, &s, &g);
+                return Ok(Arrival {
+                    arrival_time_s,
+                    arrival_error_s: arrival_time_s - setup.waypoint.ata_s,
+                    arrival_cas_m_s: cas,
+                    airspeed_error_m_s: cas - setup.waypoint.cas_m_s,
+                    arrival_altitude_m: lerp(p.altitude_m, s.altitude_m),
+                    arrival_tas_m_s: lerp(p.tas_m_s, s.tas_m_s),
+                    cross_track_m: lerp(p.cross_m, s.cross_m),
+                });
+            }
+            if m.t_s > setup.time_limit_s {
+                return Err(ClosedLoopError::Timeout {
+                    limit_s: setup.time_limit_s,
+                    distance_to_go_m: s.along_m,
+                });
+            }
+            if prev.is_some() && self.due(m.t_s) {
+                g = self.navigate(&m)?;
+            }
+            let targets = self.targets(&g, &m)?;
+            if m.t_s >= next_output_s - 1e-9 {
+                self.record(&m, &s, &g);
+                next_output_s += setup.output_interval_s;
+            }
+            // The indicator the autopilot/pilot flies by carries the airspeed bias.
+            let mut shown = m;
+            if bias != 0.0 && m.tas_m_s > 1.0 {
+                let r = (m.tas_m_s + bias) / m.tas_m_s;
+                shown.tas_m_s *= r;
+                shown.cas_m_s *= r;
+                shown.mach *= r;
+            }
+            let u = self.flyer.update(&shown, &targets, dt_s, self.sim.flap_rad);
+            self.sim.step(&u, m.cas_m_s)?;
+            prev = Some(s);
+        }
+    }
+}
