@@ -190,7 +190,8 @@ mod demo {
 
     #[test]
     fn demo_runs_and_prints_the_tour() {
-        let (stdout, _) = run(&["demo"], 0);
+        let out = std::env::temp_dir().join(format!("skyward-demo-tour-{}", std::process::id()));
+        let (stdout, _) = run(&["demo", "--out", out.to_str().unwrap()], 0);
         assert!(stdout.contains("US Standard Atmosphere 1976"));
         assert!(stdout.contains("Airspeeds"));
     }
@@ -509,5 +510,256 @@ mod b707 {
         let (_, stderr) = run(&["b707", "trim", "--alt-ft", "35000", "--mach", "0.95"], 1);
         assert!(stderr.contains("cannot trim"), "{stderr}");
         assert!(stderr.contains("throttle"), "{stderr}");
+    }
+}
+
+mod nav {
+    use super::*;
+
+    fn tmp(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("skyward-nav-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    const TEST_1A: &str = "../../examples/nav/test-1a.toml";
+
+    #[test]
+    fn run_json_contract_csv_and_svg() {
+        let csv = tmp("1a.csv");
+        let svg = tmp("plots");
+        let (stdout, _) = run(
+            &[
+                "nav",
+                "run",
+                TEST_1A,
+                "--json",
+                "--csv",
+                csv.to_str().unwrap(),
+                "--svg",
+                svg.to_str().unwrap(),
+            ],
+            0,
+        );
+        let v: Value = serde_json::from_str(&stdout).unwrap();
+        for key in [
+            "epta_s",
+            "lpta_s",
+            "ata_s",
+            "arrival_time_s",
+            "arrival_error_s",
+            "arrival_cas_kt",
+            "airspeed_error_kt",
+            "arrival_altitude_ft",
+            "feasible",
+        ] {
+            assert!(v.get(key).is_some(), "missing {key}: {v}");
+        }
+        // Thesis test 1A: EPTA 17+10, LPTA 26+10 (Table 5-3), table-calibrated profile.
+        assert!(
+            (v["epta_s"].as_f64().unwrap() - 1030.0).abs() <= 10.0,
+            "{v}"
+        );
+        assert!(
+            (v["lpta_s"].as_f64().unwrap() - 1570.0).abs() <= 10.0,
+            "{v}"
+        );
+        assert!(v["arrival_error_s"].as_f64().unwrap().abs() <= 15.0);
+        assert!(v["airspeed_error_kt"].as_f64().unwrap().abs() <= 10.0);
+        assert_eq!(v["feasible"], true);
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let header = text.lines().next().unwrap();
+        for col in [
+            "time_s",
+            "distance_to_go_nmi",
+            "altitude_ft",
+            "tas_kt",
+            "cas_kt",
+            "mach",
+            "commanded_tas_kt",
+            "commanded_descent_rate_ft_min",
+            "descent_rate_ft_min",
+            "epta_s",
+            "lpta_s",
+            "epta_stage",
+            "segment",
+        ] {
+            assert!(header.split(',').any(|c| c == col), "missing column {col}");
+        }
+        for f in ["window.svg", "vertical.svg", "speed.svg"] {
+            let s = std::fs::read_to_string(svg.join(f)).unwrap();
+            assert!(
+                s.contains("<svg") && s.contains("EPTA") || f != "window.svg",
+                "{f}"
+            );
+        }
+    }
+
+    #[test]
+    fn infeasible_ata_is_flagged_with_the_predicted_miss_and_the_run_completes() {
+        let text = std::fs::read_to_string(TEST_1A)
+            .unwrap()
+            .replace("assigned_time_s = 1320.0", "assigned_time_s = 700.0");
+        let path = tmp("early.toml");
+        std::fs::write(&path, text).unwrap();
+        let v = json(&["nav", "run", path.to_str().unwrap(), "--json"]);
+        assert_eq!(v["feasible"], false);
+        let miss = v["predicted_miss_s"].as_f64().unwrap();
+        let epta = v["epta_s"].as_f64().unwrap();
+        // Asked for 700 s, the earliest possible is EPTA: the predicted miss is EPTA − ATA (late).
+        assert!((miss - (epta - 700.0)).abs() < 1.0, "{v}");
+        assert_eq!(v["completed"], true);
+        assert!(v["arrival_error_s"].as_f64().unwrap() > 0.5 * miss, "{v}");
+    }
+
+    #[test]
+    fn table_5_3_json_has_fifteen_tests_within_the_acceptance() {
+        let v = json(&["nav", "table-5-3", "--json"]);
+        let rows = v.as_array().unwrap();
+        assert_eq!(rows.len(), 15);
+        for r in rows {
+            for key in [
+                "test",
+                "distance_nmi",
+                "epta_s",
+                "lpta_s",
+                "thesis_epta_s",
+                "thesis_lpta_s",
+                "ata_s",
+                "arrival_error_s",
+                "thesis_arrival_error_s",
+                "airspeed_error_kt",
+            ] {
+                assert!(r.get(key).is_some(), "{key}");
+            }
+            if r["valid_in_thesis"] == true {
+                assert!(r["arrival_error_s"].as_f64().unwrap().abs() <= 15.0, "{r}");
+                assert!(
+                    r["airspeed_error_kt"].as_f64().unwrap().abs() <= 10.0,
+                    "{r}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn batch_is_identical_on_one_and_two_threads() {
+        let args = [
+            "nav",
+            "batch",
+            "../../examples/nav/monte-carlo.toml",
+            "--runs",
+            "6",
+            "--seed",
+            "7",
+            "--json",
+        ];
+        let one = skyward()
+            .args(args)
+            .env("RAYON_NUM_THREADS", "1")
+            .output()
+            .unwrap();
+        let two = skyward()
+            .args(args)
+            .env("RAYON_NUM_THREADS", "2")
+            .output()
+            .unwrap();
+        assert_eq!(
+            one.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&one.stderr)
+        );
+        assert_eq!(one.stdout, two.stdout);
+        let v: Value = serde_json::from_slice(&one.stdout).unwrap();
+        for key in [
+            "runs",
+            "mean_error_s",
+            "sd_error_s",
+            "worst_error_s",
+            "within_10s_fraction",
+        ] {
+            assert!(v.get(key).is_some(), "{key}");
+        }
+        assert_eq!(
+            v["runs"].as_u64().unwrap() + v["failed_runs"].as_u64().unwrap(),
+            6
+        );
+        let other = json(&[
+            "nav",
+            "batch",
+            "../../examples/nav/monte-carlo.toml",
+            "--runs",
+            "6",
+            "--seed",
+            "8",
+            "--json",
+        ]);
+        assert_ne!(v["mean_error_s"], other["mean_error_s"]);
+    }
+
+    #[test]
+    fn bad_scenarios_exit_2_naming_the_field() {
+        let base = std::fs::read_to_string(TEST_1A).unwrap();
+        for (name, text, needle) in [
+            (
+                "typo.toml",
+                base.replace("distance_nmi", "distanse_nmi"),
+                "distanse_nmi",
+            ),
+            (
+                "type.toml",
+                base.replace("assigned_time_s = 1320.0", "assigned_time_s = \"soon\""),
+                "waypoint.assigned_time_s",
+            ),
+            (
+                "profile.toml",
+                base.replace("table-calibrated", "fast"),
+                "controller.profile",
+            ),
+            (
+                "aircraft.toml",
+                base.replace("file = \"b707-320b\"", "file = \"no-such-plane.toml\""),
+                "no-such-plane.toml",
+            ),
+        ] {
+            let path = tmp(name);
+            std::fs::write(&path, text).unwrap();
+            let (_, stderr) = run(&["nav", "run", path.to_str().unwrap()], 2);
+            assert!(stderr.contains(needle), "{name}: {stderr}");
+        }
+        let (_, stderr) = run(&["nav", "batch", TEST_1A], 2);
+        assert!(stderr.contains("[random]"), "{stderr}");
+    }
+
+    #[test]
+    fn demo_writes_plots_and_an_index() {
+        let out = tmp("demo");
+        let (stdout, _) = run(&["demo", "--out", out.to_str().unwrap()], 0);
+        assert!(stdout.contains("index.html"), "{stdout}");
+        let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+        for f in ["window.svg", "vertical.svg", "speed.svg", "table_5_1.svg"] {
+            assert!(out.join(f).exists(), "{f}");
+            assert!(html.contains(f), "{f} not in index");
+        }
+    }
+
+    #[test]
+    fn wrong_wind_forecast_and_a_delayed_pilot_still_meet_the_time() {
+        // examples/nav/headwind.toml: 40-kt headwind forecast as 10 kt (30-kt error).
+        let v = json(&["nav", "run", "../../examples/nav/headwind.toml", "--json"]);
+        assert_eq!(v["feasible"], true);
+        assert!(v["arrival_error_s"].as_f64().unwrap().abs() <= 15.0, "{v}");
+        // The same with the §9 pilot: 1-s reaction delay, ±2 kt dead band, 3 Hz display.
+        let text = std::fs::read_to_string("../../examples/nav/headwind.toml").unwrap()
+            + "\n[pilot]\nreaction_delay_s = 1.0\nspeed_dead_band_kt = 2.0\ndisplay_interval_s = 0.333333\n";
+        let path = tmp("pilot.toml");
+        std::fs::write(&path, text).unwrap();
+        let v = json(&["nav", "run", path.to_str().unwrap(), "--json"]);
+        assert!(v["arrival_error_s"].as_f64().unwrap().abs() <= 15.0, "{v}");
+        assert!(
+            v["airspeed_error_kt"].as_f64().unwrap().abs() <= 10.0,
+            "{v}"
+        );
     }
 }

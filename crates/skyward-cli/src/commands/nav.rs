@@ -299,11 +299,8 @@ pub fn write_plots(dir: &Path, run: &ClosedLoopRun, ata_s: f64) -> Result<Vec<Fi
 fn print_run_summary(out: &mut Stdout, v: &Value) -> Result<(), CliError> {
     let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
     let mmss = |t: f64| {
-        format!(
-            "{}+{:02.0}",
-            (t / 60.0).floor(),
-            t - 60.0 * (t / 60.0).floor()
-        )
+        let s = t.round();
+        format!("{}+{:02}", (s / 60.0).floor(), s.rem_euclid(60.0) as u32)
     };
     out.line(&format!(
         "window at the start: EPTA {} ({:.1} s), LPTA {} ({:.1} s); ATA {} ({:.0} s) — {}",
