@@ -750,6 +750,14 @@ mod nav {
         let v = json(&["nav", "run", "../../examples/nav/headwind.toml", "--json"]);
         assert_eq!(v["feasible"], true);
         assert!(v["arrival_error_s"].as_f64().unwrap().abs() <= 15.0, "{v}");
+        // A layered jet forecast 30 % too weak, wind-aware controller.
+        let v = json(&[
+            "nav",
+            "run",
+            "../../examples/nav/wind-layers.toml",
+            "--json",
+        ]);
+        assert!(v["arrival_error_s"].as_f64().unwrap().abs() <= 15.0, "{v}");
         // The same with the §9 pilot: 1-s reaction delay, ±2 kt dead band, 3 Hz display.
         let text = std::fs::read_to_string("../../examples/nav/headwind.toml").unwrap()
             + "\n[pilot]\nreaction_delay_s = 1.0\nspeed_dead_band_kt = 2.0\ndisplay_interval_s = 0.333333\n";
@@ -760,6 +768,24 @@ mod nav {
         assert!(
             v["airspeed_error_kt"].as_f64().unwrap().abs() <= 10.0,
             "{v}"
+        );
+    }
+}
+
+#[test]
+fn architecture_lists_every_workspace_crate() {
+    let manifest = std::fs::read_to_string("../../Cargo.toml").unwrap();
+    let arch = std::fs::read_to_string("../../ARCHITECTURE.md").unwrap();
+    let members: Vec<&str> = manifest
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("\"crates/"))
+        .map(|l| l.trim_end_matches("\",").trim_end_matches('"'))
+        .collect();
+    assert!(members.len() >= 7, "{members:?}");
+    for m in members {
+        assert!(
+            arch.contains(&format!("`{m}`")),
+            "ARCHITECTURE.md does not list {m}"
         );
     }
 }
