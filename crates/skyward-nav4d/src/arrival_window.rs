@@ -385,7 +385,7 @@ mod tests {
             tan_gamma: cfg.tan_gamma(),
             tolerance_m: cfg.tolerance_m(),
             reaction_distance_m: cfg.reaction_distance_m(),
-            breakpoint_m: ft(cfg.vmax_breakpoint_ft),
+            breakpoint_m: cfg.speed_limits().vmax_break_altitude_m,
             average,
             search_resolution_m_s: cfg.search_resolution_m_s(),
             search_max_passes: cfg.search_max_passes,
@@ -396,18 +396,18 @@ mod tests {
     fn max_peaks(cfg: &ControllerConfig, h_ft: f64) -> Peaks {
         let l = cfg.speed_limits();
         Peaks {
-            current_m_s: l.vmax_m_s(ft(h_ft)),
-            breakpoint_m_s: l.vmax_m_s(ft(25_000.0)),
-            waypoint_m_s: l.vmax_m_s(ft(10_000.0)),
+            current_m_s: l.max_tas_m_s(ft(h_ft)),
+            breakpoint_m_s: l.max_tas_m_s(ft(25_000.0)),
+            waypoint_m_s: l.max_tas_m_s(ft(10_000.0)),
         }
     }
 
     fn min_peaks(cfg: &ControllerConfig, h_ft: f64) -> Peaks {
         let l = cfg.speed_limits();
         Peaks {
-            current_m_s: l.vmin_m_s(ft(h_ft)),
-            breakpoint_m_s: l.vmin_m_s(ft(25_000.0)),
-            waypoint_m_s: l.vmin_m_s(ft(10_000.0)),
+            current_m_s: l.min_tas_m_s(ft(h_ft)),
+            breakpoint_m_s: l.min_tas_m_s(ft(25_000.0)),
+            waypoint_m_s: l.min_tas_m_s(ft(10_000.0)),
         }
     }
 

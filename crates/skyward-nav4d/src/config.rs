@@ -84,20 +84,29 @@ pub struct ControllerConfig {
     pub tolerance_ft: f64,
     /// Reaction distance of stage 3, ft (listing REACT 2,000).
     pub reaction_distance_ft: f64,
+    /// MIMAS speed lines (spec §7.2). Each of the six `vmin_*`/`vmax_*` fields is an optional
+    /// override; absent fields come from the base lines — the aircraft file's `[envelope]` in a
+    /// closed-loop run ([`ControllerConfig::base_limits`]), else the listing words
+    /// ([`SpeedLimits::SEED000_LISTING`]).
+    ///
     /// V_min at sea level, ft/s (decoded 261.94).
-    pub vmin_sl_ft_s: f64,
+    pub vmin_sl_ft_s: Option<f64>,
     /// V_min slope, kt per ft (decoded 0.005466).
-    pub vmin_slope_kt_per_ft: f64,
+    pub vmin_slope_kt_per_ft: Option<f64>,
     /// V_max breakpoint altitude, ft (25,000; also eq 4-6's breakpoint).
-    pub vmax_breakpoint_ft: f64,
+    pub vmax_breakpoint_ft: Option<f64>,
     /// V_max at the breakpoint, ft/s (decoded 874.19).
-    pub vmax_at_breakpoint_ft_s: f64,
+    pub vmax_at_breakpoint_ft_s: Option<f64>,
     /// V_max slope below the breakpoint, kt per ft (decoded +0.008932).
-    pub vmax_slope_below_kt_per_ft: f64,
+    pub vmax_slope_below_kt_per_ft: Option<f64>,
     /// V_max slope above the breakpoint, kt per ft (decoded −0.002399; §11 item 1).
-    pub vmax_slope_above_kt_per_ft: f64,
+    pub vmax_slope_above_kt_per_ft: Option<f64>,
     /// Breakpoint speeds in eq 4-6 (`"mimas"` or `"listing-constant"`; §11 item 2).
     pub breakpoint_speeds: BreakpointSpeeds,
+    /// Base MIMAS lines under the overrides (not a file field: the closed loop sets it to
+    /// the aircraft's envelope). `None`: [`SpeedLimits::SEED000_LISTING`].
+    #[serde(skip)]
+    pub base_limits: Option<SpeedLimits>,
     /// Exponent of the eq 4-8 weights (2 = squared; 1 = linear fallback; §11 item 3).
     pub command_exponent: f64,
     /// Stage-3 extremes (`"listing"` or `"text"`; §11 item 5).
@@ -129,12 +138,13 @@ impl Default for ControllerConfig {
             lookahead_s: 32.0,
             tolerance_ft: 800.0,
             reaction_distance_ft: 2_000.0,
-            vmin_sl_ft_s: 261.94,
-            vmin_slope_kt_per_ft: 0.005466,
-            vmax_breakpoint_ft: 25_000.0,
-            vmax_at_breakpoint_ft_s: 874.19,
-            vmax_slope_below_kt_per_ft: 0.008932,
-            vmax_slope_above_kt_per_ft: -0.002399,
+            vmin_sl_ft_s: None,
+            vmin_slope_kt_per_ft: None,
+            vmax_breakpoint_ft: None,
+            vmax_at_breakpoint_ft_s: None,
+            vmax_slope_below_kt_per_ft: None,
+            vmax_slope_above_kt_per_ft: None,
+            base_limits: None,
             breakpoint_speeds: BreakpointSpeeds::Mimas,
             command_exponent: 2.0,
             stage3_extremes: Stage3Extremes::Listing,
@@ -212,41 +222,34 @@ impl ControllerConfig {
             self.reaction_distance_ft >= 0.0,
             ">= 0",
         );
-        check(
-            "vmin_sl_ft_s",
-            self.vmin_sl_ft_s,
-            self.vmin_sl_ft_s > 0.0,
-            "> 0",
-        );
-        check(
-            "vmin_slope_kt_per_ft",
-            self.vmin_slope_kt_per_ft,
-            true,
-            "finite",
-        );
-        check(
-            "vmax_breakpoint_ft",
-            self.vmax_breakpoint_ft,
-            self.vmax_breakpoint_ft >= 0.0,
-            ">= 0",
-        );
+        if let Some(v) = self.vmin_sl_ft_s {
+            check("vmin_sl_ft_s", v, v > 0.0, "> 0");
+        }
+        for (name, value) in [
+            ("vmin_slope_kt_per_ft", self.vmin_slope_kt_per_ft),
+            (
+                "vmax_slope_below_kt_per_ft",
+                self.vmax_slope_below_kt_per_ft,
+            ),
+            (
+                "vmax_slope_above_kt_per_ft",
+                self.vmax_slope_above_kt_per_ft,
+            ),
+        ] {
+            if let Some(v) = value {
+                check(name, v, true, "finite");
+            }
+        }
+        if let Some(v) = self.vmax_breakpoint_ft {
+            check("vmax_breakpoint_ft", v, v >= 0.0, ">= 0");
+        }
+        let lines = self.speed_limits();
+        let vmax_bp_ft_s = lines.vmax_break_m_s / M_PER_FT;
         check(
             "vmax_at_breakpoint_ft_s",
-            self.vmax_at_breakpoint_ft_s,
-            self.vmax_at_breakpoint_ft_s > self.vmin_sl_ft_s,
+            vmax_bp_ft_s,
+            lines.vmax_break_m_s > lines.vmin_sl_m_s,
             "> vmin_sl_ft_s",
-        );
-        check(
-            "vmax_slope_below_kt_per_ft",
-            self.vmax_slope_below_kt_per_ft,
-            true,
-            "finite",
-        );
-        check(
-            "vmax_slope_above_kt_per_ft",
-            self.vmax_slope_above_kt_per_ft,
-            true,
-            "finite",
         );
         check(
             "command_exponent",
@@ -294,15 +297,26 @@ impl ControllerConfig {
         }
     }
 
-    /// The MIMAS lines in SI.
+    /// The MIMAS lines in SI: the base lines with this configuration's overrides.
     pub fn speed_limits(&self) -> SpeedLimits {
+        let b = self.base_limits.unwrap_or(SpeedLimits::SEED000_LISTING);
         SpeedLimits {
-            vmin_sl_m_s: self.vmin_sl_ft_s * M_PER_FT,
-            vmin_slope_per_s: kt_per_ft_to_per_s(self.vmin_slope_kt_per_ft),
-            vmax_breakpoint_m: self.vmax_breakpoint_ft * M_PER_FT,
-            vmax_at_breakpoint_m_s: self.vmax_at_breakpoint_ft_s * M_PER_FT,
-            vmax_slope_below_per_s: kt_per_ft_to_per_s(self.vmax_slope_below_kt_per_ft),
-            vmax_slope_above_per_s: kt_per_ft_to_per_s(self.vmax_slope_above_kt_per_ft),
+            vmin_sl_m_s: self.vmin_sl_ft_s.map_or(b.vmin_sl_m_s, |v| v * M_PER_FT),
+            vmin_slope_per_s: self
+                .vmin_slope_kt_per_ft
+                .map_or(b.vmin_slope_per_s, kt_per_ft_to_per_s),
+            vmax_break_altitude_m: self
+                .vmax_breakpoint_ft
+                .map_or(b.vmax_break_altitude_m, |v| v * M_PER_FT),
+            vmax_break_m_s: self
+                .vmax_at_breakpoint_ft_s
+                .map_or(b.vmax_break_m_s, |v| v * M_PER_FT),
+            vmax_slope_below_per_s: self
+                .vmax_slope_below_kt_per_ft
+                .map_or(b.vmax_slope_below_per_s, kt_per_ft_to_per_s),
+            vmax_slope_above_per_s: self
+                .vmax_slope_above_kt_per_ft
+                .map_or(b.vmax_slope_above_per_s, kt_per_ft_to_per_s),
         }
     }
 
@@ -351,8 +365,8 @@ impl ControllerConfig {
         match self.breakpoint_speeds {
             BreakpointSpeeds::Mimas => {
                 let l = self.speed_limits();
-                let h = l.vmax_breakpoint_m;
-                (l.vmax_m_s(h), l.vmin_m_s(h))
+                let h = l.vmax_break_altitude_m;
+                (l.max_tas_m_s(h), l.min_tas_m_s(h))
             }
             // Listing words reset every cycle: 901.25 ft/s (534.0 KTAS), 481.1 ft/s (285.0 KTAS).
             BreakpointSpeeds::ListingConstant => (901.25 * M_PER_FT, 481.1 * M_PER_FT),

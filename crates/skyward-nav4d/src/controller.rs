@@ -140,7 +140,7 @@ impl NavController {
             tan_gamma: config.tan_gamma(),
             tolerance_m: config.tolerance_m(),
             reaction_distance_m: config.reaction_distance_m(),
-            breakpoint_m: config.speed_limits().vmax_breakpoint_m,
+            breakpoint_m: config.speed_limits().vmax_break_altitude_m,
             average: DescentAverage::BreakpointWeighted,
             search_resolution_m_s: config.search_resolution_m_s(),
             search_max_passes: config.search_max_passes,
@@ -250,12 +250,12 @@ impl NavController {
         let inputs = WindowInputs::from_profile(&profile, d_m, h, v, track_rad);
         let (v25max, v25min) = self.config.breakpoint_speeds_m_s();
         let max_peaks = Peaks {
-            current_m_s: self.limits.vmax_m_s(h),
+            current_m_s: self.limits.max_tas_m_s(h),
             breakpoint_m_s: v25max,
             waypoint_m_s: profile.vmax_waypoint_m_s,
         };
         let min_peaks = Peaks {
-            current_m_s: self.limits.vmin_m_s(h),
+            current_m_s: self.limits.min_tas_m_s(h),
             breakpoint_m_s: v25min,
             waypoint_m_s: profile.vmin_waypoint_m_s,
         };

@@ -143,8 +143,8 @@ impl DescentProfile {
             decel_segment_m: cfg.decel_segment_m(),
             tan_gamma: 1.0 / cot,
             cot_gamma: cot,
-            vmax_waypoint_m_s: limits.vmax_m_s(h_wp),
-            vmin_waypoint_m_s: limits.vmin_m_s(h_wp),
+            vmax_waypoint_m_s: limits.max_tas_m_s(h_wp),
+            vmin_waypoint_m_s: limits.min_tas_m_s(h_wp),
         }
     }
 

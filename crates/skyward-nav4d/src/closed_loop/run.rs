@@ -173,8 +173,14 @@ struct Snap {
 pub fn run_closed_loop(setup: &ClosedLoopSetup) -> Result<ClosedLoopRun, ClosedLoopError> {
     setup.check()?;
     let env = setup.environment()?;
+    // The controller's MIMAS lines are the aircraft file's `[envelope]` unless the scenario's
+    // `[controller]` overrides them.
+    let mut config = setup.controller.clone();
+    config
+        .base_limits
+        .get_or_insert(setup.aircraft.aircraft.envelope);
     let nav = NavController::new(
-        setup.controller.clone(),
+        config,
         Route::direct(setup.timed_waypoint()),
         setup.controller_forecast(),
     )?;
