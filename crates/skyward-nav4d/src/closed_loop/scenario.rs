@@ -39,8 +39,7 @@ use skyward_batch::RandomInput;
 use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_to_m, kt_to_m_s, nmi_to_m};
 use skyward_sim::{
-    AirspeedLaw, AutopilotGains, JetTransportSim, PilotImperfections, SimSettings, TrimSpeed,
-    G_SEED000_M_S2,
+    AirspeedLaw, AutopilotGains, PilotImperfections, SimSettings, TrimSpeed, G_SEED000_M_S2,
 };
 
 use crate::closed_loop::error::ClosedLoopError;
@@ -100,16 +99,8 @@ fn default_capture_ft() -> f64 {
     50.0
 }
 
-/// `[aircraft]`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AircraftSection {
-    /// Aircraft file relative to the scenario file, or a bundled name (`"b707-320b"`).
-    pub file: String,
-    /// Gross weight, lb (default: the file's).
-    #[serde(default)]
-    pub weight_lb: Option<f64>,
-}
+/// `[aircraft]`: the same section as every scenario file's.
+pub use skyward_sim::runs::fly::ScenarioAircraft as AircraftSection;
 
 /// `[initial]`: exactly one of `mach`, `cas_kt`, `tas_kt`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -515,24 +506,10 @@ impl NavScenario {
     /// # Errors
     /// [`ClosedLoopError::Data`] if the aircraft cannot be loaded; wind errors.
     pub fn setup(&self, scenario_dir: &Path) -> Result<ClosedLoopSetup, ClosedLoopError> {
-        let rel = scenario_dir.join(&self.aircraft.file);
-        let name = if rel.exists() {
-            rel.display().to_string()
-        } else {
-            self.aircraft.file.clone()
-        };
-        let mut aircraft =
-            JetTransportSim::new(skyward_aircraft::catalog::load_jet_transport(&name)?);
-        if let Some(w) = self.aircraft.weight_lb {
-            aircraft = aircraft.with_weight_lb(w);
-        }
+        let aircraft = self.aircraft.load(scenario_dir)?;
         let i = &self.initial;
-        let speed = match (i.mach, i.cas_kt, i.tas_kt) {
-            (Some(m), _, _) => TrimSpeed::Mach(m),
-            (None, Some(c), _) => TrimSpeed::Cas(kt_to_m_s(c)),
-            (None, None, Some(t)) => TrimSpeed::Tas(kt_to_m_s(t)),
-            _ => TrimSpeed::Mach(0.8),
-        };
+        let speed = skyward_sim::runs::fly::initial_speed(i.mach, i.cas_kt, i.tas_kt)
+            .unwrap_or(TrimSpeed::Mach(0.8));
         let initial = InitialCondition {
             altitude_m: ft_to_m(i.altitude_ft),
             speed,

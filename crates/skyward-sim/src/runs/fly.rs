@@ -51,15 +51,60 @@ fn default_output_interval_s() -> f64 {
     1.0
 }
 
-/// `[aircraft]`.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+/// `[aircraft]` of any scenario file (`b707 fly`, `nav run`): which aircraft, at what weight.
+#[derive(Debug, Clone, PartialEq, Deserialize, serde::Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioAircraft {
-    /// Aircraft file, relative to the scenario file (or absolute).
+    /// Aircraft file relative to the scenario file (or absolute), or a bundled name
+    /// (`"b707-320b"`) when no such file exists.
     pub file: String,
     /// Gross weight, lb (default: the file's).
     #[serde(default)]
     pub weight_lb: Option<f64>,
+}
+
+impl Validate for ScenarioAircraft {
+    fn validate(&self, report: &mut ValidationReport) {
+        if let Some(w) = self.weight_lb {
+            report.in_range("weight_lb", w, 1_000.0, 2_000_000.0);
+        }
+    }
+}
+
+impl ScenarioAircraft {
+    /// Loads the aircraft (a path relative to `scenario_dir`, else a bundled name) at the
+    /// section's weight.
+    ///
+    /// # Errors
+    /// [`SimError::Data`] if the aircraft file fails to load or validate.
+    pub fn load(&self, scenario_dir: &Path) -> Result<JetTransportSim, SimError> {
+        let path = scenario_dir.join(&self.file);
+        let source = if path.exists() {
+            path.display().to_string()
+        } else {
+            self.file.clone()
+        };
+        let ac = JetTransportSim::new(skyward_aircraft::load_jet_transport(&source)?);
+        Ok(match self.weight_lb {
+            Some(w) => ac.with_weight_lb(w),
+            None => ac,
+        })
+    }
+}
+
+/// The one initial speed of an `[initial]` table (`mach`, `cas_kt` or `tas_kt`, checked by
+/// validation to be exactly one); `None` if none is given.
+pub fn initial_speed(
+    mach: Option<f64>,
+    cas_kt: Option<f64>,
+    tas_kt: Option<f64>,
+) -> Option<TrimSpeed> {
+    match (mach, cas_kt, tas_kt) {
+        (Some(m), _, _) => Some(TrimSpeed::Mach(m)),
+        (None, Some(c), _) => Some(TrimSpeed::Cas(kt_to_m_s(c))),
+        (None, None, Some(t)) => Some(TrimSpeed::Tas(kt_to_m_s(t))),
+        _ => None,
+    }
 }
 
 /// `[initial]`: exactly one of `mach`, `cas_kt`, `tas_kt`.
@@ -129,9 +174,7 @@ impl Validate for Scenario {
             self.dt_s,
             1.0e6,
         );
-        if let Some(w) = self.aircraft.weight_lb {
-            report.positive("aircraft.weight_lb", w);
-        }
+        report.check("aircraft", &self.aircraft);
         let i = &self.initial;
         report.in_range("initial.altitude_ft", i.altitude_ft, 100.0, 45_000.0);
         exactly_one(
@@ -205,12 +248,7 @@ impl Scenario {
     /// The initial trim request (level, wings level).
     pub fn trim_request(&self) -> TrimRequest {
         let i = &self.initial;
-        let speed = match (i.mach, i.cas_kt, i.tas_kt) {
-            (Some(m), _, _) => TrimSpeed::Mach(m),
-            (None, Some(c), _) => TrimSpeed::Cas(kt_to_m_s(c)),
-            (None, None, Some(t)) => TrimSpeed::Tas(kt_to_m_s(t)),
-            _ => TrimSpeed::Mach(0.5),
-        };
+        let speed = initial_speed(i.mach, i.cas_kt, i.tas_kt).unwrap_or(TrimSpeed::Mach(0.5));
         let mut req = TrimRequest::wings_level(ft_to_m(i.altitude_ft), speed, 0.0);
         req.heading_rad = deg_to_rad(i.heading_deg);
         req
@@ -224,23 +262,12 @@ impl Scenario {
         Ok(skyward_aircraft::load_toml(path)?)
     }
 
-    /// Loads the scenario's aircraft at its weight: `aircraft.file` is a path relative to
-    /// `scenario_dir`, or the name of a bundled aircraft (`b707-320b`) when no such file exists.
+    /// Loads the scenario's aircraft at its weight (see [`ScenarioAircraft::load`]).
     ///
     /// # Errors
     /// [`SimError::Data`] if the aircraft file fails to load or validate.
     pub fn load_aircraft(&self, scenario_dir: &Path) -> Result<JetTransportSim, SimError> {
-        let path = scenario_dir.join(&self.aircraft.file);
-        let source = if path.exists() {
-            path.display().to_string()
-        } else {
-            self.aircraft.file.clone()
-        };
-        let ac = JetTransportSim::new(skyward_aircraft::load_jet_transport(&source)?);
-        Ok(match self.aircraft.weight_lb {
-            Some(w) => ac.with_weight_lb(w),
-            None => ac,
-        })
+        self.aircraft.load(scenario_dir)
     }
 }
 
