@@ -69,7 +69,8 @@ impl SoundSpeedFit {
 /// No range check (the polynomial is positive everywhere, but meaningful only below ~45 kft).
 #[inline]
 pub fn density_kg_m3(altitude_m: f64) -> f64 {
-    let x = altitude_m / DENSITY_FIT_SCALE_M;
+    // h / scale as h · (1/scale) (the reciprocal is a constant): equal within rounding.
+    let x = altitude_m * (1.0 / DENSITY_FIT_SCALE_M);
     DENSITY_SL_SEED000_KG_M3 * (1.0 - 1.835 * x + x * x)
 }
 
@@ -106,8 +107,9 @@ pub fn seed000_fast(altitude_m: f64) -> Result<AirData, AtmosError> {
     // its second range check and ISA-deviation check. Everything here is inlined, so a caller
     // that reads only density and speed of sound (the 6-DOF derivative) lets the optimiser
     // drop the pressure's `powf` and the viscosity's square root.
+    // The range tops out at 13 716 m (geopotential 13 686 m), inside the two lowest layers.
     let (temperature_k, pressure_pa) =
-        crate::us1976::standard_temperature_pressure_in_range(altitude_m);
+        crate::us1976::standard_temperature_pressure_below_20km(altitude_m);
     Ok(AirData {
         altitude_m,
         temperature_k,

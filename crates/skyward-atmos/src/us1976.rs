@@ -195,6 +195,23 @@ pub(crate) fn standard_temperature_pressure_in_range(altitude_m: f64) -> (f64, f
     (t, layer_pressure(layer, t, dh))
 }
 
+/// [`standard_temperature_pressure_in_range`] restricted to geometric altitudes whose
+/// geopotential height is below 20 km (the two lowest layers, which need no table): the same
+/// values there. With no lazily built table behind it, the whole computation is pure, so a
+/// caller that reads neither value (the seed model inside the 6-DOF derivative) drops it.
+#[inline(always)]
+pub(crate) fn standard_temperature_pressure_below_20km(altitude_m: f64) -> (f64, f64) {
+    let h = geopotential_height_m(altitude_m);
+    debug_assert!(h < 20_000.0, "{altitude_m} m is above the second layer");
+    if h < 11_000.0 {
+        let t = LAYER_0.base_t_k + LAYER_0.lapse_k_m * h;
+        return (t, layer_pressure(&LAYER_0, t, h));
+    }
+    let dh = h - LAYER_1.base_h_m;
+    let t = LAYER_1.base_t_k + LAYER_1.lapse_k_m * dh;
+    (t, layer_pressure(&LAYER_1, t, dh))
+}
+
 /// Speed of sound `a = sqrt(γ·R·T)`, m/s, at temperature `temperature_k`, K (eq 50).
 #[inline]
 pub fn speed_of_sound_m_s(temperature_k: f64) -> f64 {

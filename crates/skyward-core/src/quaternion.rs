@@ -61,7 +61,7 @@ pub fn dcm_from_quat(q: &UnitQuaternion<f64>) -> Matrix3<f64> {
 ///
 /// `omega_body_rad_s` = (p, q, r), the body rates relative to NED in body axes, rad/s.
 /// `q` need not be exactly unit (useful inside a Runge–Kutta stage).
-#[inline]
+#[inline(always)]
 pub fn quat_derivative(q: &Quaternion<f64>, omega_body_rad_s: &Vector3<f64>) -> Quaternion<f64> {
     let (w, x, y, z) = (q.w, q.i, q.j, q.k);
     let (p, qr, r) = (omega_body_rad_s.x, omega_body_rad_s.y, omega_body_rad_s.z);

@@ -48,15 +48,20 @@ fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("flight");
     g.sample_size(10);
     g.throughput(Throughput::Elements(180_000));
-    g.bench_function("one_hour_flight_50hz", |b| {
-        b.iter(|| {
-            let (mut sim, u) = setup(IntegratorKind::Rk4);
-            for _ in 0..180_000 {
-                sim.step(&u, 130.0).unwrap();
-            }
-            black_box(sim.state)
-        })
-    });
+    for (name, kind) in [
+        ("one_hour_flight_50hz", IntegratorKind::Rk4),
+        ("one_hour_flight_50hz_ab2", IntegratorKind::Ab2),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let (mut sim, u) = setup(kind);
+                for _ in 0..180_000 {
+                    sim.step(&u, 130.0).unwrap();
+                }
+                black_box(sim.state)
+            })
+        });
+    }
     g.finish();
     let mut g = c.benchmark_group("trim");
     let ac = JetTransportSim::b707_320b().unwrap();

@@ -130,12 +130,14 @@ impl BodyLoads {
     ) -> Self {
         let (sa, ca) = (flow.sin_alpha, flow.cos_alpha);
         let (sb, cb) = (flow.sin_beta, flow.cos_beta);
-        // Columns of dcm_body_from_wind applied to (−D, Y, −L), written out (eq 2-14).
-        let fx = -drag_n * ca * cb - side_n * ca * sb + lift_n * sa;
-        let fy = -drag_n * sb + side_n * cb;
-        let fz = -drag_n * sa * cb - side_n * sa * sb - lift_n * ca;
+        // Columns of dcm_body_from_wind applied to (−D, Y, −L), written out (eq 2-14), plus
+        // the thrust on x. Grouped so that the drag, the last force known in a simulation
+        // step, enters last: `(L·sin α + T − Y·cos α·sin β) − D·(cos α·cos β)`, ….
+        let fx = (lift_n * sa + thrust_n - side_n * (ca * sb)) - drag_n * (ca * cb);
+        let fy = side_n * cb - drag_n * sb;
+        let fz = (-(lift_n * ca) - side_n * (sa * sb)) - drag_n * (sa * cb);
         Self {
-            force_body_n: Vector3::new(fx + thrust_n, fy, fz),
+            force_body_n: Vector3::new(fx, fy, fz),
             moment_body_n_m,
             thrust_n,
             lift_n,

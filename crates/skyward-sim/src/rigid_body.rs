@@ -22,6 +22,8 @@ pub enum MomentEquations {
 pub struct MassProperties {
     /// Mass, kg.
     pub mass_kg: f64,
+    /// 1 / mass, 1/kg (the derivative multiplies by it instead of dividing).
+    pub mass_inverse_per_kg: f64,
     /// Inertias, kg·m².
     pub inertia: Inertia,
     /// Inertia tensor, kg·m².
@@ -37,6 +39,7 @@ impl MassProperties {
         let tensor_inverse = tensor_kg_m2.try_inverse()?;
         Some(Self {
             mass_kg,
+            mass_inverse_per_kg: 1.0 / mass_kg,
             inertia,
             tensor_kg_m2,
             tensor_inverse,
@@ -62,8 +65,24 @@ pub fn translational_accel_m_s2(
         - wind_rate_body_m_s2
 }
 
+/// [`translational_accel_m_s2`] with the force multiplied by `mass_inverse_per_kg` = 1/m
+/// (1/kg) instead of divided by m: equal within rounding, no division in the derivative.
+#[inline(always)]
+pub fn translational_accel_inv_mass_m_s2(
+    force_body_n: &Vector3<f64>,
+    mass_inverse_per_kg: f64,
+    gravity_body_m_s2: &Vector3<f64>,
+    omega_body_rad_s: &Vector3<f64>,
+    velocity_body_m_s: &Vector3<f64>,
+    wind_rate_body_m_s2: &Vector3<f64>,
+) -> Vector3<f64> {
+    // The force (the last term known in a simulation step) is added last.
+    force_body_n * mass_inverse_per_kg
+        + (gravity_body_m_s2 - omega_body_rad_s.cross(velocity_body_m_s) - wind_rate_body_m_s2)
+}
+
 /// Angular acceleration (ṗ, q̇, ṙ), rad/s², body axes (eq 2-4, §3.5).
-#[inline]
+#[inline(always)]
 pub fn angular_accel_rad_s2(
     moment_body_n_m: &Vector3<f64>,
     omega_body_rad_s: &Vector3<f64>,

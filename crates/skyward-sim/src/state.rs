@@ -83,9 +83,14 @@ impl AircraftState {
     /// Returns `None` if the quaternion is degenerate (zero or non-finite).
     #[inline]
     pub fn renormalized(&self) -> Option<Self> {
-        let q = skyward_core::quaternion::renormalize(self.attitude.quaternion())?;
+        // q / |q| as q · (1/|q|): one division instead of four (equal within rounding).
+        let q = self.attitude.quaternion();
+        let n = q.norm();
+        if !(n.is_finite() && n > f64::MIN_POSITIVE) {
+            return None;
+        }
         Some(Self {
-            attitude: q,
+            attitude: UnitQuaternion::new_unchecked(q * (1.0 / n)),
             ..*self
         })
     }

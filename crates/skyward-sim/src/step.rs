@@ -16,7 +16,7 @@
 //! EOM need the loads. The seed scheme integrates rates and velocities first and positions last
 //! with the just-updated velocity (listing EQMM → FORCE → EULER/SICOS → DIRCS/INTGV).
 
-use nalgebra::{Quaternion, Vector3};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use skyward_atmos::{AirData, AtmosphereModel};
 use skyward_core::integrator::{FixedStep, Integrator, IntegratorKind};
 use skyward_core::quaternion::{quat_derivative, quat_step_exact};
@@ -25,7 +25,7 @@ use crate::environment::Environment;
 use crate::error::{finite, SimError, Stage};
 use crate::model::{AircraftModel, Airflow, BodyLoads, Controls};
 use crate::rigid_body::{
-    angular_accel_rad_s2, translational_accel_m_s2, MassProperties, MomentEquations,
+    angular_accel_rad_s2, translational_accel_inv_mass_m_s2, MassProperties, MomentEquations,
 };
 use crate::state::{AircraftState, StateDerivative, StateVector};
 
@@ -101,34 +101,34 @@ impl SimSettings {
 impl Airflow {
     /// Stage 3: airflow from the state and air data (exact α = atan2(w, u), β = asin(v/V)).
     ///
-    /// The sines and cosines of α and β come straight from the velocity components
-    /// (cos α = u/√(u²+w²), sin α = w/√(u²+w²), sin β = v/V, cos β = √(u²+w²)/V), equal to
-    /// `sin_cos` of the angles within rounding.
+    /// α comes from [`skyward_core::fastmath::atan2`] (no libm call; within 1 ulp of
+    /// `f64::atan2` over the flight range, 2 ulp anywhere). The sines and cosines of α and β
+    /// come straight from the velocity components (cos α = u/√(u²+w²), sin α = w/√(u²+w²),
+    /// sin β = v/V, cos β = √(u²+w²)/V, one reciprocal each), equal to `sin_cos` of the angles
+    /// within rounding; in symmetric flight (v = 0) V = √(u²+w²) and β = 0, cos β = 1 exactly.
     #[inline(always)]
     pub fn from_state(x: &AircraftState, air: &AirData) -> Self {
         let v = &x.velocity_body_m_s;
-        let (tas_m_s, alpha_rad, beta_rad) =
-            skyward_core::rotation::wind_angles_from_body_velocity(v);
-        let v_xz_m_s = (v.x * v.x + v.z * v.z).sqrt();
+        let xz2 = v.x * v.x + v.z * v.z;
+        let v_xz_m_s = xz2.sqrt();
+        let alpha_rad = skyward_core::fastmath::atan2(v.z, v.x);
         let (sin_alpha, cos_alpha) = if v_xz_m_s > 0.0 {
-            (v.z / v_xz_m_s, v.x / v_xz_m_s)
+            let inv = 1.0 / v_xz_m_s;
+            (v.z * inv, v.x * inv)
         } else {
             alpha_rad.sin_cos()
         };
-        let (sin_beta, cos_beta) = if tas_m_s > 0.0 {
-            (
-                (v.y / tas_m_s).clamp(-1.0, 1.0),
-                (v_xz_m_s / tas_m_s).min(1.0),
-            )
+        let (tas_m_s, beta_rad, sin_beta, cos_beta) = if v.y == 0.0 {
+            (v_xz_m_s, v.y, v.y, 1.0)
         } else {
-            (0.0, 1.0)
+            Self::sideslip(v.y, xz2, v_xz_m_s)
         };
         Self {
             altitude_m: x.altitude_m(),
             tas_m_s,
             alpha_rad,
             beta_rad,
-            mach: tas_m_s / air.speed_of_sound_m_s,
+            mach: tas_m_s * (1.0 / air.speed_of_sound_m_s),
             qbar_pa: 0.5 * air.density_kg_m3 * tas_m_s * tas_m_s,
             p_rad_s: x.omega_body_rad_s.x,
             q_rad_s: x.omega_body_rad_s.y,
@@ -137,6 +137,24 @@ impl Airflow {
             cos_alpha,
             sin_beta,
             cos_beta,
+        }
+    }
+
+    /// (V, β, sin β, cos β) for v ≠ 0 (or NaN), from v, u² + w² and √(u² + w²).
+    #[inline]
+    fn sideslip(vy: f64, xz2: f64, v_xz_m_s: f64) -> (f64, f64, f64, f64) {
+        let tas_m_s = (xz2 + vy * vy).sqrt();
+        if tas_m_s > 0.0 {
+            let inv = 1.0 / tas_m_s;
+            let sin_beta = (vy * inv).clamp(-1.0, 1.0);
+            (
+                tas_m_s,
+                sin_beta.asin(),
+                sin_beta,
+                (v_xz_m_s * inv).min(1.0),
+            )
+        } else {
+            (tas_m_s, 0.0, 0.0, 1.0)
         }
     }
 }
@@ -188,26 +206,40 @@ fn evaluate_inlined<M: AircraftModel>(
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
     let altitude_m = x.altitude_m();
-    let air = ctx
-        .env
-        .atmosphere
-        .at(altitude_m)
-        .map_err(|source| SimError::Atmosphere { t_s, source })?; // 2
+    // 2 atmosphere. One copy of stages 3–5 per model: with the seed's fits the air data stays
+    // in registers and the optimiser drops the fields the derivative does not read (the
+    // pressure's `powf`); a shared copy would take the air data through memory.
+    match ctx.env.atmosphere {
+        AtmosphereModel::Seed000Fast => {
+            let air = skyward_atmos::seed000::seed000_fast(altitude_m)
+                .map_err(|source| SimError::Atmosphere { t_s, source })?;
+            evaluate_with_air(ctx, x, u, t_s, air)
+        }
+        ref other => {
+            let air = other
+                .at(altitude_m)
+                .map_err(|source| SimError::Atmosphere { t_s, source })?;
+            evaluate_with_air(ctx, x, u, t_s, air)
+        }
+    }
+}
+
+/// Stages 3–5 of [`evaluate_inlined`] with the air data of stage 2.
+#[inline(always)]
+fn evaluate_with_air<M: AircraftModel>(
+    ctx: &DerivativeContext<'_, M>,
+    x: &AircraftState,
+    u: &Controls,
+    t_s: f64,
+    air: AirData,
+) -> Result<Evaluation, SimError> {
+    let altitude_m = x.altitude_m();
     let flow = Airflow::from_state(x, &air); // 3
-    finite(Stage::Airflow, "alpha_rad", flow.alpha_rad, t_s)?;
-    finite(Stage::Airflow, "tas_m_s", flow.tas_m_s, t_s)?;
     let loads = ctx.model.loads(&flow, &air, u); // 4
-    finite(Stage::Loads, "force_body_n", loads.force_body_n.sum(), t_s)?;
-    finite(
-        Stage::Loads,
-        "moment_body_n_m",
-        loads.moment_body_n_m.sum(),
-        t_s,
-    )?;
-    // 5 EOM
-    let dcm_body_from_ned = x.attitude.inverse();
-    let gravity_body = dcm_body_from_ned * Vector3::new(0.0, 0.0, ctx.env.gravity_m_s2);
-    let air_velocity_ned = x.attitude * x.velocity_body_m_s;
+                                                 // 5 EOM
+    let q = x.attitude.quaternion();
+    let gravity_body = gravity_body_m_s2(q, ctx.env.gravity_m_s2);
+    let air_velocity_ned = rotate(q, &x.velocity_body_m_s);
     let wind_ned = ctx.env.wind.velocity_ned_m_s(altitude_m, t_s);
     let velocity_ned_m_s = air_velocity_ned + wind_ned;
     let wind_rate_ned = ctx
@@ -218,11 +250,11 @@ fn evaluate_inlined<M: AircraftModel>(
     let wind_rate_body = if wind_rate_ned == Vector3::zeros() {
         Vector3::zeros()
     } else {
-        dcm_body_from_ned * wind_rate_ned
+        x.attitude.inverse() * wind_rate_ned
     };
-    let accel_body_m_s2 = translational_accel_m_s2(
+    let accel_body_m_s2 = translational_accel_inv_mass_m_s2(
         &loads.force_body_n,
-        ctx.mass.mass_kg,
+        ctx.mass.mass_inverse_per_kg,
         &gravity_body,
         &x.omega_body_rad_s,
         &x.velocity_body_m_s,
@@ -234,15 +266,20 @@ fn evaluate_inlined<M: AircraftModel>(
         ctx.mass,
         ctx.moment_equations,
     );
-    let attitude_dot: Quaternion<f64> =
-        quat_derivative(x.attitude.quaternion(), &x.omega_body_rad_s);
-    finite(Stage::Eom, "accel_body_m_s2", accel_body_m_s2.sum(), t_s)?;
-    finite(
-        Stage::Eom,
-        "omega_dot_body_rad_s2",
-        omega_dot_body_rad_s2.sum(),
-        t_s,
-    )?;
+    let attitude_dot: Quaternion<f64> = quat_derivative(q, &x.omega_body_rad_s);
+    // Finiteness checks (stages 3–5) folded into one test; only on failure are the fields
+    // examined one by one, in stage order, to name the first non-finite one.
+    // (Summed as a tree: a short dependency chain at the end of every stage.)
+    let all = ((flow.alpha_rad + flow.tas_m_s)
+        + (loads.force_body_n.sum() + loads.moment_body_n_m.sum()))
+        + (accel_body_m_s2.sum() + omega_dot_body_rad_s2.sum());
+    if !all.is_finite() {
+        if let Some(e) =
+            first_non_finite(&flow, &loads, &accel_body_m_s2, &omega_dot_body_rad_s2, t_s)
+        {
+            return Err(e);
+        }
+    }
     Ok(Evaluation {
         air,
         flow,
@@ -254,6 +291,75 @@ fn evaluate_inlined<M: AircraftModel>(
             attitude_dot,
         },
     })
+}
+
+/// `x + h·d` field by field, as `OdeState::add_scaled` on the packed vector (`x + d·h` per
+/// element; the quaternion is not renormalised).
+#[inline(always)]
+fn add_scaled(x: &AircraftState, d: &StateDerivative, h: f64) -> AircraftState {
+    AircraftState {
+        position_ned_m: x.position_ned_m + d.velocity_ned_m_s * h,
+        velocity_body_m_s: x.velocity_body_m_s + d.accel_body_m_s2 * h,
+        omega_body_rad_s: x.omega_body_rad_s + d.omega_dot_body_rad_s2 * h,
+        attitude: UnitQuaternion::new_unchecked(x.attitude.quaternion() + d.attitude_dot * h),
+    }
+}
+
+/// `UnitQuaternion * Vector3` (NED from body for the attitude `q`) with nalgebra's operations
+/// in nalgebra's order (t = 2·u × v; v' = w·t + u × t + v, so the same values), always inlined.
+#[inline(always)]
+fn rotate(q: &Quaternion<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let u = q.vector();
+    let t = u.cross(v) * 2.0;
+    let c = u.cross(&t);
+    t * q.w + c + v
+}
+
+/// Gravity (0, 0, g) NED in body axes, C_body←NED·(0, 0, g), for the unit quaternion `q`:
+/// nalgebra's inverse rotation written out for a vector along z (same operations without the
+/// products with the zero components: the same values for finite input, up to signs of zero).
+#[inline(always)]
+fn gravity_body_m_s2(q: &Quaternion<f64>, g: f64) -> Vector3<f64> {
+    // Inverse rotation: vector part u = −(q1, q2, q3); t = 2·u × (0, 0, g);
+    // result = (0, 0, g) + w·t + u × t.
+    let (w, ux, uy, uz) = (q.w, -q.i, -q.j, -q.k);
+    let tx = (uy * g) * 2.0;
+    let ty = -(ux * g) * 2.0;
+    let cx = -(uz * ty);
+    let cy = uz * tx;
+    let cz = ux * ty - uy * tx;
+    Vector3::new(w * tx + cx, w * ty + cy, g + cz)
+}
+
+/// The error of the first non-finite field of stages 3–5 (cold path of the derivative);
+/// `None` if every field is finite (only their sum overflowed).
+#[cold]
+#[inline(never)]
+fn first_non_finite(
+    flow: &Airflow,
+    loads: &BodyLoads,
+    accel_body_m_s2: &Vector3<f64>,
+    omega_dot_body_rad_s2: &Vector3<f64>,
+    t_s: f64,
+) -> Option<SimError> {
+    let checks = [
+        (Stage::Airflow, "alpha_rad", flow.alpha_rad),
+        (Stage::Airflow, "tas_m_s", flow.tas_m_s),
+        (Stage::Loads, "force_body_n", loads.force_body_n.sum()),
+        (Stage::Loads, "moment_body_n_m", loads.moment_body_n_m.sum()),
+        (Stage::Eom, "accel_body_m_s2", accel_body_m_s2.sum()),
+        (
+            Stage::Eom,
+            "omega_dot_body_rad_s2",
+            omega_dot_body_rad_s2.sum(),
+        ),
+    ];
+    for (stage, field, value) in checks {
+        if let Err(e) = finite(stage, field, value, t_s) {
+            return Some(e);
+        }
+    }
+    None
 }
 
 /// Stage 1: control processing (spec §3.11, listing VCD1). Clamps every surface to its limit,
@@ -557,7 +663,32 @@ impl<M: AircraftModel> Simulation<M> {
                     attitude,
                 }
             }
-            _ => {
+            IntegratorKind::Rk4 => {
+                // Classical RK4: the same operations in the same order as
+                // `skyward_core::integrator::RungeKutta4` on the packed vector (so the same
+                // values), on the state struct and with the derivative inlined, so the stage
+                // states are not packed into the 13-vector and unpacked again (its 16-byte
+                // halves straddle the fields, and every unpacking waited for the packing to be
+                // stored: failed store forwarding). Stage s evaluates at x0 + a_s·k_(s−1),
+                // t + a_s, and adds w_s·k_s to x0 + h6·k1 + 2h6·k2 + 2h6·k3 + h6·k4 (in that
+                // order); a loop keeps one copy of the derivative's code for the four stages.
+                let x0 = &self.state;
+                let h2 = 0.5 * dt_s;
+                let h6 = dt_s / 6.0;
+                let a = [0.0, h2, h2, dt_s];
+                let w = [h6, 2.0 * h6, 2.0 * h6, h6];
+                let mut xs = *x0;
+                let mut x1 = *x0;
+                for s in 0..4 {
+                    let k = evaluate_inlined(&ctx, &xs, &u, t_s + a[s])?.derivative;
+                    x1 = add_scaled(&x1, &k, w[s]);
+                    if s < 3 {
+                        xs = add_scaled(x0, &k, a[s + 1]);
+                    }
+                }
+                x1
+            }
+            IntegratorKind::Euler => {
                 let x0 = self.state.to_vector();
                 let x1 = self.integrator.step(
                     |t, xv: &StateVector| {

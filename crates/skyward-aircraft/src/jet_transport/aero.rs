@@ -173,21 +173,21 @@ pub struct StaticMomentCoefficients {
 
 impl AeroModel {
     /// Lift-curve slope C_Lα(M), per rad (seed eq 2-16): 4.584 − 2.220·M + 5.387·M².
-    #[inline]
+    #[inline(always)]
     pub fn cl_alpha_per_rad(&self, mach: f64) -> f64 {
         let [c0, c1, c2] = self.lift.cl_alpha_poly_per_rad;
         c0 + c1 * mach + c2 * mach * mach
     }
 
     /// Wing zero-lift angle α0 = α + incidence, rad (spec §2.4; listing 1.9°).
-    #[inline]
+    #[inline(always)]
     pub fn wing_alpha0_rad(&self, alpha_rad: f64) -> f64 {
         alpha_rad + self.lift.incidence_rad
     }
 
     /// Effective wing angle after the stall law (spec §4.3, §11 item 9), rad: unchanged up to
     /// α0,s; above, `2·α0,s − α0` (mirror) or `α0,s` (clamp). Negative stall is not modelled.
-    #[inline]
+    #[inline(always)]
     pub fn effective_alpha0_rad(&self, alpha0_rad: f64) -> f64 {
         let stall = self.lift.stall_alpha0_rad;
         if alpha0_rad <= stall {
@@ -202,7 +202,7 @@ impl AeroModel {
     /// Lift coefficient C_L (seed eq 2-15), dimensionless, wind axes:
     /// `(C_Lα(M) + ΔC_Lα,F)·α0,eff + C_LδE·δE + C_LδF·(δF − 6°)`, flap terms only for δF > 6°.
     /// `alpha_rad` is the fuselage α; `elevator_rad`, `flap_rad` in rad.
-    #[inline]
+    #[inline(always)]
     pub fn lift_coefficient(
         &self,
         mach: f64,
@@ -223,19 +223,19 @@ impl AeroModel {
         } else {
             0.0
         };
+        // The α term (the last to be known in a simulation step) is added last.
         slope * self.effective_alpha0_rad(self.wing_alpha0_rad(alpha_rad))
-            + l.cl_elevator_per_rad * elevator_rad
-            + flap_term
+            + (l.cl_elevator_per_rad * elevator_rad + flap_term)
     }
 
     /// Minimum drag coefficient C_Dmin(M) (seed eq 2-17, Mach bands), dimensionless.
-    #[inline]
+    #[inline(always)]
     pub fn cd_min(&self, mach: f64) -> f64 {
         self.drag.cd_min.eval(mach)
     }
 
     /// Induced-drag factor k(M) (seed eq 2-17, Mach bands), dimensionless.
-    #[inline]
+    #[inline(always)]
     pub fn induced_drag_factor(&self, mach: f64) -> f64 {
         self.drag.k.eval(mach)
     }
@@ -243,7 +243,7 @@ impl AeroModel {
     /// Drag coefficient C_D (seed eq 2-17), dimensionless, wind axes:
     /// `C_Dmin(M) + k(M)·C_L² + ΔC_D,gear + C_DδF·(δF − 6°)⁺ + C_DδB·δB`, with `cl` the total
     /// lift coefficient (flap and elevator terms included, spec §4.3). Angles rad.
-    #[inline]
+    #[inline(always)]
     pub fn drag_coefficient(
         &self,
         mach: f64,
@@ -259,22 +259,23 @@ impl AeroModel {
         } else {
             0.0
         };
+        // The C_L term (the last to be known in a simulation step) is added last.
         self.cd_min(mach)
+            + ((if gear_down { d.cd_gear } else { 0.0 })
+                + flap_term
+                + d.cd_spoiler_per_rad * spoiler_rad)
             + self.induced_drag_factor(mach) * cl * cl
-            + if gear_down { d.cd_gear } else { 0.0 }
-            + flap_term
-            + d.cd_spoiler_per_rad * spoiler_rad
     }
 
     /// Side-force coefficient C_y = C_yβ·β + C_yδR·δR (seed eq 2-19), wind axes. Angles rad.
-    #[inline]
+    #[inline(always)]
     pub fn side_force_coefficient(&self, beta_rad: f64, rudder_rad: f64) -> f64 {
         self.moments.cy_beta_per_rad * beta_rad + self.moments.cy_rudder_per_rad * rudder_rad
     }
 
     /// The static bracketed terms of the moment equations (seed eqs 2-20…2-22), body axes.
     /// Pitch uses the **fuselage** α (spec §4.6). Angles rad.
-    #[inline]
+    #[inline(always)]
     pub fn static_moment_coefficients(&self, input: &AeroInput) -> StaticMomentCoefficients {
         let m = &self.moments;
         let c = &input.controls;
@@ -288,10 +289,11 @@ impl AeroModel {
             cl_roll: m.cl_beta_per_rad * input.beta_rad
                 + m.cl_aileron_per_rad * c.aileron_rad
                 + m.cl_rudder_per_rad * c.rudder_rad,
+            // The α term (the last to be known in a simulation step) is added last.
             cm_pitch: m.cm_0
-                + m.cm_alpha_per_rad * input.alpha_rad
                 + m.cm_elevator_per_rad * c.elevator_rad
-                + flap_term,
+                + flap_term
+                + m.cm_alpha_per_rad * input.alpha_rad,
             cn_yaw: m.cn_beta_per_rad * input.beta_rad + m.cn_rudder_per_rad * c.rudder_rad,
         }
     }
@@ -326,7 +328,7 @@ impl AeroModel {
     /// (spec §4.2, eqs 2-15…2-22): forces q̄S·C; roll and yaw q̄Sb·[static] + ¼ρVSb²·C·(p or r);
     /// pitch q̄Sc̄·[static] + ¼ρVSc̄²·(C_mq + C_mα̇)·q, q̄ = ½ρV². The damping groups are
     /// applied directly (no division by V), so the loads are finite at V = 0.
-    #[inline]
+    #[inline(always)]
     pub fn loads(&self, input: &AeroInput) -> AeroLoads {
         let c = &input.controls;
         let rho = input.density_kg_m3;

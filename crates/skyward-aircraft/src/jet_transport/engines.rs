@@ -18,7 +18,7 @@ pub struct ThrustFit {
 
 impl ThrustFit {
     /// Raw fit value, N per engine, at `altitude_m` (m) and `mach`; unguarded (may be < 0).
-    #[inline]
+    #[inline(always)]
     pub fn raw_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.static_sl_n
             + self.static_lapse_n_per_m * altitude_m
@@ -44,7 +44,7 @@ pub struct Engines {
 
 impl Engines {
     /// Idle thrust per engine, N: `max(0, fit)` (eq 2-25). `altitude_m` m, `mach` dimensionless.
-    #[inline]
+    #[inline(always)]
     pub fn idle_thrust_per_engine_n(&self, altitude_m: f64, mach: f64) -> f64 {
         self.idle_fit.raw_n(altitude_m, mach).max(0.0)
     }
@@ -76,7 +76,7 @@ impl Engines {
     /// `altitude_m` (m) and `mach`. Seed 000 eq 2-26: `T = T_idle + (T_max − T_idle)·τⁿ`,
     /// n = `throttle_exponent` (2 in the seed: airflow ∝ rpm ∝ throttle, 70 % rpm ≈ 50 %
     /// thrust). A NaN throttle is treated as idle.
-    #[inline]
+    #[inline(always)]
     pub fn thrust_n(&self, throttle_norm: f64, altitude_m: f64, mach: f64) -> f64 {
         let tau = if throttle_norm.is_nan() {
             0.0

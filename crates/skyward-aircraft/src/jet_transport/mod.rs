@@ -251,7 +251,7 @@ impl JetTransport {
 
     /// Aerodynamic loads, N (wind axes) and N·m (body axes), with the seed's q̄S, q̄Sb, q̄Sc̄
     /// and ¼ρVSb², ¼ρVSc̄² groups (spec §4.2). See [`AeroModel::loads`].
-    #[inline]
+    #[inline(always)]
     pub fn aero_loads(&self, input: &AeroInput) -> AeroLoads {
         self.aero.loads(input)
     }
@@ -270,7 +270,7 @@ impl JetTransport {
 
     /// Total thrust of all engines, N, body +x, at normalised throttle `throttle_norm` ∈ [0, 1]
     /// (eq 2-26, square law). See [`Engines::thrust_n`].
-    #[inline]
+    #[inline(always)]
     pub fn thrust_n(&self, throttle_norm: f64, altitude_m: f64, mach: f64) -> f64 {
         self.engines.thrust_n(throttle_norm, altitude_m, mach)
     }
