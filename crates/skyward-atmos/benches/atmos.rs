@@ -18,6 +18,15 @@ fn altitudes(n: usize, lo_m: f64, hi_m: f64) -> Vec<f64> {
         .collect()
 }
 
+/// Sum of every field, so a benchmark pays for the whole evaluation.
+fn all_fields(a: &skyward_atmos::AirData) -> f64 {
+    a.temperature_k
+        + a.pressure_pa
+        + a.density_kg_m3
+        + a.speed_of_sound_m_s
+        + a.dynamic_viscosity_pa_s
+}
+
 fn bench_atmos(c: &mut Criterion) {
     const N: usize = 1024;
     let mut group = c.benchmark_group("skyward_atmos");
@@ -28,7 +37,8 @@ fn bench_atmos(c: &mut Criterion) {
         b.iter(|| {
             let mut acc = 0.0;
             for &z in &zs {
-                acc += us1976(black_box(z), 0.0).map_or(0.0, |a| a.density_kg_m3);
+                // Consume every field so no part of the evaluation is optimised away.
+                acc += us1976(black_box(z), 0.0).map_or(0.0, |a| all_fields(&black_box(a)));
             }
             black_box(acc)
         })
@@ -39,7 +49,8 @@ fn bench_atmos(c: &mut Criterion) {
         b.iter(|| {
             let mut acc = 0.0;
             for &z in &zs_seed {
-                acc += seed000::seed000_fast(black_box(z)).map_or(0.0, |a| a.density_kg_m3);
+                acc +=
+                    seed000::seed000_fast(black_box(z)).map_or(0.0, |a| all_fields(&black_box(a)));
             }
             black_box(acc)
         })
