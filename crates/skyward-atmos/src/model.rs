@@ -39,6 +39,22 @@ impl AtmosphereModel {
         }
     }
 
+    /// Speed of sound at geometric altitude `altitude_m`, m/s: `self.at(altitude_m)`'s
+    /// `speed_of_sound_m_s` (same value and errors). For the seed model only the fit is
+    /// evaluated (no pressure `powf`, no viscosity).
+    ///
+    /// # Errors
+    /// As [`AtmosphereModel::at`].
+    #[inline]
+    pub fn speed_of_sound_m_s(&self, altitude_m: f64) -> Result<f64, AtmosError> {
+        match *self {
+            Self::Us1976 { isa_dev_k } => {
+                us1976(altitude_m, isa_dev_k).map(|a| a.speed_of_sound_m_s)
+            }
+            Self::Seed000Fast => seed000_fast(altitude_m).map(|a| a.speed_of_sound_m_s),
+        }
+    }
+
     /// The model's serialised name: `"us1976"` or `"seed000-fast"`.
     pub fn name(&self) -> &'static str {
         match self {
@@ -57,6 +73,24 @@ mod tests {
         let m = AtmosphereModel::default();
         assert_eq!(m, AtmosphereModel::Us1976 { isa_dev_k: 0.0 });
         assert_eq!(m.at(1_000.0).unwrap(), us1976(1_000.0, 0.0).unwrap());
+    }
+
+    #[test]
+    fn speed_of_sound_matches_at() {
+        for m in [
+            AtmosphereModel::Us1976 { isa_dev_k: 0.0 },
+            AtmosphereModel::Us1976 { isa_dev_k: -7.5 },
+            AtmosphereModel::Seed000Fast,
+        ] {
+            for i in 0..=300 {
+                let h = -2_000.0 + 60.0 * i as f64;
+                match (m.at(h), m.speed_of_sound_m_s(h)) {
+                    (Ok(a), Ok(c)) => assert_eq!(a.speed_of_sound_m_s.to_bits(), c.to_bits()),
+                    (Err(a), Err(c)) => assert_eq!(a, c),
+                    (a, c) => panic!("{m:?} at {h}: {a:?} vs {c:?}"),
+                }
+            }
+        }
     }
 
     #[test]

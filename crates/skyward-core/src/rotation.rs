@@ -80,14 +80,19 @@ pub fn dcm_ned_from_body(euler: &EulerAngles) -> Matrix3<f64> {
 /// 3-2-1 Euler angles (rad) from a body-from-NED DCM (the inverse of [`dcm_body_from_ned`]).
 ///
 /// θ = asin(−C₁₃) with the argument clamped to [−1, 1] (so slightly non-orthonormal input
-/// never yields NaN), φ = atan2(C₂₃, C₃₃), ψ = atan2(C₁₂, C₁₁), all quadrant-correct.
+/// never yields NaN), φ = atan2(C₂₃, C₃₃), ψ = atan2(C₁₂, C₁₁), all quadrant-correct
+/// ([`crate::fastmath::atan2`], within 2 ulp of `f64::atan2`).
 ///
 /// **Gimbal lock** (cos θ = √(C₁₁² + C₁₂²) < [`GIMBAL_LOCK_COS_PITCH`]): only φ − ψ (θ = +90°)
 /// or φ + ψ (θ = −90°) is defined. Convention: roll is set to 0 and yaw absorbs the whole
 /// rotation, ψ = atan2(−C₂₁, C₂₂); θ is returned as exactly ±π/2.
 pub fn euler_from_dcm_body_from_ned(c: &Matrix3<f64>) -> EulerAngles {
-    let cos_pitch = c[(0, 0)].hypot(c[(0, 1)]);
-    if cos_pitch < GIMBAL_LOCK_COS_PITCH {
+    // cos θ² ≥ (2·threshold)² is far from gimbal lock whatever the rounding of the squares,
+    // so the `hypot` (a libm call) is needed only near the lock (same decision as before).
+    let (c00, c01) = (c[(0, 0)], c[(0, 1)]);
+    let clearly_unlocked =
+        c00 * c00 + c01 * c01 >= 4.0 * GIMBAL_LOCK_COS_PITCH * GIMBAL_LOCK_COS_PITCH;
+    if !clearly_unlocked && c00.hypot(c01) < GIMBAL_LOCK_COS_PITCH {
         let pitch_rad = if c[(0, 2)] < 0.0 {
             core::f64::consts::FRAC_PI_2
         } else {
@@ -100,9 +105,9 @@ pub fn euler_from_dcm_body_from_ned(c: &Matrix3<f64>) -> EulerAngles {
         };
     }
     EulerAngles {
-        roll_rad: c[(1, 2)].atan2(c[(2, 2)]),
+        roll_rad: crate::fastmath::atan2(c[(1, 2)], c[(2, 2)]),
         pitch_rad: (-c[(0, 2)]).clamp(-1.0, 1.0).asin(),
-        yaw_rad: c[(0, 1)].atan2(c[(0, 0)]),
+        yaw_rad: crate::fastmath::atan2(c[(0, 1)], c[(0, 0)]),
     }
 }
 

@@ -74,8 +74,15 @@ pub struct Autopilot {
 }
 
 fn wrap_pi(a: f64) -> f64 {
-    let t = (a + core::f64::consts::PI).rem_euclid(2.0 * core::f64::consts::PI);
-    t - core::f64::consts::PI
+    use core::f64::consts::{PI, TAU};
+    let x = a + PI;
+    // `rem_euclid` returns x itself on [0, 2π) (the common case): skip its `fmod` there.
+    let t = if (0.0..TAU).contains(&x) {
+        x
+    } else {
+        x.rem_euclid(2.0 * PI)
+    };
+    t - PI
 }
 
 impl Autopilot {

@@ -446,36 +446,139 @@ impl Measurements {
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        let air = env
-            .atmosphere
-            .at(x.altitude_m())
-            .map_err(|source| SimError::Atmosphere { t_s, source })?;
-        let flow = Airflow::from_state(x, &air);
+        // One copy per airspeed law and atmosphere model (as in the derivative), the law
+        // matched first: with the seed's fits and the seed's linear law only the density and
+        // the speed of sound are read, so the optimiser drops the pressure's `powf` and the
+        // viscosity's square root.
+        Self::from_state_for::<M, true>(model, env, law, x, t_s)
+    }
+
+    /// The quantities an autopilot flies by: [`Measurements::from_state`] without the ones
+    /// only reports read, which are left NaN: `ground_speed_m_s`, `beta_rad` and
+    /// `flight_path_rad` (two `asin`s and a `hypot` less). Every other field is the same value.
+    ///
+    /// # Errors
+    /// As [`Measurements::from_state`].
+    pub fn for_control_from_state<M: AircraftModel>(
+        model: &M,
+        env: &Environment,
+        law: AirspeedLaw,
+        x: &AircraftState,
+        t_s: f64,
+    ) -> Result<Self, SimError> {
+        Self::from_state_for::<M, false>(model, env, law, x, t_s)
+    }
+
+    /// [`Measurements::from_state`] (`FULL`) or [`Measurements::for_control_from_state`].
+    #[inline(always)]
+    fn from_state_for<M: AircraftModel, const FULL: bool>(
+        model: &M,
+        env: &Environment,
+        law: AirspeedLaw,
+        x: &AircraftState,
+        t_s: f64,
+    ) -> Result<Self, SimError> {
+        match law {
+            AirspeedLaw::Seed000Linear => {
+                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Seed000Linear, x, t_s)
+            }
+            AirspeedLaw::Exact => {
+                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Exact, x, t_s)
+            }
+        }
+    }
+
+    /// [`Measurements::from_state`] for one airspeed law (a constant after inlining).
+    #[inline(always)]
+    fn from_state_in<M: AircraftModel, const FULL: bool>(
+        model: &M,
+        env: &Environment,
+        law: AirspeedLaw,
+        x: &AircraftState,
+        t_s: f64,
+    ) -> Result<Self, SimError> {
+        match env.atmosphere {
+            AtmosphereModel::Seed000Fast => {
+                let air = skyward_atmos::seed000::seed000_fast(x.altitude_m())
+                    .map_err(|source| SimError::Atmosphere { t_s, source })?;
+                Self::from_state_with_air::<M, FULL>(model, env, law, x, t_s, air)
+            }
+            ref other => {
+                let air = other
+                    .at(x.altitude_m())
+                    .map_err(|source| SimError::Atmosphere { t_s, source })?;
+                Self::from_state_with_air::<M, FULL>(model, env, law, x, t_s, air)
+            }
+        }
+    }
+
+    /// [`Measurements::from_state`] with the air data at the state's altitude.
+    #[inline(always)]
+    fn from_state_with_air<M: AircraftModel, const FULL: bool>(
+        model: &M,
+        env: &Environment,
+        law: AirspeedLaw,
+        x: &AircraftState,
+        t_s: f64,
+        air: AirData,
+    ) -> Result<Self, SimError> {
+        // The lean copy (`FULL = false`) skips the sideslip's `asin`; TAS, α and Mach are the
+        // same expressions as in `Airflow::from_state`, so the same values.
+        let (tas_m_s, alpha_rad, beta_rad, mach) = if FULL {
+            let flow = Airflow::from_state(x, &air);
+            (flow.tas_m_s, flow.alpha_rad, flow.beta_rad, flow.mach)
+        } else {
+            let v = &x.velocity_body_m_s;
+            let xz2 = v.x * v.x + v.z * v.z;
+            let tas_m_s = if v.y == 0.0 {
+                xz2.sqrt()
+            } else {
+                (xz2 + v.y * v.y).sqrt()
+            };
+            (
+                tas_m_s,
+                skyward_core::fastmath::atan2(v.z, v.x),
+                f64::NAN,
+                tas_m_s * (1.0 / air.speed_of_sound_m_s),
+            )
+        };
         let v_air_ned = x.air_velocity_ned_m_s();
-        let v_ned = v_air_ned + env.wind.velocity_ned_m_s(x.altitude_m(), t_s);
         let e = x.euler();
-        let cas_m_s = law.cas_from_mach_m_s(flow.mach, &air);
+        let cas_m_s = match law {
+            AirspeedLaw::Seed000Linear => {
+                skyward_atmos::seed000::seed000_cas_from_mach_linear(mach, air.altitude_m)
+            }
+            AirspeedLaw::Exact => law.cas_from_mach_m_s(mach, &air),
+        };
+        let wind_ned = env.wind.velocity_ned_m_s(x.altitude_m(), t_s);
+        let v_ned = v_air_ned + wind_ned;
+        let (ground_speed_m_s, flight_path_rad) = if !FULL {
+            (f64::NAN, f64::NAN)
+        } else if tas_m_s > 0.0 {
+            (
+                v_ned.x.hypot(v_ned.y),
+                (-v_air_ned.z / tas_m_s).clamp(-1.0, 1.0).asin(),
+            )
+        } else {
+            (v_ned.x.hypot(v_ned.y), 0.0)
+        };
         Ok(Self {
             t_s,
             altitude_m: x.altitude_m(),
             climb_rate_m_s: -v_ned.z,
-            tas_m_s: flow.tas_m_s,
+            tas_m_s,
             cas_m_s,
-            mach: flow.mach,
-            ground_speed_m_s: v_ned.x.hypot(v_ned.y),
-            alpha_rad: flow.alpha_rad,
-            beta_rad: flow.beta_rad,
-            flight_path_rad: if flow.tas_m_s > 0.0 {
-                (-v_air_ned.z / flow.tas_m_s).clamp(-1.0, 1.0).asin()
-            } else {
-                0.0
-            },
+            mach,
+            ground_speed_m_s,
+            alpha_rad,
+            beta_rad,
+            flight_path_rad,
             roll_rad: e.roll_rad,
             pitch_rad: e.pitch_rad,
             heading_rad: e.yaw_rad,
-            p_rad_s: flow.p_rad_s,
-            q_rad_s: flow.q_rad_s,
-            r_rad_s: flow.r_rad_s,
+            p_rad_s: x.omega_body_rad_s.x,
+            q_rad_s: x.omega_body_rad_s.y,
+            r_rad_s: x.omega_body_rad_s.z,
             spoiler_limit_rad: model.spoiler_limit_rad(cas_m_s),
             north_m: x.position_ned_m.x,
             east_m: x.position_ned_m.y,
@@ -606,6 +709,18 @@ impl<M: AircraftModel> Simulation<M> {
     /// Cockpit quantities of the current state.
     pub fn measurements(&self) -> Result<Measurements, SimError> {
         Measurements::from_state(
+            &self.model,
+            &self.env,
+            self.settings.airspeed_law,
+            &self.state,
+            self.t_s,
+        )
+    }
+
+    /// [`Simulation::measurements`] for an autopilot: see
+    /// [`Measurements::for_control_from_state`] (reports-only fields left NaN).
+    pub fn control_measurements(&self) -> Result<Measurements, SimError> {
+        Measurements::for_control_from_state(
             &self.model,
             &self.env,
             self.settings.airspeed_law,

@@ -303,3 +303,50 @@ fn scenario_with_two_speeds_is_rejected() {
         "{err}"
     );
 }
+
+#[test]
+fn control_measurements_equal_full_ones_but_for_the_report_fields() {
+    use skyward_atmos::AtmosphereModel;
+    for atmosphere in [
+        AtmosphereModel::Seed000Fast,
+        AtmosphereModel::Us1976 { isa_dev_k: 5.0 },
+    ] {
+        for airspeed_law in [AirspeedLaw::Seed000Linear, AirspeedLaw::Exact] {
+            for (vy, roll_deg) in [(0.0, 0.0), (3.5, 25.0), (-2.0, -10.0)] {
+                let env = Environment {
+                    atmosphere,
+                    wind: Wind::Constant {
+                        velocity_ned_m_s: [5.0, -12.0, 0.0],
+                    },
+                    ..Environment::seed000()
+                };
+                let settings = SimSettings {
+                    airspeed_law,
+                    ..SimSettings::seed000()
+                };
+                let state = AircraftState::from_euler(
+                    Vector3::new(1_000.0, -2_000.0, -ft_to_m(31_000.0)),
+                    Vector3::new(230.0, vy, 9.0),
+                    Vector3::new(0.01, -0.02, 0.003),
+                    &EulerAngles {
+                        roll_rad: f64::to_radians(roll_deg),
+                        pitch_rad: 0.04,
+                        yaw_rad: 1.2,
+                    },
+                );
+                let sim = Simulation::new(b707(225_000.0), env, settings, state, 0.0).unwrap();
+                let full = sim.measurements().unwrap();
+                let lean = sim.control_measurements().unwrap();
+                assert!(lean.ground_speed_m_s.is_nan());
+                assert!(lean.beta_rad.is_nan() && lean.flight_path_rad.is_nan());
+                let patched = Measurements {
+                    ground_speed_m_s: full.ground_speed_m_s,
+                    beta_rad: full.beta_rad,
+                    flight_path_rad: full.flight_path_rad,
+                    ..lean
+                };
+                assert_eq!(patched, full, "{atmosphere:?} {airspeed_law:?} vy {vy}");
+            }
+        }
+    }
+}

@@ -17,9 +17,10 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::Serialize;
+use skyward_atmos::seed000::seed000_cas_from_mach_linear;
 use skyward_sim::{
-    trim, Autopilot, AutopilotTargets, Controls, JetTransportSim, Measurements, PilotModel,
-    SimError, Simulation, SpeedTarget, TrimRequest, VerticalTarget,
+    trim, AirspeedLaw, Autopilot, AutopilotTargets, Controls, JetTransportSim, Measurements,
+    PilotModel, SimError, Simulation, SpeedTarget, TrimRequest, VerticalTarget,
 };
 
 use crate::arrival_window::WindowStage;
@@ -251,8 +252,15 @@ struct Flight<'a> {
 }
 
 fn wrap_pi(a: f64) -> f64 {
-    let t = (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI);
-    t - std::f64::consts::PI
+    use std::f64::consts::{PI, TAU};
+    let x = a + PI;
+    // `rem_euclid` returns x itself on [0, 2π) (the common case): skip its `fmod` there.
+    let t = if (0.0..TAU).contains(&x) {
+        x
+    } else {
+        x.rem_euclid(2.0 * PI)
+    };
+    t - PI
 }
 
 impl Flight<'_> {
@@ -325,20 +333,24 @@ impl Flight<'_> {
 
     /// Autopilot targets from the bugs.
     fn targets(&mut self, g: &Guidance, m: &Measurements) -> Result<AutopilotTargets, SimError> {
-        let air = self
-            .sim
-            .env
-            .atmosphere
-            .at(m.altitude_m)
-            .map_err(|source| SimError::Atmosphere { t_s: m.t_s, source })?;
+        let atmosphere = &self.sim.env.atmosphere;
+        let atmos_err = |source| SimError::Atmosphere { t_s: m.t_s, source };
+        let sound_m_s = atmosphere
+            .speed_of_sound_m_s(m.altitude_m)
+            .map_err(atmos_err)?;
         // The commanded TAS in the simulation's cockpit law (for the seed settings this is the
         // controller's own bug value to < 0.1 %), in the bug's mode.
-        let mach = g.commanded_tas_m_s / air.speed_of_sound_m_s;
+        let mach = g.commanded_tas_m_s / sound_m_s;
         let speed = match g.cockpit {
             CockpitSpeed::Mach(_) => SpeedTarget::Mach(mach),
-            CockpitSpeed::CasMS(_) => {
-                SpeedTarget::Cas(self.sim.settings.airspeed_law.cas_from_mach_m_s(mach, &air))
-            }
+            CockpitSpeed::CasMS(_) => SpeedTarget::Cas(match self.sim.settings.airspeed_law {
+                // The linear law reads only the altitude (no full air data needed).
+                AirspeedLaw::Seed000Linear => seed000_cas_from_mach_linear(mach, m.altitude_m),
+                law @ AirspeedLaw::Exact => {
+                    let air = atmosphere.at(m.altitude_m).map_err(atmos_err)?;
+                    law.cas_from_mach_m_s(mach, &air)
+                }
+            }),
         };
         let h_wp = self.setup.waypoint.altitude_m;
         let vertical = match g.segment {
@@ -400,7 +412,8 @@ impl Flight<'_> {
         let mut next_output_s = 0.0;
         let mut prev: Option<Snap> = None;
         loop {
-            let m = self.sim.measurements()?;
+            // Ground speed, sideslip and flight-path angle are not read here (left NaN).
+            let m = self.sim.control_measurements()?;
             let s = self.snap(&m);
             if let (Some(p), true) = (prev, s.along_m <= 0.0) {
                 let f = if p.along_m - s.along_m > 0.0 {
