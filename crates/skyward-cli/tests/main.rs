@@ -733,6 +733,47 @@ mod nav {
     }
 
     #[test]
+    fn a_time_lost_to_unforecast_wind_is_reported_from_that_moment_on() {
+        // Test 1B geometry, ATA 800 s (EPTA 762 s), a 60-kt headwind the controller does not
+        // know about: feasible at the start, infeasible later, late at the fix.
+        let text = std::fs::read_to_string("../../examples/nav/headwind.toml")
+            .unwrap()
+            .replace("assigned_time_s = 1080.0", "assigned_time_s = 800.0")
+            .replace(
+                "forecast_along_track_kt = -10.0",
+                "forecast_along_track_kt = 0.0",
+            )
+            .replace("along_track_kt = -40.0", "along_track_kt = -60.0");
+        let path = tmp("lost.toml");
+        std::fs::write(&path, text).unwrap();
+        let csv = tmp("lost.csv");
+        let (stdout, _) = run(
+            &[
+                "nav",
+                "run",
+                path.to_str().unwrap(),
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+            0,
+        );
+        assert!(stdout.contains("became NOT achievable"), "{stdout}");
+        let v = json(&["nav", "run", path.to_str().unwrap(), "--json"]);
+        assert_eq!(v["feasible"], true);
+        let late = v["arrival_error_s"].as_f64().unwrap();
+        assert!(late > 15.0, "{v}");
+        assert!(v["became_infeasible_at_s"].as_f64().unwrap() > 0.0);
+        let last = v["last_predicted_miss_s"].as_f64().unwrap();
+        assert!(last > 0.0 && last <= late + 15.0, "{v}");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        assert!(text
+            .lines()
+            .next()
+            .unwrap()
+            .ends_with("feasible,predicted_miss_s"));
+    }
+
+    #[test]
     fn demo_writes_plots_and_an_index() {
         let out = tmp("demo");
         let (stdout, _) = run(&["demo", "--out", out.to_str().unwrap()], 0);

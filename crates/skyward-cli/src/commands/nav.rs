@@ -122,7 +122,7 @@ pub fn summary(run: &ClosedLoopRun, ata_s: f64) -> Value {
 }
 
 /// CSV columns of `nav run --csv`.
-pub const HISTORY_COLUMNS: [&str; 20] = [
+pub const HISTORY_COLUMNS: [&str; 22] = [
     "time_s",
     "distance_to_go_nmi",
     "altitude_ft",
@@ -143,6 +143,8 @@ pub const HISTORY_COLUMNS: [&str; 20] = [
     "segment",
     "throttle_norm",
     "spoiler_deg",
+    "feasible",
+    "predicted_miss_s",
 ];
 
 fn stage_number(s: WindowStage) -> f64 {
@@ -161,7 +163,7 @@ fn segment_number(s: Segment) -> f64 {
     }
 }
 
-fn history_row(h: &HistorySample) -> [f64; 20] {
+fn history_row(h: &HistorySample) -> [f64; 22] {
     let (cockpit, is_mach) = match h.commanded_cockpit {
         CockpitSpeed::Mach(m) => (m, 1.0),
         CockpitSpeed::CasMS(c) => (m_s_to_kt(c), 0.0),
@@ -187,7 +189,17 @@ fn history_row(h: &HistorySample) -> [f64; 20] {
         segment_number(h.segment),
         h.throttle_norm,
         rad_to_deg(h.spoiler_rad),
+        if h.feasible { 1.0 } else { 0.0 },
+        h.predicted_miss_s,
     ]
+}
+
+/// The first history row at which a run that started feasible became infeasible.
+pub fn first_infeasible(history: &[HistorySample]) -> Option<&HistorySample> {
+    if history.first().is_some_and(|h| !h.feasible) {
+        return None;
+    }
+    history.iter().find(|h| !h.feasible)
 }
 
 /// Write the history CSV.
@@ -344,13 +356,27 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
     if let Some(dir) = &a.svg {
         write_plots(dir, &run, scenario.waypoint.assigned_time_s)?;
     }
-    let v = summary(&run, scenario.waypoint.assigned_time_s);
+    let mut v = summary(&run, scenario.waypoint.assigned_time_s);
+    let lost = first_infeasible(&run.history);
+    v["became_infeasible_at_s"] = json!(lost.map(|h| h.t_s));
+    v["became_infeasible_miss_s"] = json!(lost.map(|h| h.predicted_miss_s));
+    let last_miss = run.history.last().map(|h| h.predicted_miss_s);
+    v["last_predicted_miss_s"] = json!(last_miss);
     if a.json {
         print_json(&v)?;
     } else {
         let mut out = Stdout::new();
         out.line(&format!("{}", a.scenario.display()))?;
         print_run_summary(&mut out, &v)?;
+        if let Some(h) = lost {
+            out.line(&format!(
+                "the ATA became NOT achievable at t = {:.0} s ({:.1} nmi to go): predicted miss {:+.1} s then, {:+.1} s at the last recorded cycle (+ late)",
+                h.t_s,
+                m_to_nmi(h.distance_to_go_m),
+                h.predicted_miss_s,
+                last_miss.unwrap_or(f64::NAN)
+            ))?;
+        }
         if let Some(p) = &a.csv {
             out.line(&format!("time history: {}", p.display()))?;
         }

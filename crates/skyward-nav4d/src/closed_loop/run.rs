@@ -73,6 +73,8 @@ pub struct HistorySample {
     pub profile_altitude_m: f64,
     /// EPTA ≤ ATA ≤ LPTA at the last cycle.
     pub feasible: bool,
+    /// Predicted arrival error at the last cycle when infeasible (+ late), s; 0 when feasible.
+    pub predicted_miss_s: f64,
     /// Throttle τ applied.
     pub throttle_norm: f64,
     /// Spoiler applied, rad.
@@ -395,6 +397,7 @@ impl Flight<'_> {
             segment: g.segment,
             profile_altitude_m: g.target_altitude_m,
             feasible: g.feasible,
+            predicted_miss_s: g.predicted_miss_s,
             throttle_norm: if m.t_s == 0.0 {
                 self.throttle_norm
             } else {
