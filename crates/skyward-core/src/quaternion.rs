@@ -73,15 +73,16 @@ pub fn quat_derivative(q: &Quaternion<f64>, omega_body_rad_s: &Vector3<f64>) -> 
     )
 }
 
-/// Squared half-angle below which [`quat_step_exact`] uses the Taylor series (|ω|·dt/2 < 0.1).
-/// Truncation error there is below x¹⁰/10! ≈ 3e-17.
-const SERIES_MAX_HALF_ANGLE_SQ: f64 = 1e-2;
+/// Squared half-angle below which [`quat_step_exact`] uses the Taylor series
+/// (|ω|·dt/2 < 0.0316, i.e. |ω| < 3.2 rad/s at 50 Hz). Truncation error of the x⁶ series there
+/// is below x⁸/8! ≈ 2.5e-17.
+const SERIES_MAX_HALF_ANGLE_SQ: f64 = 1e-3;
 
 /// Exact attitude step for body rates held constant over `dt_s`:
 /// `q(t + dt) = q(t) ⊗ (cos(|ω|dt/2), sin(|ω|dt/2)·ω/|ω|)`.
 ///
 /// `omega_body_rad_s` in rad/s (body axes), `dt_s` in s (may be negative). For
-/// |ω|·dt/2 < 0.1 the increment uses Taylor series of cos x and sin x / x to x⁸ (no trig,
+/// |ω|·dt/2 < 0.0316 the increment uses Taylor series of cos x and sin x / x to x⁶ (no trig,
 /// no square root, error < 1e-16); otherwise `sin_cos`.
 ///
 /// **Normalisation policy:** rounding alone makes the norm drift almost linearly (measured
@@ -98,10 +99,9 @@ pub fn quat_step_exact(
     let v = omega_body_rad_s * (0.5 * dt_s);
     let x2 = v.norm_squared();
     let (c, s) = if x2 < SERIES_MAX_HALF_ANGLE_SQ {
-        // cos x and sin(x)/x to x⁸.
-        let c = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 * (1.0 / 40_320.0))));
-        let s = 1.0
-            - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0 - x2 * (1.0 / 362_880.0))));
+        // cos x and sin(x)/x to x⁶.
+        let c = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0)));
+        let s = 1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0)));
         (c, s)
     } else {
         let x = x2.sqrt();
