@@ -728,6 +728,11 @@ mod nav {
             let (_, stderr) = run(&["nav", "run", path.to_str().unwrap()], 2);
             assert!(stderr.contains(needle), "{name}: {stderr}");
         }
+        let (_, stderr) = run(
+            &["nav", "run", TEST_1A, "--csv", "/nonexistent-dir/x.csv"],
+            2,
+        );
+        assert!(stderr.contains("--csv"), "{stderr}");
         let (_, stderr) = run(&["nav", "batch", TEST_1A], 2);
         assert!(stderr.contains("[random]"), "{stderr}");
     }

@@ -581,7 +581,10 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
     let dir = a.scenario.parent().unwrap_or(Path::new("."));
     let model = scenario.load_aircraft(dir).map_err(sim_error)?;
     let mut csv = match &a.csv {
-        Some(p) => Some(CsvWriter::new(p, &FLY_COLUMNS)?),
+        // A path that cannot be created is a bad argument (exit 2), found before the run.
+        Some(p) => {
+            Some(CsvWriter::new(p, &FLY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?)
+        }
         None => None,
     };
     let run = fly(&model, &scenario).map_err(sim_error)?;

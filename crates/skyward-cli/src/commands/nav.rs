@@ -121,6 +121,9 @@ pub fn summary(run: &ClosedLoopRun, ata_s: f64) -> Value {
     })
 }
 
+/// Crossing the fix further than this from the waypoint altitude gets a warning, ft.
+const ALTITUDE_MISS_WARN_FT: f64 = 300.0;
+
 /// CSV columns of `nav run --csv`.
 pub const HISTORY_COLUMNS: [&str; 22] = [
     "time_s",
@@ -204,7 +207,12 @@ pub fn first_infeasible(history: &[HistorySample]) -> Option<&HistorySample> {
 
 /// Write the history CSV.
 pub fn write_history(path: &Path, history: &[HistorySample]) -> Result<(), CliError> {
-    let mut w = CsvWriter::new(path, &HISTORY_COLUMNS)?;
+    write_history_to(CsvWriter::new(path, &HISTORY_COLUMNS)?, history)
+}
+
+/// Write the history into an already opened CSV writer (opened before the run, so a bad
+/// path fails before minutes of simulation).
+fn write_history_to(mut w: CsvWriter, history: &[HistorySample]) -> Result<(), CliError> {
     for h in history {
         w.row(&history_row(h))?;
     }
@@ -349,9 +357,16 @@ fn print_run_summary(out: &mut Stdout, v: &Value) -> Result<(), CliError> {
 
 fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
     let scenario = NavScenario::load(&a.scenario).map_err(nav_error)?;
+    let csv = match &a.csv {
+        // A path that cannot be created is a bad argument (exit 2), found before the run.
+        Some(p) => Some(
+            CsvWriter::new(p, &HISTORY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?,
+        ),
+        None => None,
+    };
     let run = fly_parsed(&scenario, a.scenario.parent().unwrap_or(Path::new(".")))?;
-    if let Some(p) = &a.csv {
-        write_history(p, &run.history)?;
+    if let Some(w) = csv {
+        write_history_to(w, &run.history)?;
     }
     if let Some(dir) = &a.svg {
         write_plots(dir, &run, scenario.waypoint.assigned_time_s)?;
@@ -368,6 +383,15 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
         let mut out = Stdout::new();
         out.line(&format!("{}", a.scenario.display()))?;
         print_run_summary(&mut out, &v)?;
+        if let Some(h_ft) = v["arrival_altitude_ft"].as_f64() {
+            let miss_ft = h_ft - scenario.waypoint.altitude_ft;
+            if miss_ft.abs() > ALTITUDE_MISS_WARN_FT {
+                out.line(&format!(
+                    "warning: the waypoint altitude was not reached: crossed the fix {miss_ft:+.0} ft from {:.0} ft (too little distance for the descent profile?)",
+                    scenario.waypoint.altitude_ft
+                ))?;
+            }
+        }
         if let Some(h) = lost {
             out.line(&format!(
                 "the ATA became NOT achievable at t = {:.0} s ({:.1} nmi to go): predicted miss {:+.1} s then, {:+.1} s at the last recorded cycle (+ late)",
