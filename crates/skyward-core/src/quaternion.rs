@@ -17,7 +17,7 @@
 
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 
-use crate::rotation::{euler_from_dcm_body_from_ned, EulerAngles};
+use crate::rotation::EulerAngles;
 
 /// Attitude quaternion (body relative to NED, see the module docs) from 3-2-1 Euler angles (rad).
 ///
@@ -37,10 +37,21 @@ pub fn quat_from_euler(euler: &EulerAngles) -> UnitQuaternion<f64> {
 
 /// 3-2-1 Euler angles (rad) of an attitude quaternion.
 ///
-/// Goes through [`dcm_from_quat`] and [`euler_from_dcm_body_from_ned`], so ranges and the
-/// gimbal-lock convention (roll = 0, yaw absorbs the rotation) are those of the DCM version.
+/// The same as [`crate::rotation::euler_from_dcm_body_from_ned`]`(`[`dcm_from_quat`]`(q))` — same ranges and
+/// gimbal-lock convention (roll = 0, yaw absorbs the rotation) — from the seven DCM entries it
+/// needs, written out from the quaternion (`C = Rᵀ`, R the NED-from-body matrix of q).
+#[inline]
 pub fn euler_from_quat(q: &UnitQuaternion<f64>) -> EulerAngles {
-    euler_from_dcm_body_from_ned(&dcm_from_quat(q))
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    crate::rotation::euler_from_dcm_entries(
+        1.0 - 2.0 * (y * y + z * z),
+        2.0 * (x * y + w * z),
+        2.0 * (x * z - w * y),
+        2.0 * (x * y - w * z),
+        1.0 - 2.0 * (x * x + z * z),
+        2.0 * (y * z + w * x),
+        1.0 - 2.0 * (x * x + y * y),
+    )
 }
 
 /// Attitude quaternion from a body-from-NED DCM (`v_body = C · v_ned`).
@@ -142,6 +153,24 @@ mod tests {
         // v_body = q⁻¹ v_ned.
         let v_ned = Vector3::new(1.0, 2.0, 3.0);
         assert!((q.inverse() * v_ned - dcm_body_from_ned(&e) * v_ned).norm() < 1e-14);
+    }
+
+    #[test]
+    fn euler_from_quat_equals_the_dcm_route() {
+        use crate::rotation::euler_from_dcm_body_from_ned;
+        for (r, p, y) in [
+            (0.3, -0.4, 2.0),
+            (-2.9, 1.2, -3.0),
+            (0.0, 1.55, 0.4),
+            (1.0, -0.2, 3.1),
+        ] {
+            let q = quat_from_euler(&EulerAngles::new(r, p, y));
+            let a = euler_from_quat(&q);
+            let b = euler_from_dcm_body_from_ned(&dcm_from_quat(&q));
+            assert!((a.roll_rad - b.roll_rad).abs() < 1e-12, "{a:?} {b:?}");
+            assert!((a.pitch_rad - b.pitch_rad).abs() < 1e-12, "{a:?} {b:?}");
+            assert!((a.yaw_rad - b.yaw_rad).abs() < 1e-12, "{a:?} {b:?}");
+        }
     }
 
     #[test]

@@ -87,13 +87,35 @@ pub fn dcm_ned_from_body(euler: &EulerAngles) -> Matrix3<f64> {
 /// or φ + ψ (θ = −90°) is defined. Convention: roll is set to 0 and yaw absorbs the whole
 /// rotation, ψ = atan2(−C₂₁, C₂₂); θ is returned as exactly ±π/2.
 pub fn euler_from_dcm_body_from_ned(c: &Matrix3<f64>) -> EulerAngles {
+    euler_from_dcm_entries(
+        c[(0, 0)],
+        c[(0, 1)],
+        c[(0, 2)],
+        c[(1, 0)],
+        c[(1, 1)],
+        c[(1, 2)],
+        c[(2, 2)],
+    )
+}
+
+/// [`euler_from_dcm_body_from_ned`] from the seven DCM entries it reads (C₁₁, C₁₂, C₁₃, C₂₁,
+/// C₂₂, C₂₃, C₃₃ as 0-based `cRC`), so a quaternion can skip building the matrix.
+#[inline]
+pub(crate) fn euler_from_dcm_entries(
+    c00: f64,
+    c01: f64,
+    c02: f64,
+    c10: f64,
+    c11: f64,
+    c12: f64,
+    c22: f64,
+) -> EulerAngles {
     // cos θ² ≥ (2·threshold)² is far from gimbal lock whatever the rounding of the squares,
     // so the `hypot` (a libm call) is needed only near the lock (same decision as before).
-    let (c00, c01) = (c[(0, 0)], c[(0, 1)]);
     let clearly_unlocked =
         c00 * c00 + c01 * c01 >= 4.0 * GIMBAL_LOCK_COS_PITCH * GIMBAL_LOCK_COS_PITCH;
     if !clearly_unlocked && c00.hypot(c01) < GIMBAL_LOCK_COS_PITCH {
-        let pitch_rad = if c[(0, 2)] < 0.0 {
+        let pitch_rad = if c02 < 0.0 {
             core::f64::consts::FRAC_PI_2
         } else {
             -core::f64::consts::FRAC_PI_2
@@ -101,13 +123,13 @@ pub fn euler_from_dcm_body_from_ned(c: &Matrix3<f64>) -> EulerAngles {
         return EulerAngles {
             roll_rad: 0.0,
             pitch_rad,
-            yaw_rad: (-c[(1, 0)]).atan2(c[(1, 1)]),
+            yaw_rad: (-c10).atan2(c11),
         };
     }
     EulerAngles {
-        roll_rad: crate::fastmath::atan2(c[(1, 2)], c[(2, 2)]),
-        pitch_rad: (-c[(0, 2)]).clamp(-1.0, 1.0).asin(),
-        yaw_rad: crate::fastmath::atan2(c[(0, 1)], c[(0, 0)]),
+        roll_rad: crate::fastmath::atan2(c12, c22),
+        pitch_rad: (-c02).clamp(-1.0, 1.0).asin(),
+        yaw_rad: crate::fastmath::atan2(c01, c00),
     }
 }
 
