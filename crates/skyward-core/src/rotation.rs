@@ -79,8 +79,8 @@ pub fn dcm_ned_from_body(euler: &EulerAngles) -> Matrix3<f64> {
 
 /// 3-2-1 Euler angles (rad) from a body-from-NED DCM (the inverse of [`dcm_body_from_ned`]).
 ///
-/// θ = asin(−C₁₃) with the argument clamped to [−1, 1] (so slightly non-orthonormal input
-/// never yields NaN), φ = atan2(C₂₃, C₃₃), ψ = atan2(C₁₂, C₁₁), all quadrant-correct
+/// θ = atan2(−C₁₃, √(C₁₁² + C₁₂²)) (= asin(−C₁₃) for an orthonormal C; never NaN for slightly
+/// non-orthonormal input), φ = atan2(C₂₃, C₃₃), ψ = atan2(C₁₂, C₁₁), all quadrant-correct
 /// ([`crate::fastmath::atan2`], within 2 ulp of `f64::atan2`).
 ///
 /// **Gimbal lock** (cos θ = √(C₁₁² + C₁₂²) < [`GIMBAL_LOCK_COS_PITCH`]): only φ − ψ (θ = +90°)
@@ -128,7 +128,9 @@ pub(crate) fn euler_from_dcm_entries(
     }
     EulerAngles {
         roll_rad: crate::fastmath::atan2(c12, c22),
-        pitch_rad: (-c02).clamp(-1.0, 1.0).asin(),
+        // θ = atan2(−C₁₃, cos θ) with cos θ = √(C₁₁² + C₁₂²) > 0 here: equal to asin(−C₁₃)
+        // for an orthonormal C, better conditioned near ±90° and cheaper than libm `asin`.
+        pitch_rad: crate::fastmath::atan2(-c02, (c00 * c00 + c01 * c01).sqrt()),
         yaw_rad: crate::fastmath::atan2(c01, c00),
     }
 }
