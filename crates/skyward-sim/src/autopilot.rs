@@ -186,7 +186,7 @@ impl Autopilot {
         let bank_cmd = (g.heading_kp * wrap_pi(targets.heading_rad - m.heading_rad))
             .clamp(-g.bank_limit_rad, g.bank_limit_rad);
         let aileron_rad = g.roll_kp * (bank_cmd - m.roll_rad) - g.roll_rate_kd_s * m.p_rad_s;
-        let r_turn = 9.81 * m.roll_rad.sin() * m.pitch_rad.cos() / v;
+        let r_turn = skyward_core::units::G0_M_S2 * m.roll_rad.sin() * m.pitch_rad.cos() / v;
         let rudder_rad = g.yaw_damper_s * (m.r_rad_s - r_turn);
         Controls {
             elevator_rad,
