@@ -235,6 +235,17 @@ impl ValidationReport {
         }
     }
 
+    /// At most `at_most` entries are allowed.
+    pub fn max_len(&mut self, field: &str, found_len: usize, at_most: usize) {
+        if found_len > at_most {
+            self.push(
+                field,
+                format!("at most {at_most} values"),
+                format!("{found_len} values"),
+            );
+        }
+    }
+
     /// A 2-D table stored as rows (one row per x breakpoint, `ny` values each) must have
     /// `nx` rows of `ny` values. Reports the row count, then the first row of wrong length
     /// (`field[i]`), so one bad table gives at most one problem.

@@ -24,7 +24,7 @@ fn all_fields(a: &skyward_atmos::AirData) -> f64 {
         + a.pressure_pa
         + a.density_kg_m3
         + a.speed_of_sound_m_s
-        + a.dynamic_viscosity_pa_s
+        + a.dynamic_viscosity_pa_s()
 }
 
 fn bench_atmos(c: &mut Criterion) {

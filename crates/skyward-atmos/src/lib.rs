@@ -45,7 +45,12 @@ pub use model::AtmosphereModel;
 pub use us1976::us1976;
 
 /// Thermodynamic state of the air at one point, SI.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+///
+/// The dynamic viscosity is derived on demand ([`AirData::dynamic_viscosity_pa_s`], Sutherland's
+/// law of the temperature) rather than stored: the 6-DOF derivative reads only density and
+/// speed of sound, and a stored viscosity cost a square root and a division at every RK stage.
+/// It is still serialised as the field `dynamic_viscosity_pa_s`.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AirData {
     /// Geometric altitude the state was evaluated at, m.
     pub altitude_m: f64,
@@ -57,6 +62,27 @@ pub struct AirData {
     pub density_kg_m3: f64,
     /// Speed of sound, m/s.
     pub speed_of_sound_m_s: f64,
-    /// Dynamic viscosity, Pa·s.
-    pub dynamic_viscosity_pa_s: f64,
+}
+
+impl AirData {
+    /// Dynamic viscosity, Pa·s, by Sutherland's law at [`AirData::temperature_k`] (US 1976
+    /// eq 51; every atmosphere model here uses it).
+    #[inline]
+    pub fn dynamic_viscosity_pa_s(&self) -> f64 {
+        us1976::dynamic_viscosity_pa_s(self.temperature_k)
+    }
+}
+
+impl serde::Serialize for AirData {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut s = serializer.serialize_struct("AirData", 6)?;
+        s.serialize_field("altitude_m", &self.altitude_m)?;
+        s.serialize_field("temperature_k", &self.temperature_k)?;
+        s.serialize_field("pressure_pa", &self.pressure_pa)?;
+        s.serialize_field("density_kg_m3", &self.density_kg_m3)?;
+        s.serialize_field("speed_of_sound_m_s", &self.speed_of_sound_m_s)?;
+        s.serialize_field("dynamic_viscosity_pa_s", &self.dynamic_viscosity_pa_s())?;
+        s.end()
+    }
 }

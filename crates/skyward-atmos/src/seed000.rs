@@ -1,8 +1,8 @@
 //! Seed 000 fast atmosphere approximations (Corley 1974, Chapter III; spec nav4d-707 §6.1–§6.3).
 //!
 //! Only **density** (eq 3-2) and **speed of sound** (eq 3-4) are the seed's. The seed defines no
-//! temperature or pressure, so [`seed000_fast`] fills `temperature_k`, `pressure_pa` and
-//! `dynamic_viscosity_pa_s` from the standard-day US 1976 model ([`crate::us1976()`]); the result
+//! temperature or pressure, so [`seed000_fast`] fills `temperature_k` and `pressure_pa` (and so
+//! the viscosity) from the standard-day US 1976 model ([`crate::us1976()`]); the result
 //! is therefore *not* thermodynamically consistent (`p ≠ ρ·R·T` by up to the density error).
 //!
 //! Imperial constants keep the seed's value and unit in a comment and are converted to SI once,
@@ -116,7 +116,6 @@ pub fn seed000_fast(altitude_m: f64) -> Result<AirData, AtmosError> {
         pressure_pa,
         density_kg_m3: density_kg_m3(altitude_m),
         speed_of_sound_m_s: speed_of_sound_m_s(altitude_m, SoundSpeedFit::LISTING),
-        dynamic_viscosity_pa_s: crate::us1976::dynamic_viscosity_pa_s(temperature_k),
     })
 }
 
@@ -244,7 +243,11 @@ mod tests {
             assert_eq!(s.altitude_m, r.altitude_m);
             assert_eq!(s.temperature_k, r.temperature_k, "{z}");
             assert_eq!(s.pressure_pa, r.pressure_pa, "{z}");
-            assert_eq!(s.dynamic_viscosity_pa_s, r.dynamic_viscosity_pa_s, "{z}");
+            assert_eq!(
+                s.dynamic_viscosity_pa_s(),
+                r.dynamic_viscosity_pa_s(),
+                "{z}"
+            );
         }
     }
 

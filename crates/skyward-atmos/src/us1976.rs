@@ -257,7 +257,6 @@ pub fn us1976(altitude_m: f64, isa_dev_k: f64) -> Result<AirData, AtmosError> {
         pressure_pa,
         density_kg_m3: pressure_pa / (GAS_CONSTANT_AIR_J_KG_K * temperature_k),
         speed_of_sound_m_s: speed_of_sound_m_s(temperature_k),
-        dynamic_viscosity_pa_s: dynamic_viscosity_pa_s(temperature_k),
     })
 }
 
@@ -321,7 +320,7 @@ mod tests {
         assert_eq!(air.pressure_pa, 101_325.0);
         assert!((air.density_kg_m3 - 1.225).abs() < 5e-5);
         assert!((air.speed_of_sound_m_s - 340.294).abs() < 5e-4);
-        assert!((air.dynamic_viscosity_pa_s - 1.7894e-5).abs() < 5e-10);
+        assert!((air.dynamic_viscosity_pa_s() - 1.7894e-5).abs() < 5e-10);
     }
 
     #[test]

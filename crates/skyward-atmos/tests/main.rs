@@ -84,7 +84,7 @@ fn val_us1976_closed_form_vs_hydrostatic_integration() {
             (air.pressure_pa, p),
             (air.density_kg_m3, rho),
             (air.speed_of_sound_m_s, a),
-            (air.dynamic_viscosity_pa_s, mu),
+            (air.dynamic_viscosity_pa_s(), mu),
         ] {
             if rel(ours, theirs) > 1e-12 {
                 println!("z {z}: ours {ours:e} reference {theirs:e}");
@@ -123,7 +123,7 @@ fn val_us1976_table_geometric() {
         let air = us1976(z, 0.0).unwrap();
         println!(
             "{z:>7} {:>10.3}|{t:<10.3} {:>11.6e}|{p:<11.6e} {:>11.6e}|{rho:<11.6e} {:>8.2}|{a:<8.2} {:>10.4e}|{mu:<10.4e}",
-            air.temperature_k, air.pressure_pa, air.density_kg_m3, air.speed_of_sound_m_s, air.dynamic_viscosity_pa_s
+            air.temperature_k, air.pressure_pa, air.density_kg_m3, air.speed_of_sound_m_s, air.dynamic_viscosity_pa_s()
         );
         // Tolerances follow the printed digits: T to 0.001 K, p and ρ to 6 significant figures,
         // a to 0.01 m/s, μ to 5 significant figures. Above 80 km the table's T (and μ) are
@@ -135,7 +135,7 @@ fn val_us1976_table_geometric() {
         assert!(rel(air.density_kg_m3, rho) <= 1e-5, "rho at {z}");
         assert!((air.speed_of_sound_m_s - a).abs() <= 6e-3, "a at {z}");
         assert!(
-            rel(air.dynamic_viscosity_pa_s, mu) <= if high { 4e-4 } else { 5e-5 },
+            rel(air.dynamic_viscosity_pa_s(), mu) <= if high { 4e-4 } else { 5e-5 },
             "mu at {z}"
         );
         rows += 1;
@@ -148,7 +148,7 @@ fn val_us1976_sea_level_constants() {
     let air = us1976(0.0, 0.0).unwrap();
     assert!(rel(air.density_kg_m3, 1.225) < 1e-5);
     assert!(rel(air.speed_of_sound_m_s, 340.294) < 2e-6);
-    assert!(rel(air.dynamic_viscosity_pa_s, 1.7894e-5) < 3e-5);
+    assert!(rel(air.dynamic_viscosity_pa_s(), 1.7894e-5) < 3e-5);
 }
 
 // ---------------------------------------------------------------------------------------------

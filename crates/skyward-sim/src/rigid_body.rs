@@ -91,8 +91,24 @@ pub fn angular_accel_rad_s2(
 ) -> Vector3<f64> {
     match equations {
         MomentEquations::Coupled => {
-            let h = mass.tensor_kg_m2 * omega_body_rad_s;
-            mass.tensor_inverse * (moment_body_n_m - omega_body_rad_s.cross(&h))
+            // `I·ω` and `I⁻¹·(M − ω × I·ω)` written out for the plane-symmetric tensor of
+            // [`Inertia`] (only xx, yy, zz and the xz pair are non-zero, in the inverse too):
+            // the matrix products in nalgebra's column order without the products with the
+            // zero entries, so the same values for finite input.
+            let t = &mass.tensor_kg_m2;
+            let inv = &mass.tensor_inverse;
+            let (p, q, r) = (omega_body_rad_s.x, omega_body_rad_s.y, omega_body_rad_s.z);
+            let h = Vector3::new(
+                t[(0, 0)] * p + t[(0, 2)] * r,
+                t[(1, 1)] * q,
+                t[(2, 0)] * p + t[(2, 2)] * r,
+            );
+            let e = moment_body_n_m - omega_body_rad_s.cross(&h);
+            Vector3::new(
+                inv[(0, 0)] * e.x + inv[(0, 2)] * e.z,
+                inv[(1, 1)] * e.y,
+                inv[(2, 0)] * e.x + inv[(2, 2)] * e.z,
+            )
         }
         MomentEquations::Seed000Decoupled => {
             let i = &mass.inertia;
@@ -146,6 +162,26 @@ mod tests {
             + (i.iyy_kg_m2 - i.ixx_kg_m2) * p * q
             + i.ixz_kg_m2 * q * r;
         assert!((l - mom.x).abs() < 1e-6 && (mm - mom.y).abs() < 1e-6 && (n - mom.z).abs() < 1e-6);
+    }
+
+    #[test]
+    fn coupled_written_out_equals_the_full_matrix_products_bit_for_bit() {
+        let m = mass();
+        for (i, j) in [(0, 1), (1, 0), (1, 2), (2, 1)] {
+            assert_eq!(m.tensor_kg_m2[(i, j)], 0.0);
+            assert_eq!(m.tensor_inverse[(i, j)], 0.0, "inverse ({i}, {j})");
+        }
+        for k in 0..200 {
+            let x = k as f64 * 0.37;
+            let w = Vector3::new(x.sin() * 0.3, (1.3 * x).cos() * 0.2, (0.7 * x).sin() * 0.4);
+            let mom = Vector3::new(1.0e5 * x.cos(), -2.0e5 * x.sin(), 3.0e5 * (2.0 * x).cos());
+            let h = m.tensor_kg_m2 * w;
+            let full = m.tensor_inverse * (mom - w.cross(&h));
+            let a = angular_accel_rad_s2(&mom, &w, &m, MomentEquations::Coupled);
+            for c in 0..3 {
+                assert_eq!(a[c].to_bits(), full[c].to_bits(), "{k} {c}");
+            }
+        }
     }
 
     #[test]

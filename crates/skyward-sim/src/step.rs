@@ -822,12 +822,15 @@ impl<M: AircraftModel> Simulation<M> {
         };
         let t1 = t_s + dt_s;
         // 7 checks
-        let next = next.renormalized().ok_or(SimError::NonFinite {
-            stage: Stage::Integrate,
-            field: "attitude",
-            value: f64::NAN,
-            t_s: t1,
-        })?;
+        // (A `match`, not `ok_or`: the error value is built, and dropped, only on failure.)
+        let Some(next) = next.renormalized() else {
+            return Err(SimError::NonFinite {
+                stage: Stage::Integrate,
+                field: "attitude",
+                value: f64::NAN,
+                t_s: t1,
+            });
+        };
         finite(
             Stage::Integrate,
             "position_ned_m",

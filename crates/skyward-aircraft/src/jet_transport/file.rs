@@ -326,6 +326,7 @@ impl Validate for LiftFile {
 
 fn validate_mach_bands(report: &mut ValidationReport, field: &str, bands: &[MachBandFile]) {
     report.min_len(field, bands.len(), 1);
+    report.max_len(field, bands.len(), super::MAX_BANDS);
     let edges: Vec<f64> = bands.iter().map(|b| b.from_mach).collect();
     report.strictly_increasing(&format!("{field}.from_mach"), &edges);
     for (i, b) in bands.iter().enumerate() {
@@ -451,6 +452,11 @@ impl Validate for ThrustFitFile {
         report.non_negative("thrust_static_sl_lbf", self.thrust_static_sl_lbf);
         report.finite("static_lapse_lbf_per_ft", self.static_lapse_lbf_per_ft);
         report.min_len("mach_gradient_bands", self.mach_gradient_bands.len(), 1);
+        report.max_len(
+            "mach_gradient_bands",
+            self.mach_gradient_bands.len(),
+            super::MAX_BANDS,
+        );
         let edges: Vec<f64> = self
             .mach_gradient_bands
             .iter()

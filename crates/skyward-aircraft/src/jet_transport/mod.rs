@@ -33,7 +33,7 @@ pub use aero::{
     AeroCoefficients, AeroInput, AeroLoads, AeroModel, DragModel, LiftModel, MomentModel,
     StaticMomentCoefficients,
 };
-pub use bands::LinearBands;
+pub use bands::{Band, BandCountError, LinearBands, MAX_BANDS};
 pub use controls::{ControlDeflections, ControlLimits, SpoilerBlowdown};
 pub use engines::{Engines, ThrustFit};
 pub use envelope::Envelope;
@@ -97,30 +97,49 @@ fn kt_per_ft_to_per_s(kt_per_ft: f64) -> f64 {
     kt_per_ft * M_S_PER_KT / M_PER_FT
 }
 
-fn mach_bands(bands: &[MachBandFile]) -> LinearBands {
-    LinearBands {
-        from: bands.iter().map(|b| b.from_mach).collect(),
-        offset: bands.iter().map(|b| b.offset).collect(),
-        slope: bands.iter().map(|b| b.slope_per_mach).collect(),
-        reference: bands.iter().map(|b| b.ref_mach).collect(),
-    }
+/// A band law from the file's bands (their count is checked by the validation; should it
+/// not be, the error names `field`).
+fn band_law(field: &str, bands: &[Band]) -> Result<LinearBands, ValidationReport> {
+    LinearBands::new(bands).map_err(|e| {
+        let mut report = ValidationReport::new();
+        report.push(
+            field,
+            format!("1 to {MAX_BANDS} bands"),
+            format!("{} bands", e.found),
+        );
+        report
+    })
 }
 
-fn thrust_fit(f: &ThrustFitFile) -> ThrustFit {
-    let g = &f.mach_gradient_bands;
-    ThrustFit {
+fn mach_bands(field: &str, bands: &[MachBandFile]) -> Result<LinearBands, ValidationReport> {
+    let v: Vec<Band> = bands
+        .iter()
+        .map(|b| Band {
+            from: b.from_mach,
+            offset: b.offset,
+            slope: b.slope_per_mach,
+            reference: b.ref_mach,
+        })
+        .collect();
+    band_law(field, &v)
+}
+
+fn thrust_fit(field: &str, f: &ThrustFitFile) -> Result<ThrustFit, ValidationReport> {
+    let v: Vec<Band> = f
+        .mach_gradient_bands
+        .iter()
+        .map(|b| Band {
+            from: ft_to_m(b.from_altitude_ft),
+            offset: lbf_to_n(b.offset_lbf_per_mach),
+            slope: lbf_to_n(b.slope_lbf_per_mach_ft) / M_PER_FT,
+            reference: ft_to_m(b.ref_altitude_ft),
+        })
+        .collect();
+    Ok(ThrustFit {
         static_sl_n: lbf_to_n(f.thrust_static_sl_lbf),
         static_lapse_n_per_m: lbf_to_n(f.static_lapse_lbf_per_ft) / M_PER_FT,
-        mach_gradient: LinearBands {
-            from: g.iter().map(|b| ft_to_m(b.from_altitude_ft)).collect(),
-            offset: g.iter().map(|b| lbf_to_n(b.offset_lbf_per_mach)).collect(),
-            slope: g
-                .iter()
-                .map(|b| lbf_to_n(b.slope_lbf_per_mach_ft) / M_PER_FT)
-                .collect(),
-            reference: g.iter().map(|b| ft_to_m(b.ref_altitude_ft)).collect(),
-        },
-    }
+        mach_gradient: band_law(&format!("{field}.mach_gradient_bands"), &v)?,
+    })
 }
 
 impl JetTransportFile {
@@ -164,8 +183,8 @@ impl JetTransportFile {
                     stall_law: lift.stall_law,
                 },
                 drag: DragModel {
-                    cd_min: mach_bands(&drag.cd_min_bands),
-                    k: mach_bands(&drag.k_bands),
+                    cd_min: mach_bands("aero.drag.cd_min_bands", &drag.cd_min_bands)?,
+                    k: mach_bands("aero.drag.k_bands", &drag.k_bands)?,
                     cd_gear: drag.cd_gear,
                     cd_flap_per_rad: per_deg_to_per_rad(drag.cd_flap_per_deg),
                     cd_spoiler_per_rad: per_deg_to_per_rad(drag.cd_spoiler_per_deg),
@@ -206,8 +225,8 @@ impl JetTransportFile {
                 designation: e.designation.clone(),
                 count: e.count,
                 throttle_exponent: e.throttle_exponent,
-                max_fit: thrust_fit(&e.max_thrust),
-                idle_fit: thrust_fit(&e.idle_thrust),
+                max_fit: thrust_fit("engines.max_thrust", &e.max_thrust)?,
+                idle_fit: thrust_fit("engines.idle_thrust", &e.idle_thrust)?,
             },
             envelope: Envelope {
                 vmin_sl_m_s: kt_to_m_s(env.vmin_sl_kt),

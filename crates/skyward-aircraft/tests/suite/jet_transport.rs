@@ -207,18 +207,18 @@ fn cd_min_and_k_are_continuous_at_band_edges_to_seed_rounding() {
     // 0.0123305 − 0.01233 = 5e-7, k at 0.80 by 0.052398 − 0.0524 = −2e-6.
     let a = ac();
     let d = &a.aero.drag;
-    for (i, edge) in d.cd_min.from.iter().enumerate().skip(1) {
+    for (i, edge) in d.cd_min.edges().iter().enumerate().skip(1) {
         let left = d.cd_min.eval_band(i - 1, *edge);
         let right = d.cd_min.eval_band(i, *edge);
         assert_abs(right, left, 1e-6, &format!("C_Dmin jump at M {edge}"));
     }
-    for (i, edge) in d.k.from.iter().enumerate().skip(1) {
+    for (i, edge) in d.k.edges().iter().enumerate().skip(1) {
         let left = d.k.eval_band(i - 1, *edge);
         let right = d.k.eval_band(i, *edge);
         assert_abs(right, left, 3e-6, &format!("k jump at M {edge}"));
     }
-    assert_eq!(d.cd_min.from, vec![0.0, 0.70, 0.80, 0.845]);
-    assert_eq!(d.k.from, vec![0.0, 0.80, 0.845]);
+    assert_eq!(d.cd_min.edges(), vec![0.0, 0.70, 0.80, 0.845]);
+    assert_eq!(d.k.edges(), vec![0.0, 0.80, 0.845]);
     assert_abs(
         d.k.eval_band(1, 0.80) - d.k.eval_band(0, 0.80),
         0.063 - 0.2356 * 0.045 - 0.0524,
@@ -746,6 +746,37 @@ fn broken_file_reports_every_problem_at_once() {
                 "{fields:?}"
             );
             assert!(fields.contains(&"engines.count"), "{fields:?}");
+        }
+        other => panic!("expected Invalid, got {other:?}"),
+    }
+}
+
+#[test]
+fn more_bands_than_the_model_holds_is_a_validation_error() {
+    // Nine k(M) bands (the model holds at most MAX_BANDS = 8), edges strictly increasing.
+    let extra: String = (1..=6)
+        .map(|i| {
+            format!(
+                "[[aero.drag.k_bands]]\nfrom_mach = {:.2}\noffset = 0.063\nslope_per_mach = 0.8333\nref_mach = 0.845\n",
+                0.85 + 0.01 * f64::from(i)
+            )
+        })
+        .collect();
+    let text = B707_320B_TOML.replace(
+        "# ---------------------------------------------------------------- side force",
+        &format!(
+            "{extra}# ---------------------------------------------------------------- side force"
+        ),
+    );
+    match JetTransport::from_toml(&text, "many.toml") {
+        Err(DataError::Invalid { report, .. }) => {
+            let p = report
+                .problems()
+                .iter()
+                .find(|p| p.field == "aero.drag.k_bands")
+                .unwrap_or_else(|| panic!("{:?}", report.problems()));
+            assert_eq!(p.expected, "at most 8 values");
+            assert_eq!(p.found, "9 values");
         }
         other => panic!("expected Invalid, got {other:?}"),
     }

@@ -62,7 +62,7 @@ pub fn run(args: &AtmosArgs) -> Result<(), CliError> {
                 air.pressure_pa,
                 air.density_kg_m3,
                 air.speed_of_sound_m_s,
-                air.dynamic_viscosity_pa_s
+                air.dynamic_viscosity_pa_s()
             ))?;
         }
         return out.finish();
@@ -76,7 +76,7 @@ pub fn run(args: &AtmosArgs) -> Result<(), CliError> {
             "pressure_pa": air.pressure_pa,
             "density_kg_m3": air.density_kg_m3,
             "speed_of_sound_m_s": air.speed_of_sound_m_s,
-            "dynamic_viscosity_pa_s": air.dynamic_viscosity_pa_s,
+            "dynamic_viscosity_pa_s": air.dynamic_viscosity_pa_s(),
             "model": model.name(),
         }));
     }
@@ -111,7 +111,7 @@ pub fn run(args: &AtmosArgs) -> Result<(), CliError> {
     ))?;
     out.line(&format!(
         "dynamic viscosity {:>14.5e} Pa·s",
-        air.dynamic_viscosity_pa_s
+        air.dynamic_viscosity_pa_s()
     ))?;
     out.finish()
 }
