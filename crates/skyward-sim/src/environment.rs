@@ -131,6 +131,34 @@ impl Wind {
         }
     }
 
+    /// Wind velocity (NED, m/s) and, when it can be non-zero, the rate of change seen by the
+    /// aircraft (NED, m/s², as [`Wind::rate_ned_m_s2`]; `None` for calm air and a steady
+    /// uniform wind), with one interpolation of a layer profile. The 6-DOF derivative uses it.
+    #[inline(always)]
+    pub fn velocity_and_rate_ned(
+        &self,
+        altitude_m: f64,
+        climb_rate_m_s: f64,
+        _t_s: f64,
+    ) -> (Vector3<f64>, Option<Vector3<f64>>) {
+        match self {
+            Self::Calm => (Vector3::zeros(), None),
+            Self::Constant { velocity_ned_m_s } => (Vector3::from(*velocity_ned_m_s), None),
+            Self::Layers { layers, count } => {
+                let (v, g) =
+                    Self::layer_velocity(&layers[..(*count).clamp(1, MAX_WIND_LAYERS)], altitude_m);
+                (
+                    Vector3::new(v[0], v[1], 0.0),
+                    Some(Vector3::new(
+                        g[0] * climb_rate_m_s,
+                        g[1] * climb_rate_m_s,
+                        0.0,
+                    )),
+                )
+            }
+        }
+    }
+
     /// Rate of change of the wind seen by the aircraft, dW/dt = ∂W/∂t + ∂W/∂h·ḣ, NED, m/s².
     /// Enters the air-relative force equation as −C_body←NED·dW/dt; zero for uniform steady wind.
     #[inline]
@@ -204,6 +232,15 @@ mod tests {
         let r = w.rate_ned_m_s2(2000.0, -10.0, 0.0);
         assert!((r.x - 0.1).abs() < 1e-12 && (r.y + 0.1).abs() < 1e-12);
         assert_eq!(w.rate_ned_m_s2(9e3, -10.0, 0.0), Vector3::zeros());
+        for h in [0.0, 2000.0, 5000.0, 9e3] {
+            let (v, rate) = w.velocity_and_rate_ned(h, -10.0, 0.0);
+            assert_eq!(v, w.velocity_ned_m_s(h, 0.0));
+            assert_eq!(rate, Some(w.rate_ned_m_s2(h, -10.0, 0.0)));
+        }
+        assert_eq!(
+            Wind::Calm.velocity_and_rate_ned(1e3, 5.0, 0.0),
+            (Vector3::zeros(), None)
+        );
         assert!(Wind::from_layers(&[]).is_err());
         let l = WindLayerNed::default();
         assert!(Wind::from_layers(&[l, l]).is_err());

@@ -240,17 +240,16 @@ fn evaluate_with_air<M: AircraftModel>(
     let q = x.attitude.quaternion();
     let gravity_body = gravity_body_m_s2(q, ctx.env.gravity_m_s2);
     let air_velocity_ned = rotate(q, &x.velocity_body_m_s);
-    let wind_ned = ctx.env.wind.velocity_ned_m_s(altitude_m, t_s);
+    // Calm air and steady uniform wind have no rate: no rotation of a zero vector then. The
+    // climb rate for the layer gradient is the air-relative one (the wind is horizontal).
+    let (wind_ned, wind_rate_ned) =
+        ctx.env
+            .wind
+            .velocity_and_rate_ned(altitude_m, -air_velocity_ned.z, t_s);
     let velocity_ned_m_s = air_velocity_ned + wind_ned;
-    let wind_rate_ned = ctx
-        .env
-        .wind
-        .rate_ned_m_s2(altitude_m, -velocity_ned_m_s.z, t_s);
-    // Steady uniform wind (and calm air) has no rate: skip the rotation of a zero vector.
-    let wind_rate_body = if wind_rate_ned == Vector3::zeros() {
-        Vector3::zeros()
-    } else {
-        x.attitude.inverse() * wind_rate_ned
+    let wind_rate_body = match wind_rate_ned {
+        None => Vector3::zeros(),
+        Some(rate) => x.attitude.inverse() * rate,
     };
     let accel_body_m_s2 = translational_accel_inv_mass_m_s2(
         &loads.force_body_n,
@@ -267,12 +266,11 @@ fn evaluate_with_air<M: AircraftModel>(
         ctx.moment_equations,
     );
     let attitude_dot: Quaternion<f64> = quat_derivative(q, &x.omega_body_rad_s);
-    // Finiteness checks (stages 3–5) folded into one test; only on failure are the fields
+    // Finiteness checks (stages 3–5) folded into one test on the accelerations: the forces
+    // and moments enter them linearly (F/m, I⁻¹·M), so a non-finite force, moment, α or V̄
+    // that reaches the loads makes them non-finite too. Only on failure are the fields
     // examined one by one, in stage order, to name the first non-finite one.
-    // (Summed as a tree: a short dependency chain at the end of every stage.)
-    let all = ((flow.alpha_rad + flow.tas_m_s)
-        + (loads.force_body_n.sum() + loads.moment_body_n_m.sum()))
-        + (accel_body_m_s2.sum() + omega_dot_body_rad_s2.sum());
+    let all = accel_body_m_s2.sum() + omega_dot_body_rad_s2.sum();
     if !all.is_finite() {
         if let Some(e) =
             first_non_finite(&flow, &loads, &accel_body_m_s2, &omega_dot_body_rad_s2, t_s)
