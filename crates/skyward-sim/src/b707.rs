@@ -1,7 +1,7 @@
 //! [`AircraftModel`] for the seed-000 jet transport ([`JetTransport`], the 707-320B).
 
 use nalgebra::Vector3;
-use skyward_aircraft::jet_transport::{AeroInput, ControlDeflections, JetTransport};
+use skyward_aircraft::jet_transport::{AeroFlow, ControlDeflections, HeldControls, JetTransport};
 use skyward_aircraft::DataError;
 use skyward_atmos::AirData;
 use skyward_core::units::lb_to_kg;
@@ -65,30 +65,43 @@ impl AircraftModel for JetTransportSim {
     /// Seed eqs 2-15…2-22 (aero), 2-24…2-26 (thrust along body x), eq 2-14 (wind → body).
     /// Reads only the density of `air`. Always inlined into the derivative, so the fields it
     /// does not read need not be computed there.
+    type HeldControls = HeldControls;
+
     #[inline(always)]
-    fn loads(&self, flow: &Airflow, air: &AirData, controls: &Controls) -> BodyLoads {
-        let input = AeroInput {
-            mach: flow.mach,
-            alpha_rad: flow.alpha_rad,
-            beta_rad: flow.beta_rad,
-            p_rad_s: flow.p_rad_s,
-            q_rad_s: flow.q_rad_s,
-            r_rad_s: flow.r_rad_s,
-            tas_m_s: flow.tas_m_s,
-            density_kg_m3: air.density_kg_m3,
-            controls: ControlDeflections {
+    fn hold_controls(&self, controls: &Controls) -> HeldControls {
+        self.aircraft.hold_controls(
+            &ControlDeflections {
                 elevator_rad: controls.elevator_rad,
                 aileron_rad: controls.aileron_rad,
                 rudder_rad: controls.rudder_rad,
                 spoiler_rad: controls.spoiler_rad,
                 flap_rad: controls.flap_rad,
             },
-            gear_down: controls.gear_down,
-        };
-        let aero = self.aircraft.aero_loads(&input);
-        let thrust_n = self
-            .aircraft
-            .thrust_n(controls.throttle_norm, flow.altitude_m, flow.mach);
+            controls.gear_down,
+            controls.throttle_norm,
+        )
+    }
+
+    #[inline(always)]
+    fn loads_held(&self, flow: &Airflow, air: &AirData, held: &HeldControls) -> BodyLoads {
+        let aero = self.aircraft.aero.loads_with(
+            &AeroFlow {
+                mach: flow.mach,
+                alpha_rad: flow.alpha_rad,
+                beta_rad: flow.beta_rad,
+                p_rad_s: flow.p_rad_s,
+                q_rad_s: flow.q_rad_s,
+                r_rad_s: flow.r_rad_s,
+                tas_m_s: flow.tas_m_s,
+                density_kg_m3: air.density_kg_m3,
+            },
+            &held.aero,
+        );
+        let thrust_n = self.aircraft.engines.thrust_with_factor_n(
+            held.throttle_factor,
+            flow.altitude_m,
+            flow.mach,
+        );
         BodyLoads::from_wind_forces(
             flow,
             aero.lift_n,

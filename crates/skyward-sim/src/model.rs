@@ -195,14 +195,27 @@ pub struct ControlLimits {
 }
 
 /// An aircraft as the 6-DOF engine sees it. Implementations must be pure (no interior state)
-/// and must not allocate in [`AircraftModel::loads`]: it is called at every RK stage.
+/// and must not allocate in [`AircraftModel::loads_held`]: it is called at every RK stage.
 pub trait AircraftModel {
     /// Mass, kg (constant during a run).
     fn mass_kg(&self) -> f64;
     /// Inertias about body axes at the CG, kg·m².
     fn inertia(&self) -> Inertia;
+    /// What [`AircraftModel::loads_held`] needs of the controls, formed once per step by
+    /// [`AircraftModel::hold_controls`]: the controls are held over a step (zero-order hold),
+    /// so their share of the loads need not be redone at every RK stage. A simple model uses
+    /// [`Controls`] itself.
+    type HeldControls: Copy;
+    /// The held form of `controls` (processed controls: limits and blow-down applied).
+    fn hold_controls(&self, controls: &Controls) -> Self::HeldControls;
+    /// Aerodynamic plus thrust loads, body axes (eq 2-14; thrust along body x), for held
+    /// controls. Called at every RK stage: must not allocate.
+    fn loads_held(&self, flow: &Airflow, air: &AirData, held: &Self::HeldControls) -> BodyLoads;
     /// Aerodynamic plus thrust loads, body axes (eq 2-14; thrust along body x).
-    fn loads(&self, flow: &Airflow, air: &AirData, controls: &Controls) -> BodyLoads;
+    #[inline(always)]
+    fn loads(&self, flow: &Airflow, air: &AirData, controls: &Controls) -> BodyLoads {
+        self.loads_held(flow, air, &self.hold_controls(controls))
+    }
     /// Control deflection limits.
     fn control_limits(&self) -> ControlLimits;
     /// Largest spoiler deflection allowed at this flight condition (blow-down, eq 2-18), rad.

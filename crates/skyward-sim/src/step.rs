@@ -192,7 +192,7 @@ pub fn evaluate<M: AircraftModel>(
     u: &Controls,
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
-    evaluate_inlined(ctx, x, u, t_s)
+    evaluate_inlined(ctx, x, &ctx.model.hold_controls(u), t_s)
 }
 
 /// [`evaluate`], always inlined: the integrators call it at every stage and keep only the
@@ -202,7 +202,7 @@ pub fn evaluate<M: AircraftModel>(
 fn evaluate_inlined<M: AircraftModel>(
     ctx: &DerivativeContext<'_, M>,
     x: &AircraftState,
-    u: &Controls,
+    u: &M::HeldControls,
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
     let altitude_m = x.altitude_m();
@@ -229,14 +229,14 @@ fn evaluate_inlined<M: AircraftModel>(
 fn evaluate_with_air<M: AircraftModel>(
     ctx: &DerivativeContext<'_, M>,
     x: &AircraftState,
-    u: &Controls,
+    u: &M::HeldControls,
     t_s: f64,
     air: AirData,
 ) -> Result<Evaluation, SimError> {
     let altitude_m = x.altitude_m();
     let flow = Airflow::from_state(x, &air); // 3
-    let loads = ctx.model.loads(&flow, &air, u); // 4
-                                                 // 5 EOM
+    let loads = ctx.model.loads_held(&flow, &air, u); // 4
+                                                      // 5 EOM
     let q = x.attitude.quaternion();
     let gravity_body = gravity_body_m_s2(q, ctx.env.gravity_m_s2);
     let air_velocity_ned = rotate(q, &x.velocity_body_m_s);
@@ -746,6 +746,8 @@ impl<M: AircraftModel> Simulation<M> {
         let dt_s = self.settings.dt_s;
         let t_s = self.t_s;
         let u = process_controls(&self.model, command, cas_m_s, self.flap_rad, dt_s); // 1
+                                                                                      // Held over the step: their share of the loads is formed once, not per RK stage.
+        let held = self.model.hold_controls(&u);
         let ctx = DerivativeContext {
             model: &self.model,
             mass: &self.mass,
@@ -755,7 +757,7 @@ impl<M: AircraftModel> Simulation<M> {
         let next = match self.settings.integrator {
             IntegratorKind::Ab2 => {
                 // Seed scheme (eq A-1-1 on rates and velocities, eq A-1-2 on positions).
-                let d = evaluate_inlined(&ctx, &self.state, &u, t_s)?.derivative;
+                let d = evaluate_inlined(&ctx, &self.state, &held, t_s)?.derivative;
                 let (v_prev, w_prev) = self
                     .seed
                     .previous
@@ -793,7 +795,7 @@ impl<M: AircraftModel> Simulation<M> {
                 let mut xs = *x0;
                 let mut x1 = *x0;
                 for s in 0..4 {
-                    let k = evaluate_inlined(&ctx, &xs, &u, t_s + a[s])?.derivative;
+                    let k = evaluate_inlined(&ctx, &xs, &held, t_s + a[s])?.derivative;
                     x1 = add_scaled(&x1, &k, w[s]);
                     if s < 3 {
                         xs = add_scaled(x0, &k, a[s + 1]);
@@ -806,7 +808,7 @@ impl<M: AircraftModel> Simulation<M> {
                 let x1 = self.integrator.step(
                     |t, xv: &StateVector| {
                         Ok::<_, SimError>(
-                            evaluate_inlined(&ctx, &AircraftState::from_vector(xv), &u, t)?
+                            evaluate_inlined(&ctx, &AircraftState::from_vector(xv), &held, t)?
                                 .derivative
                                 .to_vector(),
                         )

@@ -123,7 +123,11 @@ impl AircraftModel for LiftOnly {
             ixz_kg_m2: 5.0e5,
         }
     }
-    fn loads(&self, flow: &Airflow, _air: &AirData, _c: &Controls) -> BodyLoads {
+    type HeldControls = Controls;
+    fn hold_controls(&self, controls: &Controls) -> Controls {
+        *controls
+    }
+    fn loads_held(&self, flow: &Airflow, _air: &AirData, _c: &Controls) -> BodyLoads {
         let lift = flow.qbar_pa * 280.0 * 5.0 * (flow.alpha_rad + 0.02);
         BodyLoads::from_wind_forces(flow, lift, 0.0, 0.0, Vector3::zeros(), 0.0)
     }
@@ -202,7 +206,11 @@ fn quaternion_norm_after_a_million_steps() {
         fn inertia(&self) -> Inertia {
             LiftOnly.inertia()
         }
-        fn loads(&self, _f: &Airflow, _a: &AirData, _c: &Controls) -> BodyLoads {
+        type HeldControls = Controls;
+        fn hold_controls(&self, controls: &Controls) -> Controls {
+            *controls
+        }
+        fn loads_held(&self, _f: &Airflow, _a: &AirData, _c: &Controls) -> BodyLoads {
             BodyLoads::default()
         }
         fn control_limits(&self) -> ControlLimits {

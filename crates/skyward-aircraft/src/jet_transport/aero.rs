@@ -35,6 +35,66 @@ pub struct AeroInput {
     pub gear_down: bool,
 }
 
+/// The flow part of an [`AeroInput`] (everything but the controls), SI.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AeroFlow {
+    /// Mach number.
+    pub mach: f64,
+    /// Fuselage angle of attack α, rad.
+    pub alpha_rad: f64,
+    /// Sideslip β, rad.
+    pub beta_rad: f64,
+    /// Body roll rate p, rad/s.
+    pub p_rad_s: f64,
+    /// Body pitch rate q, rad/s.
+    pub q_rad_s: f64,
+    /// Body yaw rate r, rad/s.
+    pub r_rad_s: f64,
+    /// True airspeed, m/s.
+    pub tas_m_s: f64,
+    /// Air density, kg/m³.
+    pub density_kg_m3: f64,
+}
+
+impl AeroInput {
+    /// The flow part of the input.
+    #[inline(always)]
+    pub fn flow(&self) -> AeroFlow {
+        AeroFlow {
+            mach: self.mach,
+            alpha_rad: self.alpha_rad,
+            beta_rad: self.beta_rad,
+            p_rad_s: self.p_rad_s,
+            q_rad_s: self.q_rad_s,
+            r_rad_s: self.r_rad_s,
+            tas_m_s: self.tas_m_s,
+            density_kg_m3: self.density_kg_m3,
+        }
+    }
+}
+
+/// The control-dependent parts of the coefficients (seed eqs 2-15…2-22), dimensionless: fixed
+/// while the controls are, so a simulation forms them once per step (the controls are held
+/// over the step) rather than at every Runge–Kutta stage. Each is the bracketed group the
+/// coefficient functions add, so both routes give the same values.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AeroControlTerms {
+    /// Lift-curve slope increment ΔC_Lα,F with flaps beyond the threshold (else 0), 1/rad.
+    pub cl_alpha_increment_per_rad: f64,
+    /// C_L: C_LδE·δE + C_LδF·(δF − threshold)⁺.
+    pub cl: f64,
+    /// C_D: ΔC_D,gear + C_DδF·(δF − threshold)⁺ + C_DδB·δB.
+    pub cd: f64,
+    /// C_y: C_yδR·δR.
+    pub cy: f64,
+    /// C_l: C_lδA·δA + C_lδR·δR.
+    pub cl_roll: f64,
+    /// C_m: C_m0 + C_mδE·δE + C_mδF·(δF − threshold)⁺.
+    pub cm_pitch: f64,
+    /// C_n: C_nδR·δR.
+    pub cn_yaw: f64,
+}
+
 /// Dimensionless aerodynamic coefficients. Forces in wind axes, moments in body axes (module
 /// doc). Moment coefficients include the damping terms with the non-dimensional rates
 /// p̂ = p·b/(2V), q̂ = q·c̄/(2V), r̂ = r·b/(2V), which makes `q̄·S·b·cl_roll` equal to the seed's
@@ -199,6 +259,106 @@ impl AeroModel {
         }
     }
 
+    /// The control parts of C_L (seed eq 2-15): the slope increment ΔC_Lα,F and
+    /// `C_LδE·δE + C_LδF·(δF − 6°)`, both only for δF > 6° (the flap terms). Angles rad.
+    #[inline(always)]
+    fn lift_control_terms(&self, elevator_rad: f64, flap_rad: f64) -> (f64, f64) {
+        let l = &self.lift;
+        let flaps_active = flap_rad > l.flap_threshold_rad;
+        let (increment, flap_term) = if flaps_active {
+            (
+                l.cl_alpha_flap_increment_per_rad,
+                l.cl_flap_per_rad * (flap_rad - l.flap_threshold_rad),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        (increment, l.cl_elevator_per_rad * elevator_rad + flap_term)
+    }
+
+    /// The control part of C_D (seed eq 2-17): `ΔC_D,gear + C_DδF·(δF − 6°)⁺ + C_DδB·δB`.
+    #[inline(always)]
+    fn drag_control_term(&self, gear_down: bool, flap_rad: f64, spoiler_rad: f64) -> f64 {
+        let d = &self.drag;
+        let flap_excess = flap_rad - self.lift.flap_threshold_rad;
+        let flap_term = if flap_excess > 0.0 {
+            d.cd_flap_per_rad * flap_excess
+        } else {
+            0.0
+        };
+        (if gear_down { d.cd_gear } else { 0.0 }) + flap_term + d.cd_spoiler_per_rad * spoiler_rad
+    }
+
+    /// The control (and constant) parts of the static moment coefficients (seed eqs
+    /// 2-20…2-22): roll `C_lδA·δA + C_lδR·δR`, pitch `C_m0 + C_mδE·δE + C_mδF·(δF − δF,0)⁺`,
+    /// yaw `C_nδR·δR`.
+    #[inline(always)]
+    fn moment_control_terms(&self, c: &ControlDeflections) -> StaticMomentCoefficients {
+        let m = &self.moments;
+        let flap_excess = c.flap_rad - m.cm_flap_threshold_rad;
+        let flap_term = if flap_excess > 0.0 {
+            m.cm_flap_per_rad * flap_excess
+        } else {
+            0.0
+        };
+        StaticMomentCoefficients {
+            cl_roll: m.cl_aileron_per_rad * c.aileron_rad + m.cl_rudder_per_rad * c.rudder_rad,
+            cm_pitch: m.cm_0 + m.cm_elevator_per_rad * c.elevator_rad + flap_term,
+            cn_yaw: m.cn_rudder_per_rad * c.rudder_rad,
+        }
+    }
+
+    /// Every control-dependent term of the coefficients ([`AeroControlTerms`]) for the
+    /// deflections `c` and the gear.
+    #[inline(always)]
+    pub fn control_terms(&self, c: &ControlDeflections, gear_down: bool) -> AeroControlTerms {
+        let (cl_alpha_increment_per_rad, cl) = self.lift_control_terms(c.elevator_rad, c.flap_rad);
+        let moments = self.moment_control_terms(c);
+        AeroControlTerms {
+            cl_alpha_increment_per_rad,
+            cl,
+            cd: self.drag_control_term(gear_down, c.flap_rad, c.spoiler_rad),
+            cy: self.moments.cy_rudder_per_rad * c.rudder_rad,
+            cl_roll: moments.cl_roll,
+            cm_pitch: moments.cm_pitch,
+            cn_yaw: moments.cn_yaw,
+        }
+    }
+
+    /// C_L from the Mach number, the fuselage α and the control terms:
+    /// `(C_Lα(M) + ΔC_Lα,F)·α0,eff + terms.cl` (seed eq 2-15).
+    #[inline(always)]
+    fn lift_coefficient_with(&self, mach: f64, alpha_rad: f64, t: &AeroControlTerms) -> f64 {
+        let slope = self.cl_alpha_per_rad(mach) + t.cl_alpha_increment_per_rad;
+        // The α term (the last to be known in a simulation step) is added last.
+        slope * self.effective_alpha0_rad(self.wing_alpha0_rad(alpha_rad)) + t.cl
+    }
+
+    /// C_D from the Mach number, C_L and the control term: `C_Dmin(M) + terms.cd + k(M)·C_L²`
+    /// (seed eq 2-17).
+    #[inline(always)]
+    fn drag_coefficient_with(&self, mach: f64, cl: f64, control_cd: f64) -> f64 {
+        // The C_L term (the last to be known in a simulation step) is added last.
+        self.cd_min(mach) + control_cd + self.induced_drag_factor(mach) * cl * cl
+    }
+
+    /// The static moment brackets from the flow angles and the control terms.
+    #[inline(always)]
+    fn static_moments_with(
+        &self,
+        alpha_rad: f64,
+        beta_rad: f64,
+        t: &AeroControlTerms,
+    ) -> StaticMomentCoefficients {
+        let m = &self.moments;
+        StaticMomentCoefficients {
+            cl_roll: m.cl_beta_per_rad * beta_rad + t.cl_roll,
+            // The α term (the last to be known in a simulation step) is added last.
+            cm_pitch: t.cm_pitch + m.cm_alpha_per_rad * alpha_rad,
+            cn_yaw: m.cn_beta_per_rad * beta_rad + t.cn_yaw,
+        }
+    }
+
     /// Lift coefficient C_L (seed eq 2-15), dimensionless, wind axes:
     /// `(C_Lα(M) + ΔC_Lα,F)·α0,eff + C_LδE·δE + C_LδF·(δF − 6°)`, flap terms only for δF > 6°.
     /// `alpha_rad` is the fuselage α; `elevator_rad`, `flap_rad` in rad.
@@ -210,22 +370,13 @@ impl AeroModel {
         elevator_rad: f64,
         flap_rad: f64,
     ) -> f64 {
-        let l = &self.lift;
-        let flaps_active = flap_rad > l.flap_threshold_rad;
-        let slope = self.cl_alpha_per_rad(mach)
-            + if flaps_active {
-                l.cl_alpha_flap_increment_per_rad
-            } else {
-                0.0
-            };
-        let flap_term = if flaps_active {
-            l.cl_flap_per_rad * (flap_rad - l.flap_threshold_rad)
-        } else {
-            0.0
+        let (cl_alpha_increment_per_rad, cl) = self.lift_control_terms(elevator_rad, flap_rad);
+        let t = AeroControlTerms {
+            cl_alpha_increment_per_rad,
+            cl,
+            ..AeroControlTerms::default()
         };
-        // The α term (the last to be known in a simulation step) is added last.
-        slope * self.effective_alpha0_rad(self.wing_alpha0_rad(alpha_rad))
-            + (l.cl_elevator_per_rad * elevator_rad + flap_term)
+        self.lift_coefficient_with(mach, alpha_rad, &t)
     }
 
     /// Minimum drag coefficient C_Dmin(M) (seed eq 2-17, Mach bands), dimensionless.
@@ -241,8 +392,8 @@ impl AeroModel {
     }
 
     /// Drag coefficient C_D (seed eq 2-17), dimensionless, wind axes:
-    /// `C_Dmin(M) + k(M)·C_L² + ΔC_D,gear + C_DδF·(δF − 6°)⁺ + C_DδB·δB`, with `cl` the total
-    /// lift coefficient (flap and elevator terms included, spec §4.3). Angles rad.
+    /// `C_Dmin(M) + ΔC_D,gear + C_DδF·(δF − 6°)⁺ + C_DδB·δB + k(M)·C_L²`, with `cl` the total
+    /// lift coefficient. Angles rad.
     #[inline(always)]
     pub fn drag_coefficient(
         &self,
@@ -252,19 +403,11 @@ impl AeroModel {
         flap_rad: f64,
         spoiler_rad: f64,
     ) -> f64 {
-        let d = &self.drag;
-        let flap_excess = flap_rad - self.lift.flap_threshold_rad;
-        let flap_term = if flap_excess > 0.0 {
-            d.cd_flap_per_rad * flap_excess
-        } else {
-            0.0
-        };
-        // The C_L term (the last to be known in a simulation step) is added last.
-        self.cd_min(mach)
-            + ((if gear_down { d.cd_gear } else { 0.0 })
-                + flap_term
-                + d.cd_spoiler_per_rad * spoiler_rad)
-            + self.induced_drag_factor(mach) * cl * cl
+        self.drag_coefficient_with(
+            mach,
+            cl,
+            self.drag_control_term(gear_down, flap_rad, spoiler_rad),
+        )
     }
 
     /// Side-force coefficient C_y = C_yβ·β + C_yδR·δR (seed eq 2-19), wind axes. Angles rad.
@@ -273,42 +416,27 @@ impl AeroModel {
         self.moments.cy_beta_per_rad * beta_rad + self.moments.cy_rudder_per_rad * rudder_rad
     }
 
-    /// The static bracketed terms of the moment equations (seed eqs 2-20…2-22), body axes.
-    /// Pitch uses the **fuselage** α (spec §4.6). Angles rad.
+    /// The static bracketed terms of the moment equations (seed eqs 2-20…2-22), body axes:
+    /// `C_lβ·β + (C_lδA·δA + C_lδR·δR)`, `(C_m0 + C_mδE·δE + C_mδF·(δF − δF,0)⁺) + C_mα·α`,
+    /// `C_nβ·β + C_nδR·δR`. Pitch uses the **fuselage** α (spec §4.6). Angles rad.
     #[inline(always)]
     pub fn static_moment_coefficients(&self, input: &AeroInput) -> StaticMomentCoefficients {
-        let m = &self.moments;
-        let c = &input.controls;
-        let flap_excess = c.flap_rad - m.cm_flap_threshold_rad;
-        let flap_term = if flap_excess > 0.0 {
-            m.cm_flap_per_rad * flap_excess
-        } else {
-            0.0
-        };
-        StaticMomentCoefficients {
-            cl_roll: m.cl_beta_per_rad * input.beta_rad
-                + m.cl_aileron_per_rad * c.aileron_rad
-                + m.cl_rudder_per_rad * c.rudder_rad,
-            // The α term (the last to be known in a simulation step) is added last.
-            cm_pitch: m.cm_0
-                + m.cm_elevator_per_rad * c.elevator_rad
-                + flap_term
-                + m.cm_alpha_per_rad * input.alpha_rad,
-            cn_yaw: m.cn_beta_per_rad * input.beta_rad + m.cn_rudder_per_rad * c.rudder_rad,
-        }
+        let t = self.control_terms(&input.controls, input.gear_down);
+        self.static_moments_with(input.alpha_rad, input.beta_rad, &t)
     }
 
     /// All six coefficients (forces wind axes, moments body axes; see [`AeroCoefficients`]).
     /// Seed eqs 2-15…2-22. Damping uses p̂ = pb/2V, q̂ = qc̄/2V, r̂ = rb/2V (0 when V ≤ 0).
     #[inline]
     pub fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
-        let c = &input.controls;
-        let cl = self.lift_coefficient(input.mach, input.alpha_rad, c.elevator_rad, c.flap_rad);
-        let cd = self.drag_coefficient(input.mach, cl, input.gear_down, c.flap_rad, c.spoiler_rad);
-        let cy = self.side_force_coefficient(input.beta_rad, c.rudder_rad);
-        let s = self.static_moment_coefficients(input);
-        let half_over_v = if input.tas_m_s > 0.0 {
-            0.5 / input.tas_m_s
+        let f = input.flow();
+        let t = self.control_terms(&input.controls, input.gear_down);
+        let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, &t);
+        let cd = self.drag_coefficient_with(f.mach, cl, t.cd);
+        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.cy;
+        let s = self.static_moments_with(f.alpha_rad, f.beta_rad, &t);
+        let half_over_v = if f.tas_m_s > 0.0 {
+            0.5 / f.tas_m_s
         } else {
             0.0
         };
@@ -317,10 +445,10 @@ impl AeroModel {
             cl,
             cd,
             cy,
-            cl_roll: s.cl_roll + m.cl_p_per_rad * input.p_rad_s * self.span_m * half_over_v,
+            cl_roll: s.cl_roll + m.cl_p_per_rad * f.p_rad_s * self.span_m * half_over_v,
             cm_pitch: s.cm_pitch
-                + m.cm_q_plus_alpha_dot_per_rad * input.q_rad_s * self.mean_chord_m * half_over_v,
-            cn_yaw: s.cn_yaw + m.cn_r_per_rad * input.r_rad_s * self.span_m * half_over_v,
+                + m.cm_q_plus_alpha_dot_per_rad * f.q_rad_s * self.mean_chord_m * half_over_v,
+            cn_yaw: s.cn_yaw + m.cn_r_per_rad * f.r_rad_s * self.span_m * half_over_v,
         }
     }
 
@@ -330,16 +458,25 @@ impl AeroModel {
     /// applied directly (no division by V), so the loads are finite at V = 0.
     #[inline(always)]
     pub fn loads(&self, input: &AeroInput) -> AeroLoads {
-        let c = &input.controls;
-        let rho = input.density_kg_m3;
-        let v = input.tas_m_s;
+        self.loads_with(
+            &input.flow(),
+            &self.control_terms(&input.controls, input.gear_down),
+        )
+    }
+
+    /// [`AeroModel::loads`] from the flow and the control terms formed beforehand
+    /// ([`AeroModel::control_terms`]; a simulation forms them once per step).
+    #[inline(always)]
+    pub fn loads_with(&self, f: &AeroFlow, t: &AeroControlTerms) -> AeroLoads {
+        let rho = f.density_kg_m3;
+        let v = f.tas_m_s;
         let (s, b, cbar) = (self.wing_area_m2, self.span_m, self.mean_chord_m);
         let qbar_pa = 0.5 * rho * v * v;
         let qs = qbar_pa * s;
-        let cl = self.lift_coefficient(input.mach, input.alpha_rad, c.elevator_rad, c.flap_rad);
-        let cd = self.drag_coefficient(input.mach, cl, input.gear_down, c.flap_rad, c.spoiler_rad);
-        let cy = self.side_force_coefficient(input.beta_rad, c.rudder_rad);
-        let st = self.static_moment_coefficients(input);
+        let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, t);
+        let cd = self.drag_coefficient_with(f.mach, cl, t.cd);
+        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.cy;
+        let st = self.static_moments_with(f.alpha_rad, f.beta_rad, t);
         let m = &self.moments;
         let damping_lateral = 0.25 * rho * v * s * b * b; // ¼ρVSb², N·m·s
         let damping_pitch = 0.25 * rho * v * s * cbar * cbar; // ¼ρVSc̄², N·m·s
@@ -347,10 +484,10 @@ impl AeroModel {
             lift_n: qs * cl,
             drag_n: qs * cd,
             side_n: qs * cy,
-            roll_moment_n_m: qs * b * st.cl_roll + damping_lateral * m.cl_p_per_rad * input.p_rad_s,
+            roll_moment_n_m: qs * b * st.cl_roll + damping_lateral * m.cl_p_per_rad * f.p_rad_s,
             pitch_moment_n_m: qs * cbar * st.cm_pitch
-                + damping_pitch * m.cm_q_plus_alpha_dot_per_rad * input.q_rad_s,
-            yaw_moment_n_m: qs * b * st.cn_yaw + damping_lateral * m.cn_r_per_rad * input.r_rad_s,
+                + damping_pitch * m.cm_q_plus_alpha_dot_per_rad * f.q_rad_s,
+            yaw_moment_n_m: qs * b * st.cn_yaw + damping_lateral * m.cn_r_per_rad * f.r_rad_s,
         }
     }
 }

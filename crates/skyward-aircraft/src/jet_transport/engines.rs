@@ -78,15 +78,30 @@ impl Engines {
     /// thrust). A NaN throttle is treated as idle.
     #[inline(always)]
     pub fn thrust_n(&self, throttle_norm: f64, altitude_m: f64, mach: f64) -> f64 {
+        self.thrust_with_factor_n(self.throttle_factor(throttle_norm), altitude_m, mach)
+    }
+
+    /// The throttle law's factor τⁿ of eq 2-26 for the normalised throttle `throttle_norm`
+    /// (clamped to [0, 1]; NaN → idle), in [0, 1]. Fixed while the throttle is, so a
+    /// simulation forms it once per step.
+    #[inline(always)]
+    pub fn throttle_factor(&self, throttle_norm: f64) -> f64 {
         let tau = if throttle_norm.is_nan() {
             0.0
         } else {
             throttle_norm.clamp(0.0, 1.0)
         };
+        throttle_law(tau, self.throttle_exponent)
+    }
+
+    /// [`Engines::thrust_n`] with the throttle factor τⁿ formed beforehand
+    /// ([`Engines::throttle_factor`]).
+    #[inline(always)]
+    pub fn thrust_with_factor_n(&self, throttle_factor: f64, altitude_m: f64, mach: f64) -> f64 {
         let idle = self.idle_thrust_per_engine_n(altitude_m, mach);
         // Same guard as `max_thrust_per_engine_n`, reusing the idle value.
         let max = self.max_fit.raw_n(altitude_m, mach).max(idle);
-        f64::from(self.count) * (idle + (max - idle) * throttle_law(tau, self.throttle_exponent))
+        f64::from(self.count) * (idle + (max - idle) * throttle_factor)
     }
 }
 

@@ -30,8 +30,8 @@ mod envelope;
 mod file;
 
 pub use aero::{
-    AeroCoefficients, AeroInput, AeroLoads, AeroModel, DragModel, LiftModel, MomentModel,
-    StaticMomentCoefficients,
+    AeroCoefficients, AeroControlTerms, AeroFlow, AeroInput, AeroLoads, AeroModel, DragModel,
+    LiftModel, MomentModel, StaticMomentCoefficients,
 };
 pub use bands::{Band, BandCountError, LinearBands, MAX_BANDS};
 pub use controls::{ControlDeflections, ControlLimits, SpoilerBlowdown};
@@ -140,6 +140,16 @@ fn thrust_fit(field: &str, f: &ThrustFitFile) -> Result<ThrustFit, ValidationRep
         static_lapse_n_per_m: lbf_to_n(f.static_lapse_lbf_per_ft) / M_PER_FT,
         mach_gradient: band_law(&format!("{field}.mach_gradient_bands"), &v)?,
     })
+}
+
+/// What the loads need of the controls, formed once while they are held (one simulation
+/// step): the coefficients' control terms and the throttle law's factor τⁿ (eq 2-26).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct HeldControls {
+    /// Control-dependent terms of the coefficients.
+    pub aero: AeroControlTerms,
+    /// Throttle factor τⁿ ∈ [0, 1] ([`Engines::throttle_factor`]).
+    pub throttle_factor: f64,
 }
 
 impl JetTransportFile {
@@ -273,6 +283,22 @@ impl JetTransport {
     #[inline(always)]
     pub fn aero_loads(&self, input: &AeroInput) -> AeroLoads {
         self.aero.loads(input)
+    }
+
+    /// The control-dependent terms of the aerodynamic coefficients and the throttle factor
+    /// ([`HeldControls`]) for these controls: formed once per simulation step, since the
+    /// controls are held over it.
+    #[inline(always)]
+    pub fn hold_controls(
+        &self,
+        deflections: &ControlDeflections,
+        gear_down: bool,
+        throttle_norm: f64,
+    ) -> HeldControls {
+        HeldControls {
+            aero: self.aero.control_terms(deflections, gear_down),
+            throttle_factor: self.engines.throttle_factor(throttle_norm),
+        }
     }
 
     /// Total maximum thrust of all engines, N, body +x (eq 2-24, guard T_max ≥ T_idle ≥ 0).
