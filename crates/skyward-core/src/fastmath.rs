@@ -10,6 +10,15 @@
 //! Measured against `f64::atan2` (glibc) by the tests below: at most 1 ulp over the flight
 //! range |y/x| ≤ 2 (≈ ±63°) and at most 2 ulp for any finite x > 0 (asserted, proptest and a
 //! dense sweep).
+//!
+//! [`sin_cos`] uses fdlibm's `__kernel_sin` / `__kernel_cos` polynomials (`k_sin.c`,
+//! `k_cos.c`, coefficients unchanged, Horner as there) for |x| ≤ π/4 — attitude angles of a
+//! transport in normal flight, where no argument reduction is needed — and [`f64::sin_cos`]
+//! otherwise. Within 1 ulp of glibc there (tests).
+//!
+//! [`asin`] is fdlibm `e_asin.c` for |x| < 0.5 (its rational approximation, error < 1 ulp;
+//! sideslip and flight-path angles in normal flight) and [`f64::asin`] otherwise: inline, so
+//! the 6-DOF stage does not spill its registers around a libm call.
 
 // fdlibm's constants (shortest decimal forms of its hexadecimal words; checked in the tests).
 const ATAN_HI: [f64; 4] = [
@@ -123,6 +132,114 @@ fn atan2_fallback(y: f64, x: f64) -> f64 {
     y.atan2(x)
 }
 
+// fdlibm k_sin.c / k_cos.c coefficients (shortest decimal forms of their words; tested).
+const SIN_S: [f64; 6] = [
+    -0.16666666666666632,
+    0.00833333333332249,
+    -0.0001984126982985795,
+    2.7557313707070068e-6,
+    -2.5050760253406863e-8,
+    1.58969099521155e-10,
+];
+const COS_C: [f64; 6] = [
+    0.0416666666666666,
+    -0.001388888888887411,
+    2.480158728947673e-5,
+    -2.7557314351390663e-7,
+    2.087572321298175e-9,
+    -1.1359647557788195e-11,
+];
+
+/// (sin x, cos x) of `x`, rad: fdlibm's kernels for |x| ≤ π/4 (no argument reduction, error
+/// < 1 ulp), [`f64::sin_cos`] otherwise (and for NaN).
+#[inline(always)]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() <= core::f64::consts::FRAC_PI_4 {
+        (kernel_sin(x), kernel_cos(x))
+    } else {
+        sin_cos_fallback(x)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn sin_cos_fallback(x: f64) -> (f64, f64) {
+    x.sin_cos()
+}
+
+/// fdlibm `__kernel_sin(x, 0, 0)` for |x| ≤ π/4: x + x³·(S1 + x²·r).
+#[inline(always)]
+fn kernel_sin(x: f64) -> f64 {
+    if x.abs() < TWO_POW_M27 {
+        return x;
+    }
+    let z = x * x;
+    let v = z * x;
+    let r = SIN_S[1] + z * (SIN_S[2] + z * (SIN_S[3] + z * (SIN_S[4] + z * SIN_S[5])));
+    x + v * (SIN_S[0] + z * r)
+}
+
+/// fdlibm `__kernel_cos(x, 0)` for |x| ≤ π/4: 1 − x²/2 with the correction fdlibm applies
+/// to keep the rounding of 1 − x²/2 out of the result.
+#[inline(always)]
+fn kernel_cos(x: f64) -> f64 {
+    if x.abs() < TWO_POW_M27 {
+        return 1.0;
+    }
+    let z = x * x;
+    let w = z * z;
+    let r = z * (COS_C[0] + z * (COS_C[1] + z * COS_C[2]))
+        + w * w * (COS_C[3] + z * (COS_C[4] + z * COS_C[5]));
+    let hz = 0.5 * z;
+    let one_minus = 1.0 - hz;
+    one_minus + (((1.0 - one_minus) - hz) + z * r)
+}
+
+// fdlibm e_asin.c coefficients pS0…pS5, qS1…qS4 (shortest decimal forms; tested).
+const ASIN_P: [f64; 6] = [
+    0.16666666666666666,
+    -0.3255658186224009,
+    0.20121253213486293,
+    -0.04005553450067941,
+    0.0007915349942898145,
+    3.479331075960212e-05,
+];
+const ASIN_Q: [f64; 4] = [
+    -2.403394911734414,
+    2.0209457602335057,
+    -0.6882839716054533,
+    0.07703815055590194,
+];
+/// 2^-26 (high word 0x3e500000).
+const TWO_POW_M26: f64 = 1.0 / 67_108_864.0;
+
+/// Arcsine, rad: fdlibm's `x + x·P(x²)/Q(x²)` for |x| < 0.5 (error < 1 ulp), [`f64::asin`]
+/// otherwise (and for NaN).
+#[inline(always)]
+pub fn asin(x: f64) -> f64 {
+    let a = x.abs();
+    if a < 0.5 {
+        if a < TWO_POW_M26 {
+            return x;
+        }
+        let t = x * x;
+        let p = t
+            * (ASIN_P[0]
+                + t * (ASIN_P[1]
+                    + t * (ASIN_P[2] + t * (ASIN_P[3] + t * (ASIN_P[4] + t * ASIN_P[5])))));
+        let q = 1.0 + t * (ASIN_Q[0] + t * (ASIN_Q[1] + t * (ASIN_Q[2] + t * ASIN_Q[3])));
+        x + x * (p / q)
+    } else {
+        asin_fallback(x)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn asin_fallback(x: f64) -> f64 {
+    x.asin()
+}
+
 /// Distance in units in the last place between two finite `f64` of the same sign (test aid).
 #[doc(hidden)]
 pub fn ulp_distance(a: f64, b: f64) -> u64 {
@@ -197,6 +314,92 @@ mod tests {
             .chain(&AT)
             .map(|c| c.to_bits());
         assert!(ours.eq(words));
+    }
+
+    #[test]
+    fn sin_cos_within_one_ulp_of_std_over_a_quarter_turn() {
+        let mut worst = (0u64, 0u64);
+        let n = 400_000;
+        for i in 0..=n {
+            let x = -core::f64::consts::FRAC_PI_4 * (1.0 - 2.0 * i as f64 / n as f64);
+            let (s, c) = sin_cos(x);
+            worst.0 = worst.0.max(ulp_distance(s, x.sin()));
+            worst.1 = worst.1.max(ulp_distance(c, x.cos()));
+        }
+        println!(
+            "sin_cos max ulp on [-pi/4, pi/4]: sin {}, cos {}",
+            worst.0, worst.1
+        );
+        assert!(worst.0 <= 1 && worst.1 <= 1, "{worst:?}");
+        for x in [0.0, -0.0, 1e-300, 3.0, -100.0, 1e9] {
+            let (s, c) = sin_cos(x);
+            assert!(
+                ulp_distance(s, x.sin()) <= 1 && ulp_distance(c, x.cos()) <= 1,
+                "{x}"
+            );
+            assert_eq!(s.is_sign_negative(), x.sin().is_sign_negative(), "{x}");
+        }
+        assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::NAN).1.is_nan());
+    }
+
+    #[test]
+    fn sin_cos_constants_are_fdlibm_words() {
+        let words: [u64; 12] = [
+            0xbfc5555555555549,
+            0x3f8111111110f8a6,
+            0xbf2a01a019c161d5,
+            0x3ec71de357b1fe7d,
+            0xbe5ae5e68a2b9ceb,
+            0x3de5d93a5acfd57c,
+            0x3fa555555555554c,
+            0xbf56c16c16c15177,
+            0x3efa01a019cb1590,
+            0xbe927e4f809c52ad,
+            0x3e21ee9ebdb4b1c4,
+            0xbda8fae9be8838d4,
+        ];
+        let ours = SIN_S.iter().chain(&COS_C).map(|c| c.to_bits());
+        assert!(ours.eq(words));
+    }
+
+    #[test]
+    fn asin_within_one_ulp_of_std() {
+        let mut worst = 0;
+        let n = 400_000;
+        for i in 0..=n {
+            let x = -1.0 + 2.0 * i as f64 / n as f64;
+            worst = worst.max(ulp_distance(asin(x), x.asin()));
+        }
+        println!("asin max ulp on [-1, 1]: {worst}");
+        assert!(worst <= 1, "{worst}");
+        for x in [
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-20,
+            0.4999999999999999,
+            0.5,
+            -1.0,
+            1.0,
+        ] {
+            assert!(ulp_distance(asin(x), x.asin()) <= 1, "{x}");
+        }
+        assert_eq!(asin(-0.0).to_bits(), (-0.0f64).to_bits());
+        assert!(asin(f64::NAN).is_nan() && asin(1.5).is_nan());
+        let words = [
+            0x3fc5555555555555u64,
+            0xbfd4d61203eb6f7d,
+            0x3fc9c1550e884455,
+            0xbfa48228b5688f3b,
+            0x3f49efe07501b288,
+            0x3f023de10dfdf709,
+            0xc0033a271c8a2d4b,
+            0x40002ae59c598ac8,
+            0xbfe6066c1b8d0159,
+            0x3fb3b8c5b12e9282,
+        ];
+        assert!(ASIN_P.iter().chain(&ASIN_Q).map(|c| c.to_bits()).eq(words));
+        assert_eq!(TWO_POW_M26.to_bits(), 0x3e50_0000_0000_0000);
     }
 
     #[test]

@@ -167,7 +167,7 @@ impl Autopilot {
                 let p_term = g.climb_rate_kp_rad_per_m_s * e;
                 self.climb.integral =
                     (self.climb.integral + g.climb_rate_ki_rad_per_m * e * dt_s).clamp(-lim, lim);
-                (climb_cmd / v).clamp(-1.0, 1.0).asin()
+                skyward_core::fastmath::asin((climb_cmd / v).clamp(-1.0, 1.0))
                     + (p_term + self.climb.integral).clamp(-lim, lim)
             }
         };
@@ -186,7 +186,10 @@ impl Autopilot {
         let bank_cmd = (g.heading_kp * wrap_pi(targets.heading_rad - m.heading_rad))
             .clamp(-g.bank_limit_rad, g.bank_limit_rad);
         let aileron_rad = g.roll_kp * (bank_cmd - m.roll_rad) - g.roll_rate_kd_s * m.p_rad_s;
-        let r_turn = skyward_core::units::G0_M_S2 * m.roll_rad.sin() * m.pitch_rad.cos() / v;
+        // sin φ·cos θ without libm calls in normal flight (|φ|, |θ| ≤ 45°: fdlibm kernels).
+        let sin_roll = skyward_core::fastmath::sin_cos(m.roll_rad).0;
+        let cos_pitch = skyward_core::fastmath::sin_cos(m.pitch_rad).1;
+        let r_turn = skyward_core::units::G0_M_S2 * sin_roll * cos_pitch / v;
         let rudder_rad = g.yaw_damper_s * (m.r_rad_s - r_turn);
         Controls {
             elevator_rad,

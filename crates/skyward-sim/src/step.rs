@@ -149,7 +149,7 @@ impl Airflow {
             let sin_beta = (vy * inv).clamp(-1.0, 1.0);
             (
                 tas_m_s,
-                sin_beta.asin(),
+                skyward_core::fastmath::asin(sin_beta),
                 sin_beta,
                 (v_xz_m_s * inv).min(1.0),
             )
@@ -555,7 +555,7 @@ impl Measurements {
         } else if tas_m_s > 0.0 {
             (
                 v_ned.x.hypot(v_ned.y),
-                (-v_air_ned.z / tas_m_s).clamp(-1.0, 1.0).asin(),
+                skyward_core::fastmath::asin((-v_air_ned.z / tas_m_s).clamp(-1.0, 1.0)),
             )
         } else {
             (v_ned.x.hypot(v_ned.y), 0.0)
