@@ -22,10 +22,11 @@
 //!
 //! ```text
 //!  autopilot/pilot ─▶ 1 process_controls (limits, blow-down eq 2-18, flap travel)   once per step
+//!                       + AircraftModel::hold_controls (the controls' share of the loads)
 //!                     ┌──────────────── per RK stage (evaluate) ─────────────────┐
 //!                     │ 2 atmosphere.at(h) → AirData                              │
 //!                     │ 3 Airflow::from_state → TAS, α=atan2(w,u), β=asin(v/V), M, q̄│
-//!                     │ 4 AircraftModel::loads → BodyLoads (eq 2-14 + thrust)     │
+//!                     │ 4 AircraftModel::loads_held → BodyLoads (eq 2-14 + thrust)│
 //!                     │ 5 rigid_body → v̇ (eq 2-3), ω̇ (eq 2-4), q̇, ṗos (eq 2-9)     │
 //!                     └───────────────────────────────────────────────────────────┘
 //!                     6 integrate (RK4 / Euler / seed AB2 scheme)  7 checks (finite, α, h>0)

@@ -52,6 +52,34 @@ fn val_seed000_table_5_1_deceleration() {
     }
     println!("worst |error| vs MIT column: {:.1}% (all cells), {:.1}% (without the 35 kft first cell; tolerance 10%)", 100.0 * worst, 100.0 * worst_other);
     assert!(worst_other <= 0.10 && worst <= 0.12);
+    // Spec §10.9 item 4's stricter check: every cell within ±8 % of the spec's independent
+    // point-mass computation of the same seed model (§10.5), which is what shows the model is
+    // implemented as the seed defines it (the spec's computation also gives 60 s for the cell
+    // above).
+    let spec = include_str!("../../../data/validation/spec_nav4d_table_5_1_point_mass.csv");
+    let mut worst_spec = 0.0f64;
+    let mut cells = 0;
+    for line in spec.lines().skip(1) {
+        let f: Vec<f64> = line
+            .split(',')
+            .skip(3)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        let (alt_ft, tas_kt, want_s) = (f[0], f[1], f[2]);
+        let (case, r) = rows
+            .iter()
+            .find(|(c, _)| c.altitude_ft == alt_ft)
+            .expect("altitude of the spec table");
+        let i = case.tas_kt.iter().position(|&v| v == tas_kt).unwrap();
+        worst_spec = worst_spec.max(((r.times_s[i] - want_s) / want_s).abs());
+        cells += 1;
+    }
+    println!(
+        "worst |error| vs spec §10.5 computation: {:.1}% over {cells} cells (tolerance 8%)",
+        100.0 * worst_spec
+    );
+    assert_eq!(cells, 20);
+    assert!(worst_spec <= 0.08, "{worst_spec}");
 }
 
 #[test]
