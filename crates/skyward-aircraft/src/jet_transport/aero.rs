@@ -10,9 +10,9 @@ use super::bands::LinearBands;
 use super::controls::ControlDeflections;
 use super::file::StallLaw;
 
-/// Flight condition and controls for one aerodynamic evaluation (SI, rad).
+/// The flow condition of one aerodynamic evaluation (everything but the controls), SI, rad.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct AeroInput {
+pub struct AeroFlow {
     /// Mach number (TAS / speed of sound).
     pub mach: f64,
     /// Fuselage angle of attack α (body x / fuselage reference line), rad.
@@ -29,48 +29,17 @@ pub struct AeroInput {
     pub tas_m_s: f64,
     /// Air density ρ, kg/m³.
     pub density_kg_m3: f64,
+}
+
+/// Flight condition and controls for one aerodynamic evaluation (SI, rad).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AeroInput {
+    /// The flow condition.
+    pub flow: AeroFlow,
     /// Control-surface deflections (already limited; see [`super::ControlLimits::clamp`]).
     pub controls: ControlDeflections,
     /// Landing gear down (adds ΔC_D,gear).
     pub gear_down: bool,
-}
-
-/// The flow part of an [`AeroInput`] (everything but the controls), SI.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct AeroFlow {
-    /// Mach number.
-    pub mach: f64,
-    /// Fuselage angle of attack α, rad.
-    pub alpha_rad: f64,
-    /// Sideslip β, rad.
-    pub beta_rad: f64,
-    /// Body roll rate p, rad/s.
-    pub p_rad_s: f64,
-    /// Body pitch rate q, rad/s.
-    pub q_rad_s: f64,
-    /// Body yaw rate r, rad/s.
-    pub r_rad_s: f64,
-    /// True airspeed, m/s.
-    pub tas_m_s: f64,
-    /// Air density, kg/m³.
-    pub density_kg_m3: f64,
-}
-
-impl AeroInput {
-    /// The flow part of the input.
-    #[inline(always)]
-    pub fn flow(&self) -> AeroFlow {
-        AeroFlow {
-            mach: self.mach,
-            alpha_rad: self.alpha_rad,
-            beta_rad: self.beta_rad,
-            p_rad_s: self.p_rad_s,
-            q_rad_s: self.q_rad_s,
-            r_rad_s: self.r_rad_s,
-            tas_m_s: self.tas_m_s,
-            density_kg_m3: self.density_kg_m3,
-        }
-    }
 }
 
 /// The control-dependent parts of the coefficients (seed eqs 2-15…2-22), dimensionless: fixed
@@ -81,18 +50,11 @@ impl AeroInput {
 pub struct AeroControlTerms {
     /// Lift-curve slope increment ΔC_Lα,F with flaps beyond the threshold (else 0), 1/rad.
     pub cl_alpha_increment_per_rad: f64,
-    /// C_L: C_LδE·δE + C_LδF·(δF − threshold)⁺.
-    pub cl: f64,
-    /// C_D: ΔC_D,gear + C_DδF·(δF − threshold)⁺ + C_DδB·δB.
-    pub cd: f64,
-    /// C_y: C_yδR·δR.
-    pub cy: f64,
-    /// C_l: C_lδA·δA + C_lδR·δR.
-    pub cl_roll: f64,
-    /// C_m: C_m0 + C_mδE·δE + C_mδF·(δF − threshold)⁺.
-    pub cm_pitch: f64,
-    /// C_n: C_nδR·δR.
-    pub cn_yaw: f64,
+    /// The control-dependent part of each coefficient: C_L `C_LδE·δE + C_LδF·(δF − δF,0)⁺`;
+    /// C_D `ΔC_D,gear + C_DδF·(δF − δF,0)⁺ + C_DδB·δB`; C_y `C_yδR·δR`; C_l
+    /// `C_lδA·δA + C_lδR·δR`; C_m `C_m0 + C_mδE·δE + C_mδF·(δF − δF,0)⁺` (with the constant);
+    /// C_n `C_nδR·δR`.
+    pub part: AeroCoefficients,
 }
 
 /// Dimensionless aerodynamic coefficients. Forces in wind axes, moments in body axes (module
@@ -316,25 +278,27 @@ impl AeroModel {
         let moments = self.moment_control_terms(c);
         AeroControlTerms {
             cl_alpha_increment_per_rad,
-            cl,
-            cd: self.drag_control_term(gear_down, c.flap_rad, c.spoiler_rad),
-            cy: self.moments.cy_rudder_per_rad * c.rudder_rad,
-            cl_roll: moments.cl_roll,
-            cm_pitch: moments.cm_pitch,
-            cn_yaw: moments.cn_yaw,
+            part: AeroCoefficients {
+                cl,
+                cd: self.drag_control_term(gear_down, c.flap_rad, c.spoiler_rad),
+                cy: self.moments.cy_rudder_per_rad * c.rudder_rad,
+                cl_roll: moments.cl_roll,
+                cm_pitch: moments.cm_pitch,
+                cn_yaw: moments.cn_yaw,
+            },
         }
     }
 
     /// C_L from the Mach number, the fuselage α and the control terms:
-    /// `(C_Lα(M) + ΔC_Lα,F)·α0,eff + terms.cl` (seed eq 2-15).
+    /// `(C_Lα(M) + ΔC_Lα,F)·α0,eff + terms.part.cl` (seed eq 2-15).
     #[inline(always)]
     fn lift_coefficient_with(&self, mach: f64, alpha_rad: f64, t: &AeroControlTerms) -> f64 {
         let slope = self.cl_alpha_per_rad(mach) + t.cl_alpha_increment_per_rad;
         // The α term (the last to be known in a simulation step) is added last.
-        slope * self.effective_alpha0_rad(self.wing_alpha0_rad(alpha_rad)) + t.cl
+        slope * self.effective_alpha0_rad(self.wing_alpha0_rad(alpha_rad)) + t.part.cl
     }
 
-    /// C_D from the Mach number, C_L and the control term: `C_Dmin(M) + terms.cd + k(M)·C_L²`
+    /// C_D from the Mach number, C_L and the control term: `C_Dmin(M) + terms.part.cd + k(M)·C_L²`
     /// (seed eq 2-17).
     #[inline(always)]
     fn drag_coefficient_with(&self, mach: f64, cl: f64, control_cd: f64) -> f64 {
@@ -352,10 +316,10 @@ impl AeroModel {
     ) -> StaticMomentCoefficients {
         let m = &self.moments;
         StaticMomentCoefficients {
-            cl_roll: m.cl_beta_per_rad * beta_rad + t.cl_roll,
+            cl_roll: m.cl_beta_per_rad * beta_rad + t.part.cl_roll,
             // The α term (the last to be known in a simulation step) is added last.
-            cm_pitch: t.cm_pitch + m.cm_alpha_per_rad * alpha_rad,
-            cn_yaw: m.cn_beta_per_rad * beta_rad + t.cn_yaw,
+            cm_pitch: t.part.cm_pitch + m.cm_alpha_per_rad * alpha_rad,
+            cn_yaw: m.cn_beta_per_rad * beta_rad + t.part.cn_yaw,
         }
     }
 
@@ -373,8 +337,10 @@ impl AeroModel {
         let (cl_alpha_increment_per_rad, cl) = self.lift_control_terms(elevator_rad, flap_rad);
         let t = AeroControlTerms {
             cl_alpha_increment_per_rad,
-            cl,
-            ..AeroControlTerms::default()
+            part: AeroCoefficients {
+                cl,
+                ..AeroCoefficients::default()
+            },
         };
         self.lift_coefficient_with(mach, alpha_rad, &t)
     }
@@ -422,18 +388,18 @@ impl AeroModel {
     #[inline(always)]
     pub fn static_moment_coefficients(&self, input: &AeroInput) -> StaticMomentCoefficients {
         let t = self.control_terms(&input.controls, input.gear_down);
-        self.static_moments_with(input.alpha_rad, input.beta_rad, &t)
+        self.static_moments_with(input.flow.alpha_rad, input.flow.beta_rad, &t)
     }
 
     /// All six coefficients (forces wind axes, moments body axes; see [`AeroCoefficients`]).
     /// Seed eqs 2-15…2-22. Damping uses p̂ = pb/2V, q̂ = qc̄/2V, r̂ = rb/2V (0 when V ≤ 0).
     #[inline]
     pub fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
-        let f = input.flow();
+        let f = &input.flow;
         let t = self.control_terms(&input.controls, input.gear_down);
         let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, &t);
-        let cd = self.drag_coefficient_with(f.mach, cl, t.cd);
-        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.cy;
+        let cd = self.drag_coefficient_with(f.mach, cl, t.part.cd);
+        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.part.cy;
         let s = self.static_moments_with(f.alpha_rad, f.beta_rad, &t);
         let half_over_v = if f.tas_m_s > 0.0 {
             0.5 / f.tas_m_s
@@ -459,7 +425,7 @@ impl AeroModel {
     #[inline(always)]
     pub fn loads(&self, input: &AeroInput) -> AeroLoads {
         self.loads_with(
-            &input.flow(),
+            &input.flow,
             &self.control_terms(&input.controls, input.gear_down),
         )
     }
@@ -474,8 +440,8 @@ impl AeroModel {
         let qbar_pa = 0.5 * rho * v * v;
         let qs = qbar_pa * s;
         let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, t);
-        let cd = self.drag_coefficient_with(f.mach, cl, t.cd);
-        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.cy;
+        let cd = self.drag_coefficient_with(f.mach, cl, t.part.cd);
+        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.part.cy;
         let st = self.static_moments_with(f.alpha_rad, f.beta_rad, t);
         let m = &self.moments;
         let damping_lateral = 0.25 * rho * v * s * b * b; // ¼ρVSb², N·m·s

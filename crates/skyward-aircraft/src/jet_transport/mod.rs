@@ -16,9 +16,10 @@
 //! (`controls.elevator_te_up_max_deg`, `controls.aileron_max_deg`).
 //!
 //! ```
-//! use skyward_aircraft::jet_transport::{b707_320b, AeroInput};
+//! use skyward_aircraft::jet_transport::{b707_320b, AeroFlow, AeroInput};
 //! let ac = b707_320b().unwrap();
-//! let c = ac.aero_coefficients(&AeroInput { mach: 0.8, tas_m_s: 240.0, ..Default::default() });
+//! let flow = AeroFlow { mach: 0.8, tas_m_s: 240.0, ..Default::default() };
+//! let c = ac.aero_coefficients(&AeroInput { flow, ..Default::default() });
 //! assert!(c.cl > 0.0 && c.cd > 0.0);
 //! ```
 

@@ -3,7 +3,7 @@
 // band continuity of eq 2-17, the spec's plausibility numbers and the §7.2 cross-checks.
 
 use skyward_aircraft::jet_transport::{
-    b707_320b, AeroInput, ControlDeflections, JetTransport, B707_320B_TOML,
+    b707_320b, AeroFlow, AeroInput, ControlDeflections, JetTransport, B707_320B_TOML,
 };
 use skyward_aircraft::DataError;
 
@@ -39,10 +39,13 @@ fn assert_abs(ours: f64, theirs: f64, tol: f64, what: &str) {
 
 fn with_controls(mach: f64, alpha_deg: f64, controls: ControlDeflections) -> AeroInput {
     AeroInput {
-        mach,
-        alpha_rad: alpha_deg * DEG,
-        tas_m_s: 200.0,
-        density_kg_m3: 0.8,
+        flow: AeroFlow {
+            mach,
+            alpha_rad: alpha_deg * DEG,
+            tas_m_s: 200.0,
+            density_kg_m3: 0.8,
+            ..Default::default()
+        },
         controls,
         ..Default::default()
     }
@@ -265,14 +268,16 @@ fn side_force_and_moment_coefficients_eqs_2_19_to_2_22() {
         spoiler_rad: 0.0,
     };
     let input = AeroInput {
-        mach: 0.4,
-        alpha_rad: 3.0 * DEG,
-        beta_rad: 2.0 * DEG,
-        p_rad_s: 0.1,
-        q_rad_s: -0.05,
-        r_rad_s: 0.02,
-        tas_m_s: 130.0,
-        density_kg_m3: 1.0,
+        flow: AeroFlow {
+            mach: 0.4,
+            alpha_rad: 3.0 * DEG,
+            beta_rad: 2.0 * DEG,
+            p_rad_s: 0.1,
+            q_rad_s: -0.05,
+            r_rad_s: 0.02,
+            tas_m_s: 130.0,
+            density_kg_m3: 1.0,
+        },
         controls: c,
         gear_down: false,
     };
@@ -293,7 +298,10 @@ fn side_force_and_moment_coefficients_eqs_2_19_to_2_22() {
     assert_rel(got.cn_yaw, cn, 1e-9, "C_n");
     // Pitch trim check (spec §4.6): δE = δF = 0, C_m = 0 at α = 0.048/0.955 rad ≈ 2.9°.
     let trim = AeroInput {
-        alpha_rad: 0.048 / 0.955,
+        flow: AeroFlow {
+            alpha_rad: 0.048 / 0.955,
+            ..Default::default()
+        },
         ..Default::default()
     };
     assert_abs(a.aero_coefficients(&trim).cm_pitch, 0.0, 1e-15, "trim C_m");
@@ -307,14 +315,16 @@ fn loads_use_the_seed_dynamic_pressure_and_damping_groups() {
     let a = ac();
     let (rho_slug_ft3, v_ft_s) = (0.0012, 800.0);
     let input = AeroInput {
-        mach: 0.78,
-        alpha_rad: 2.5 * DEG,
-        beta_rad: -DEG,
-        p_rad_s: 0.05,
-        q_rad_s: 0.03,
-        r_rad_s: -0.04,
-        tas_m_s: v_ft_s * FT,
-        density_kg_m3: rho_slug_ft3 * SLUG / (FT * FT * FT),
+        flow: AeroFlow {
+            mach: 0.78,
+            alpha_rad: 2.5 * DEG,
+            beta_rad: -DEG,
+            p_rad_s: 0.05,
+            q_rad_s: 0.03,
+            r_rad_s: -0.04,
+            tas_m_s: v_ft_s * FT,
+            density_kg_m3: rho_slug_ft3 * SLUG / (FT * FT * FT),
+        },
         controls: ControlDeflections {
             elevator_rad: 1.0 * DEG,
             aileron_rad: -3.0 * DEG,
@@ -344,7 +354,7 @@ fn loads_use_the_seed_dynamic_pressure_and_damping_groups() {
     assert_rel(got.yaw_moment_n_m, yaw * LBF * FT, 1e-9, "yaw");
     // Coefficients and loads agree: loads = q̄S·(b or c̄)·coefficient.
     let co = a.aero_coefficients(&input);
-    let qs = 0.5 * input.density_kg_m3 * input.tas_m_s.powi(2) * a.geometry.wing_area_m2;
+    let qs = 0.5 * input.flow.density_kg_m3 * input.flow.tas_m_s.powi(2) * a.geometry.wing_area_m2;
     assert_rel(
         got.roll_moment_n_m,
         qs * a.geometry.span_m * co.cl_roll,
@@ -369,10 +379,14 @@ fn loads_use_the_seed_dynamic_pressure_and_damping_groups() {
 fn zero_airspeed_gives_finite_zero_loads() {
     let a = ac();
     let input = AeroInput {
-        p_rad_s: 0.3,
-        q_rad_s: 0.2,
-        r_rad_s: 0.1,
-        density_kg_m3: 1.2,
+        flow: AeroFlow {
+            p_rad_s: 0.3,
+            q_rad_s: 0.2,
+            r_rad_s: 0.1,
+            density_kg_m3: 1.2,
+            ..Default::default()
+        },
+
         ..Default::default()
     };
     let l = a.aero_loads(&input);
