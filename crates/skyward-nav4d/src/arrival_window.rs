@@ -411,27 +411,34 @@ mod tests {
         }
     }
 
+    /// Listing-profile EPTA and LPTA (s to go, with their stages) at `h_ft`, `tas_ft_s` and
+    /// `distance_nmi`, no wind: EPTA with the breakpoint-weighted descent average toward the
+    /// maximum speeds, LPTA with the simple mean toward the minimum speeds.
+    fn listing_window(h_ft: f64, tas_ft_s: f64, distance_nmi: f64) -> (WindowResult, WindowResult) {
+        let cfg = ControllerConfig::default();
+        let (inp, _) = setup(&cfg, h_ft, tas_ft_s, distance_nmi);
+        let w = WindForecast::None;
+        let bound =
+            |b, average, peaks: &Peaks| time_to_go(b, &inp, &params(&cfg, average), &w, peaks);
+        (
+            bound(
+                Bound::Earliest,
+                DescentAverage::BreakpointWeighted,
+                &max_peaks(&cfg, h_ft),
+            ),
+            bound(
+                Bound::Latest,
+                DescentAverage::SimpleMean,
+                &min_peaks(&cfg, h_ft),
+            ),
+        )
+    }
+
     /// Spec §8.8 worked example, test 1B: EPTA 763.4 s and LPTA 1263.7 s with the rounded
     /// §7.2 table; the decoded words move each by ±1–3 s (spec errata), so ±3 s.
     #[test]
     fn worked_example_1b() {
-        let cfg = ControllerConfig::default();
-        let (inp, _) = setup(&cfg, 25_000.0, 835.0, 95.4);
-        let w = WindForecast::None;
-        let e = time_to_go(
-            Bound::Earliest,
-            &inp,
-            &params(&cfg, DescentAverage::BreakpointWeighted),
-            &w,
-            &max_peaks(&cfg, 25_000.0),
-        );
-        let l = time_to_go(
-            Bound::Latest,
-            &inp,
-            &params(&cfg, DescentAverage::SimpleMean),
-            &w,
-            &min_peaks(&cfg, 25_000.0),
-        );
+        let (e, l) = listing_window(25_000.0, 835.0, 95.4);
         assert_eq!((e.stage, l.stage), (WindowStage::Full, WindowStage::Full));
         assert!(
             (e.time_to_go_s - 763.4).abs() < 3.0,
@@ -448,23 +455,7 @@ mod tests {
     /// Spec §8.8, test 1A: listing EPTA 986.2 s, LPTA 1567.9 s.
     #[test]
     fn worked_example_1a_listing() {
-        let cfg = ControllerConfig::default();
-        let (inp, _) = setup(&cfg, 35_000.0, 804.0, 125.4);
-        let w = WindForecast::None;
-        let e = time_to_go(
-            Bound::Earliest,
-            &inp,
-            &params(&cfg, DescentAverage::BreakpointWeighted),
-            &w,
-            &max_peaks(&cfg, 35_000.0),
-        );
-        let l = time_to_go(
-            Bound::Latest,
-            &inp,
-            &params(&cfg, DescentAverage::SimpleMean),
-            &w,
-            &min_peaks(&cfg, 35_000.0),
-        );
+        let (e, l) = listing_window(35_000.0, 804.0, 125.4);
         assert!(
             (e.time_to_go_s - 986.2).abs() < 3.0,
             "EPTA {}",

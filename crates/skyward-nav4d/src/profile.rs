@@ -212,27 +212,35 @@ pub fn along_route(route: &Route, pos_en_m: (f64, f64), next_point: &mut usize) 
     (d, bearing_rad(pos_en_m, point(*next_point)))
 }
 
+/// The test profile of the controller's unit tests: the listing configuration, a waypoint at
+/// the origin with 10,000 ft and 250 KIAS, entered from 25,000 ft at `tas_ft_s`.
+#[cfg(test)]
+pub(crate) fn test_profile(ata_s: f64, tas_ft_s: f64) -> DescentProfile {
+    use skyward_core::units::{M_PER_FT, M_S_PER_KT};
+    let cfg = ControllerConfig::default();
+    let wp = TimedWaypoint {
+        east_m: 0.0,
+        north_m: 0.0,
+        altitude_m: Some(10_000.0 * M_PER_FT),
+        cas_m_s: Some(250.0 * M_S_PER_KT),
+        ata_s,
+    };
+    DescentProfile::select(
+        &cfg,
+        &cfg.speed_limits(),
+        &wp,
+        25_000.0 * M_PER_FT,
+        tas_ft_s * M_PER_FT,
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use skyward_core::units::{M_PER_FT, M_S_PER_KT};
+    use skyward_core::units::M_PER_FT;
 
     fn profile() -> DescentProfile {
-        let cfg = ControllerConfig::default();
-        let wp = TimedWaypoint {
-            east_m: 0.0,
-            north_m: 0.0,
-            altitude_m: Some(10_000.0 * M_PER_FT),
-            cas_m_s: Some(250.0 * M_S_PER_KT),
-            ata_s: 1000.0,
-        };
-        DescentProfile::select(
-            &cfg,
-            &cfg.speed_limits(),
-            &wp,
-            25_000.0 * M_PER_FT,
-            835.0 * M_PER_FT,
-        )
+        test_profile(1000.0, 835.0)
     }
 
     #[test]

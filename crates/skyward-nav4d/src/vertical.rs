@@ -53,26 +53,10 @@ pub fn descent_command(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::config::ControllerConfig;
-    use crate::profile::TimedWaypoint;
-    use skyward_core::units::{M_PER_FT, M_S_PER_KT};
+    use skyward_core::units::M_PER_FT;
 
     fn profile() -> DescentProfile {
-        let cfg = ControllerConfig::default();
-        let wp = TimedWaypoint {
-            east_m: 0.0,
-            north_m: 0.0,
-            altitude_m: Some(10_000.0 * M_PER_FT),
-            cas_m_s: Some(250.0 * M_S_PER_KT),
-            ata_s: 0.0,
-        };
-        DescentProfile::select(
-            &cfg,
-            &cfg.speed_limits(),
-            &wp,
-            25_000.0 * M_PER_FT,
-            800.0 * M_PER_FT,
-        )
+        crate::profile::test_profile(0.0, 800.0)
     }
 
     const MAX: f64 = 30.48;
