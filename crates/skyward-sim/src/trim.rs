@@ -22,7 +22,7 @@ use crate::step::{air_at, evaluate, DerivativeContext, SimSettings};
 pub enum TrimSpeed {
     /// True airspeed, m/s.
     Tas(f64),
-    /// Calibrated airspeed, m/s (per the settings' [`AirspeedLaw`]).
+    /// Calibrated airspeed, m/s (per the settings' [`AirspeedLaw`](crate::step::AirspeedLaw)).
     Cas(f64),
     /// Mach number.
     Mach(f64),

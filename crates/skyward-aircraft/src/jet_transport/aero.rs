@@ -97,7 +97,7 @@ pub struct AeroLoads {
 /// Lift coefficients, SI (per rad). Seed eqs 2-15, 2-16; spec §4.3.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiftModel {
-    /// C_Lα(M) = c[0] + c[1]·M + c[2]·M², per rad.
+    /// C_Lα(M) = `c[0] + c[1]·M + c[2]·M²`, per rad.
     pub cl_alpha_poly_per_rad: [f64; 3],
     /// Wing incidence: α0 = α + incidence, rad (1.9°).
     pub incidence_rad: f64,
@@ -419,8 +419,8 @@ impl AeroModel {
     }
 
     /// Forces (wind axes) and moments (body axes), SI, exactly as the seed forms them
-    /// (spec §4.2, eqs 2-15…2-22): forces q̄S·C; roll and yaw q̄Sb·[static] + ¼ρVSb²·C·(p or r);
-    /// pitch q̄Sc̄·[static] + ¼ρVSc̄²·(C_mq + C_mα̇)·q, q̄ = ½ρV². The damping groups are
+    /// (spec §4.2, eqs 2-15…2-22): forces q̄S·C; roll and yaw `q̄Sb·[static] + ¼ρVSb²·C·(p or r)`;
+    /// pitch `q̄Sc̄·[static] + ¼ρVSc̄²·(C_mq + C_mα̇)·q`, q̄ = ½ρV². The damping groups are
     /// applied directly (no division by V), so the loads are finite at V = 0.
     #[inline(always)]
     pub fn loads(&self, input: &AeroInput) -> AeroLoads {
