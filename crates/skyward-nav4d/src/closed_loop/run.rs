@@ -452,15 +452,22 @@ impl Flight<'_> {
                 self.record(&m, &s, &g);
                 next_output_s += setup.output_interval_s;
             }
-            // The indicator the autopilot/pilot flies by carries the airspeed bias.
-            let mut shown = m;
-            if bias != 0.0 && m.tas_m_s > 1.0 {
+            // The indicator the autopilot/pilot flies by carries the airspeed bias (a biased
+            // copy only when there is a bias).
+            let biased;
+            let shown = if bias != 0.0 && m.tas_m_s > 1.0 {
                 let r = (m.tas_m_s + bias) / m.tas_m_s;
-                shown.tas_m_s *= r;
-                shown.cas_m_s *= r;
-                shown.mach *= r;
-            }
-            let u = self.flyer.update(&shown, &targets, dt_s, self.sim.flap_rad);
+                biased = Measurements {
+                    tas_m_s: m.tas_m_s * r,
+                    cas_m_s: m.cas_m_s * r,
+                    mach: m.mach * r,
+                    ..m
+                };
+                &biased
+            } else {
+                &m
+            };
+            let u = self.flyer.update(shown, &targets, dt_s, self.sim.flap_rad);
             self.sim.step(&u, m.cas_m_s)?;
             prev = Some(s);
         }
