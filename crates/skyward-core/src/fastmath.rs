@@ -4,8 +4,8 @@
 //! |x| < 7/16 with the breakpoints 7/16, 11/16, 19/16, 39/16 and fdlibm's degree-11 odd
 //! polynomial (coefficients unchanged, evaluated by Estrin's scheme for latency), plain `f64`
 //! arithmetic (no FMA), so it gives the same bits on every target.
-//! [`atan2`] takes `atan(y/x)` for finite x > 0 (exactly what fdlibm's `e_atan2.c` does there)
-//! and calls [`f64::atan2`] for every other quadrant and special value.
+//! [`atan2`] takes `atan(y/x)` for finite x > 0 and `±(π − atan|y/x|)` for finite x < 0 (what
+//! fdlibm's `e_atan2.c` does there) and calls [`f64::atan2`] for zeros, infinities and NaN.
 //!
 //! Measured against `f64::atan2` (glibc) by the tests below: at most 1 ulp over the flight
 //! range |y/x| ≤ 2 (≈ ±63°) and at most 2 ulp for any finite x > 0 (asserted, proptest and a
@@ -115,21 +115,37 @@ pub fn atan(x: f64) -> f64 {
     }
 }
 
+/// π split as fdlibm's `pi` + `pi_lo` (e_atan2.c).
+const PI_LO: f64 = 1.2246467991473532e-16;
+
 /// Four-quadrant arctangent of `y/x`, rad, like [`f64::atan2`]: [`atan`]`(y/x)` for finite
-/// x > 0, otherwise `f64::atan2` itself. Within 2 ulp of `f64::atan2` (module doc).
+/// x > 0; for finite x < 0 and finite non-zero y, fdlibm's `π − atan|y/x|` (y > 0) or
+/// `atan|y/x| − π` (y < 0) with π split in two; `f64::atan2` itself for zeros, infinities and
+/// NaN. Within 2 ulp of `f64::atan2` (module doc).
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     if x > 0.0 && x <= f64::MAX {
         atan(y / x)
     } else {
-        atan2_fallback(y, x)
+        atan2_other(y, x)
     }
 }
 
+/// [`atan2`] outside the right half-plane, out of line (and marked cold) so the common x > 0
+/// path stays small where it is inlined (the RK stage's α); still no libm call for x < 0.
 #[cold]
 #[inline(never)]
-fn atan2_fallback(y: f64, x: f64) -> f64 {
-    y.atan2(x)
+fn atan2_other(y: f64, x: f64) -> f64 {
+    if (-f64::MAX..0.0).contains(&x) && y != 0.0 && y.is_finite() {
+        let z = atan((y / x).abs());
+        if y > 0.0 {
+            core::f64::consts::PI - (z - PI_LO)
+        } else {
+            (z - PI_LO) - core::f64::consts::PI
+        }
+    } else {
+        y.atan2(x)
+    }
 }
 
 // fdlibm k_sin.c / k_cos.c coefficients (shortest decimal forms of their words; tested).
@@ -269,6 +285,32 @@ mod tests {
             }
         }
         worst
+    }
+
+    #[test]
+    fn left_half_plane_within_two_ulp() {
+        let mut worst = 0;
+        let n = 200_000;
+        for i in 0..=n {
+            let a = -core::f64::consts::PI + 2.0 * core::f64::consts::PI * i as f64 / n as f64;
+            for r in [1e-3, 1.0, 231.153_227_773_905] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                if x < 0.0 {
+                    worst = worst.max(ulp_distance(atan2(y, x), y.atan2(x)));
+                }
+            }
+        }
+        for (y, x) in [
+            (1e-300, -1.0),
+            (-1e-300, -1.0),
+            (1e300, -1e-300),
+            (-1.0, -1e-300),
+        ] {
+            worst = worst.max(ulp_distance(atan2(y, x), y.atan2(x)));
+        }
+        println!("max ulp for x < 0: {worst}");
+        assert!(worst <= 2, "{worst}");
+        assert_eq!(PI_LO.to_bits(), 0x3ca1_a626_3314_5c07);
     }
 
     #[test]
