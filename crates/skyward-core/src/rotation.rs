@@ -98,6 +98,20 @@ pub fn euler_from_dcm_body_from_ned(c: &Matrix3<f64>) -> EulerAngles {
     )
 }
 
+/// `angle_rad` wrapped into [−π, π), rad (heading and bearing differences).
+#[inline]
+pub fn wrap_pi(angle_rad: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let x = angle_rad + PI;
+    // `rem_euclid` returns x itself on [0, 2π) (the common case): skip its `fmod` there.
+    let t = if (0.0..TAU).contains(&x) {
+        x
+    } else {
+        x.rem_euclid(TAU)
+    };
+    t - PI
+}
+
 /// [`euler_from_dcm_body_from_ned`] from the seven DCM entries it reads (C₁₁, C₁₂, C₁₃, C₂₁,
 /// C₂₂, C₂₃, C₃₃ as 0-based `cRC`), so a quaternion can skip building the matrix.
 #[inline]
@@ -191,6 +205,31 @@ pub fn wind_angles_from_body_velocity(v_body_m_s: &Vector3<f64>) -> (f64, f64, f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn wrap_pi_maps_into_minus_pi_to_pi() {
+        use core::f64::consts::PI;
+        for (a, want) in [
+            (0.0, 0.0),
+            (3.0 * PI / 2.0, -PI / 2.0),
+            (-3.0 * PI / 2.0, PI / 2.0),
+            (7.0, 7.0 - 2.0 * PI),
+            (-0.1, -0.1),
+        ] {
+            assert!((wrap_pi(a) - want).abs() < 1e-12, "{a}");
+        }
+        assert!((wrap_pi(PI) + PI).abs() < 1e-12);
+        for k in -50..50 {
+            let a = 0.37 * f64::from(k);
+            let w = wrap_pi(a);
+            assert!(
+                (-PI..PI).contains(&w) && {
+                    let turns = (a - w) / (2.0 * PI);
+                    (turns - turns.round()).abs() < 1e-9
+                }
+            );
+        }
+    }
     use core::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 
     fn close(a: &Matrix3<f64>, b: &Matrix3<f64>, tol: f64) -> bool {

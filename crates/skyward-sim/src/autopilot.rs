@@ -73,18 +73,6 @@ pub struct Autopilot {
     gamma_base_rad: f64,
 }
 
-fn wrap_pi(a: f64) -> f64 {
-    use core::f64::consts::{PI, TAU};
-    let x = a + PI;
-    // `rem_euclid` returns x itself on [0, 2π) (the common case): skip its `fmod` there.
-    let t = if (0.0..TAU).contains(&x) {
-        x
-    } else {
-        x.rem_euclid(2.0 * PI)
-    };
-    t - PI
-}
-
 impl Autopilot {
     /// Engages on a flight condition with the current (trim) controls: bumpless transfer.
     pub fn engage(gains: AutopilotGains, m: &Measurements, controls: &Controls) -> Self {
@@ -183,8 +171,9 @@ impl Autopilot {
             + self.pitch.integral
             + g.pitch_rate_kd_s * m.q_rad_s;
         // --- lateral ---
-        let bank_cmd = (g.heading_kp * wrap_pi(targets.heading_rad - m.heading_rad))
-            .clamp(-g.bank_limit_rad, g.bank_limit_rad);
+        let bank_cmd = (g.heading_kp
+            * skyward_core::rotation::wrap_pi(targets.heading_rad - m.heading_rad))
+        .clamp(-g.bank_limit_rad, g.bank_limit_rad);
         let aileron_rad = g.roll_kp * (bank_cmd - m.roll_rad) - g.roll_rate_kd_s * m.p_rad_s;
         // sin φ·cos θ without libm calls in normal flight (|φ|, |θ| ≤ 45°: fdlibm kernels).
         let sin_roll = skyward_core::fastmath::sin_cos(m.roll_rad).0;

@@ -62,9 +62,7 @@ impl AircraftModel for JetTransportSim {
         }
     }
 
-    /// Seed eqs 2-15…2-22 (aero), 2-24…2-26 (thrust along body x), eq 2-14 (wind → body).
-    /// Reads only the density of `air`. Always inlined into the derivative, so the fields it
-    /// does not read need not be computed there.
+    /// The aircraft's control terms and throttle factor ([`HeldControls`]), once per step.
     type HeldControls = HeldControls;
 
     #[inline(always)]
@@ -82,6 +80,9 @@ impl AircraftModel for JetTransportSim {
         )
     }
 
+    /// Seed eqs 2-15…2-22 (aero), 2-24…2-26 (thrust along body x), eq 2-14 (wind → body).
+    /// Reads only the density of `air`. Always inlined into the derivative, so the fields it
+    /// does not read need not be computed there.
     #[inline(always)]
     fn loads_held(&self, flow: &Airflow, air: &AirData, held: &HeldControls) -> BodyLoads {
         let aero = self.aircraft.aero.loads_with(

@@ -12,7 +12,7 @@ pub const G_SEED000_M_S2: f64 = 32.2 * M_PER_FT;
 /// Wind field (velocity of the air mass relative to the earth), NED, m/s.
 ///
 /// An enum so that later issues can add profiles by altitude or time without changing the
-/// step; [`Wind::velocity_ned_m_s`] and [`Wind::rate_ned_m_s2`] are what the step uses.
+/// step; [`Wind::velocity_and_rate_ned`] is what the step uses.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Deserialize, serde::Serialize)]
 #[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum Wind {
@@ -118,22 +118,16 @@ impl Wind {
     }
 
     /// Wind velocity at `altitude_m` (m) and time `t_s` (s), NED, m/s.
-    #[inline]
-    pub fn velocity_ned_m_s(&self, altitude_m: f64, _t_s: f64) -> Vector3<f64> {
-        match self {
-            Self::Calm => Vector3::zeros(),
-            Self::Constant { velocity_ned_m_s } => Vector3::from(*velocity_ned_m_s),
-            Self::Layers { layers, count } => {
-                let (v, _) =
-                    Self::layer_velocity(&layers[..(*count).clamp(1, MAX_WIND_LAYERS)], altitude_m);
-                Vector3::new(v[0], v[1], 0.0)
-            }
-        }
+    #[inline(always)]
+    pub fn velocity_ned_m_s(&self, altitude_m: f64, t_s: f64) -> Vector3<f64> {
+        self.velocity_and_rate_ned(altitude_m, 0.0, t_s).0
     }
 
-    /// Wind velocity (NED, m/s) and, when it can be non-zero, the rate of change seen by the
-    /// aircraft (NED, m/s², as [`Wind::rate_ned_m_s2`]; `None` for calm air and a steady
-    /// uniform wind), with one interpolation of a layer profile. The 6-DOF derivative uses it.
+    /// Wind velocity (NED, m/s) and the rate of change of the wind seen by the aircraft,
+    /// dW/dt = ∂W/∂t + ∂W/∂h·ḣ (NED, m/s²; it enters the air-relative force equation as
+    /// −C_body←NED·dW/dt), at `altitude_m` (m), climb rate `climb_rate_m_s` (m/s) and time
+    /// `t_s` (s). The rate is `None` where it is zero by construction (calm air, a steady
+    /// uniform wind), so the derivative skips rotating it; a layer profile is interpolated once.
     #[inline(always)]
     pub fn velocity_and_rate_ned(
         &self,
@@ -155,20 +149,6 @@ impl Wind {
                         0.0,
                     )),
                 )
-            }
-        }
-    }
-
-    /// Rate of change of the wind seen by the aircraft, dW/dt = ∂W/∂t + ∂W/∂h·ḣ, NED, m/s².
-    /// Enters the air-relative force equation as −C_body←NED·dW/dt; zero for uniform steady wind.
-    #[inline]
-    pub fn rate_ned_m_s2(&self, altitude_m: f64, climb_rate_m_s: f64, _t_s: f64) -> Vector3<f64> {
-        match self {
-            Self::Calm | Self::Constant { .. } => Vector3::zeros(),
-            Self::Layers { layers, count } => {
-                let (_, g) =
-                    Self::layer_velocity(&layers[..(*count).clamp(1, MAX_WIND_LAYERS)], altitude_m);
-                Vector3::new(g[0] * climb_rate_m_s, g[1] * climb_rate_m_s, 0.0)
             }
         }
     }
@@ -228,15 +208,14 @@ mod tests {
         assert!((v.x + 10.0).abs() < 1e-12 && (v.y - 20.0).abs() < 1e-12 && v.z == 0.0);
         assert_eq!(w.velocity_ned_m_s(0.0, 0.0), Vector3::new(0.0, 10.0, 0.0));
         assert_eq!(w.velocity_ned_m_s(9e3, 0.0), Vector3::new(-20.0, 30.0, 0.0));
-        // Descending at 10 m/s through a shear of (−0.01, +0.01) 1/s.
-        let r = w.rate_ned_m_s2(2000.0, -10.0, 0.0);
+        // Descending at 10 m/s through a shear of (−0.01, +0.01) 1/s; none above the profile.
+        let r = w.velocity_and_rate_ned(2000.0, -10.0, 0.0).1.unwrap();
         assert!((r.x - 0.1).abs() < 1e-12 && (r.y + 0.1).abs() < 1e-12);
-        assert_eq!(w.rate_ned_m_s2(9e3, -10.0, 0.0), Vector3::zeros());
-        for h in [0.0, 2000.0, 5000.0, 9e3] {
-            let (v, rate) = w.velocity_and_rate_ned(h, -10.0, 0.0);
-            assert_eq!(v, w.velocity_ned_m_s(h, 0.0));
-            assert_eq!(rate, Some(w.rate_ned_m_s2(h, -10.0, 0.0)));
-        }
+        let (v, r) = w.velocity_and_rate_ned(9e3, -10.0, 0.0);
+        assert_eq!(
+            (v, r),
+            (Vector3::new(-20.0, 30.0, 0.0), Some(Vector3::zeros()))
+        );
         assert_eq!(
             Wind::Calm.velocity_and_rate_ned(1e3, 5.0, 0.0),
             (Vector3::zeros(), None)

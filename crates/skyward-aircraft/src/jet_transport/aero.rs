@@ -306,20 +306,21 @@ impl AeroModel {
         self.cd_min(mach) + control_cd + self.induced_drag_factor(mach) * cl * cl
     }
 
-    /// The static moment brackets from the flow angles and the control terms.
+    /// The force coefficients and the static moment brackets (no damping terms) from the
+    /// flow and the control terms (seed eqs 2-15…2-22): what [`AeroModel::coefficients`] and
+    /// [`AeroModel::loads_with`] share.
     #[inline(always)]
-    fn static_moments_with(
-        &self,
-        alpha_rad: f64,
-        beta_rad: f64,
-        t: &AeroControlTerms,
-    ) -> StaticMomentCoefficients {
+    fn static_coefficients_with(&self, f: &AeroFlow, t: &AeroControlTerms) -> AeroCoefficients {
         let m = &self.moments;
-        StaticMomentCoefficients {
-            cl_roll: m.cl_beta_per_rad * beta_rad + t.part.cl_roll,
+        let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, t);
+        AeroCoefficients {
+            cl,
+            cd: self.drag_coefficient_with(f.mach, cl, t.part.cd),
+            cy: m.cy_beta_per_rad * f.beta_rad + t.part.cy,
+            cl_roll: m.cl_beta_per_rad * f.beta_rad + t.part.cl_roll,
             // The α term (the last to be known in a simulation step) is added last.
-            cm_pitch: t.part.cm_pitch + m.cm_alpha_per_rad * alpha_rad,
-            cn_yaw: m.cn_beta_per_rad * beta_rad + t.part.cn_yaw,
+            cm_pitch: t.part.cm_pitch + m.cm_alpha_per_rad * f.alpha_rad,
+            cn_yaw: m.cn_beta_per_rad * f.beta_rad + t.part.cn_yaw,
         }
     }
 
@@ -387,8 +388,15 @@ impl AeroModel {
     /// `C_nβ·β + C_nδR·δR`. Pitch uses the **fuselage** α (spec §4.6). Angles rad.
     #[inline(always)]
     pub fn static_moment_coefficients(&self, input: &AeroInput) -> StaticMomentCoefficients {
-        let t = self.control_terms(&input.controls, input.gear_down);
-        self.static_moments_with(input.flow.alpha_rad, input.flow.beta_rad, &t)
+        let s = self.static_coefficients_with(
+            &input.flow,
+            &self.control_terms(&input.controls, input.gear_down),
+        );
+        StaticMomentCoefficients {
+            cl_roll: s.cl_roll,
+            cm_pitch: s.cm_pitch,
+            cn_yaw: s.cn_yaw,
+        }
     }
 
     /// All six coefficients (forces wind axes, moments body axes; see [`AeroCoefficients`]).
@@ -396,11 +404,8 @@ impl AeroModel {
     #[inline]
     pub fn coefficients(&self, input: &AeroInput) -> AeroCoefficients {
         let f = &input.flow;
-        let t = self.control_terms(&input.controls, input.gear_down);
-        let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, &t);
-        let cd = self.drag_coefficient_with(f.mach, cl, t.part.cd);
-        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.part.cy;
-        let s = self.static_moments_with(f.alpha_rad, f.beta_rad, &t);
+        let s =
+            self.static_coefficients_with(f, &self.control_terms(&input.controls, input.gear_down));
         let half_over_v = if f.tas_m_s > 0.0 {
             0.5 / f.tas_m_s
         } else {
@@ -408,13 +413,11 @@ impl AeroModel {
         };
         let m = &self.moments;
         AeroCoefficients {
-            cl,
-            cd,
-            cy,
             cl_roll: s.cl_roll + m.cl_p_per_rad * f.p_rad_s * self.span_m * half_over_v,
             cm_pitch: s.cm_pitch
                 + m.cm_q_plus_alpha_dot_per_rad * f.q_rad_s * self.mean_chord_m * half_over_v,
             cn_yaw: s.cn_yaw + m.cn_r_per_rad * f.r_rad_s * self.span_m * half_over_v,
+            ..s
         }
     }
 
@@ -439,17 +442,14 @@ impl AeroModel {
         let (s, b, cbar) = (self.wing_area_m2, self.span_m, self.mean_chord_m);
         let qbar_pa = 0.5 * rho * v * v;
         let qs = qbar_pa * s;
-        let cl = self.lift_coefficient_with(f.mach, f.alpha_rad, t);
-        let cd = self.drag_coefficient_with(f.mach, cl, t.part.cd);
-        let cy = self.moments.cy_beta_per_rad * f.beta_rad + t.part.cy;
-        let st = self.static_moments_with(f.alpha_rad, f.beta_rad, t);
+        let st = self.static_coefficients_with(f, t);
         let m = &self.moments;
         let damping_lateral = 0.25 * rho * v * s * b * b; // ¼ρVSb², N·m·s
         let damping_pitch = 0.25 * rho * v * s * cbar * cbar; // ¼ρVSc̄², N·m·s
         AeroLoads {
-            lift_n: qs * cl,
-            drag_n: qs * cd,
-            side_n: qs * cy,
+            lift_n: qs * st.cl,
+            drag_n: qs * st.cd,
+            side_n: qs * st.cy,
             roll_moment_n_m: qs * b * st.cl_roll + damping_lateral * m.cl_p_per_rad * f.p_rad_s,
             pitch_moment_n_m: qs * cbar * st.cm_pitch
                 + damping_pitch * m.cm_q_plus_alpha_dot_per_rad * f.q_rad_s,

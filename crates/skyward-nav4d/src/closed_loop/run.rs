@@ -253,18 +253,6 @@ struct Flight<'a> {
     throttle_norm: f64,
 }
 
-fn wrap_pi(a: f64) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    let x = a + PI;
-    // `rem_euclid` returns x itself on [0, 2π) (the common case): skip its `fmod` there.
-    let t = if (0.0..TAU).contains(&x) {
-        x
-    } else {
-        x.rem_euclid(2.0 * PI)
-    };
-    t - PI
-}
-
 impl Flight<'_> {
     fn gauss(&mut self, sd: f64) -> f64 {
         if sd > 0.0 {
@@ -323,8 +311,8 @@ impl Flight<'_> {
         let g = self.nav.update(&mut self.nav_state, &meas)?;
         let (de, dn) = (self.wp_en.0 - east_m, self.wp_en.1 - north_m);
         if de.hypot(dn) > HEADING_FREEZE_M {
-            let crab = wrap_pi(track_rad - m.heading_rad);
-            self.heading_cmd_rad = wrap_pi(de.atan2(dn) - crab);
+            let crab = skyward_core::rotation::wrap_pi(track_rad - m.heading_rad);
+            self.heading_cmd_rad = skyward_core::rotation::wrap_pi(de.atan2(dn) - crab);
         }
         Ok(g)
     }
