@@ -835,3 +835,186 @@ fn architecture_lists_every_workspace_crate() {
         );
     }
 }
+
+/// Issue 8 item 7: every figure the project printed before the one-engine restructuring is
+/// unchanged, bit for bit. The fixtures under `tests/fixtures/figures-before-issue-8/` were
+/// written by the landed binary before the change (commit 963526c) with the arguments below.
+/// A fixture's keys (JSON) and columns (CSV) must be present with the same value; outputs may
+/// gain keys or columns (issue 9 adds failure counts to the batch summary).
+mod figures_unchanged {
+    use super::*;
+    use std::path::PathBuf;
+
+    fn fixture(name: &str) -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/fixtures/figures-before-issue-8")
+            .join(name)
+    }
+
+    fn example(path: &str) -> String {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../..")
+            .join(path)
+            .to_string_lossy()
+            .into_owned()
+    }
+
+    /// Every key of `before` is in `now` with an identical value (numbers compared as f64
+    /// bits through serde_json's shortest round-trip text).
+    fn assert_contains(before: &Value, now: &Value, path: &str) {
+        match (before, now) {
+            (Value::Object(b), Value::Object(n)) => {
+                for (k, v) in b {
+                    let nv = n
+                        .get(k)
+                        .unwrap_or_else(|| panic!("{path}.{k}: key missing now"));
+                    assert_contains(v, nv, &format!("{path}.{k}"));
+                }
+            }
+            (Value::Array(b), Value::Array(n)) => {
+                assert_eq!(b.len(), n.len(), "{path}: array length changed");
+                for (i, (bv, nv)) in b.iter().zip(n).enumerate() {
+                    assert_contains(bv, nv, &format!("{path}[{i}]"));
+                }
+            }
+            _ => assert_eq!(before, now, "{path}: value changed"),
+        }
+    }
+
+    fn check_json(name: &str, args: &[&str]) {
+        let before: Value =
+            serde_json::from_str(&std::fs::read_to_string(fixture(name)).unwrap()).unwrap();
+        let now = json(args);
+        assert_contains(&before, &now, name);
+    }
+
+    /// Every column of the fixture CSV is in the new CSV with the same text in every row.
+    fn check_csv(name: &str, written: &std::path::Path) {
+        let before = std::fs::read_to_string(fixture(name)).unwrap();
+        let now = std::fs::read_to_string(written).unwrap();
+        let table = |s: &str| -> Vec<Vec<String>> {
+            s.lines()
+                .map(|l| l.split(',').map(str::to_owned).collect())
+                .collect()
+        };
+        let (b, n) = (table(&before), table(&now));
+        assert_eq!(b.len(), n.len(), "{name}: row count changed");
+        for (col, head) in b[0].iter().enumerate() {
+            let ncol = n[0]
+                .iter()
+                .position(|h| h == head)
+                .unwrap_or_else(|| panic!("{name}: column {head} missing now"));
+            for (row, (br, nr)) in b.iter().zip(&n).enumerate().skip(1) {
+                assert_eq!(br[col], nr[ncol], "{name}: row {row} column {head}");
+            }
+        }
+    }
+
+    #[test]
+    fn table_5_1_json() {
+        check_json(
+            "decel_table_5_1.json",
+            &["b707", "decel", "--table-5-1", "--json"],
+        );
+    }
+
+    #[test]
+    fn table_5_2_json() {
+        check_json(
+            "climb_table_5_2.json",
+            &["b707", "climb", "--table-5-2", "--json"],
+        );
+    }
+
+    #[test]
+    fn table_5_3_json() {
+        check_json("nav_table_5_3.json", &["nav", "table-5-3", "--json"]);
+    }
+
+    #[test]
+    fn trim_json() {
+        check_json(
+            "trim_fl350_m078.json",
+            &[
+                "b707", "trim", "--alt-ft", "35000", "--mach", "0.78", "--json",
+            ],
+        );
+        check_json(
+            "trim_turn.json",
+            &[
+                "b707",
+                "trim",
+                "--alt-ft",
+                "20000",
+                "--cas-kt",
+                "300",
+                "--bank-deg",
+                "30",
+                "--json",
+            ],
+        );
+    }
+
+    #[test]
+    fn vmax_json() {
+        check_json(
+            "vmax_25000.json",
+            &["b707", "vmax", "--alt-ft", "25000", "--json"],
+        );
+        check_json(
+            "vmax_35000.json",
+            &["b707", "vmax", "--alt-ft", "35000", "--json"],
+        );
+    }
+
+    #[test]
+    fn monte_carlo_64_runs_json() {
+        let scenario = example("examples/nav/monte-carlo.toml");
+        check_json(
+            "nav_batch_64.json",
+            &[
+                "nav", "batch", &scenario, "--runs", "64", "--seed", "7", "--json", "--quiet",
+            ],
+        );
+    }
+
+    #[test]
+    fn nav_run_test_1a_json_and_csv() {
+        let dir = std::env::temp_dir().join(format!("skyward-fig-nav-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("nav.csv");
+        let scenario = example("examples/nav/test-1a.toml");
+        check_json(
+            "nav_test_1a.json",
+            &[
+                "nav",
+                "run",
+                &scenario,
+                "--json",
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+        );
+        check_csv("nav_test_1a.csv", &csv);
+    }
+
+    #[test]
+    fn fly_cruise_descent_json_and_csv() {
+        let dir = std::env::temp_dir().join(format!("skyward-fig-fly-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("fly.csv");
+        let scenario = example("examples/b707/cruise-descent.toml");
+        check_json(
+            "fly_cruise.json",
+            &[
+                "b707",
+                "fly",
+                &scenario,
+                "--json",
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+        );
+        check_csv("fly_cruise.csv", &csv);
+    }
+}
