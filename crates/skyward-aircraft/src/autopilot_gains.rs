@@ -2,7 +2,7 @@
 //! design proposal — every gain configurable). The autopilot that uses them is
 //! `skyward_sim::autopilot`; the gains live here so that aircraft files can carry them.
 
-use crate::report::{Validate, ValidationReport};
+use skyward_data::report::{Validate, ValidationReport};
 
 /// Autopilot gains (SI: rad, m/s, s). Serde with `deny_unknown_fields`; every field defaults.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize, serde::Serialize)]

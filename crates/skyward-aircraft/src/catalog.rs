@@ -10,10 +10,10 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use crate::error::DataError;
 use crate::jet_transport::{self, JetTransport};
-use crate::load::{parse_toml, parse_toml_unvalidated};
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
+use skyward_data::error::DataError;
+use skyward_data::load::{parse_toml, parse_toml_unvalidated};
 
 /// The aircraft bundled with Skyward: (name, file shown in messages, TOML text).
 pub const BUNDLED: &[(&str, &str, &str)] = &[
@@ -98,7 +98,8 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
             text, file,
         )?))),
         other => {
-            let (line, column) = crate::load::locate(text, "aircraft.model").unwrap_or((0, 0));
+            let (line, column) =
+                skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
             Err(DataError::Parse {
                 file: file.to_string(),
                 line,

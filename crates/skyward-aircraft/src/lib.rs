@@ -1,9 +1,10 @@
 //! # skyward-aircraft
 //!
-//! Aircraft and scenario data files: the TOML schema building blocks ([`schema`]), loading
-//! with errors that name file, line, column and field ([`load`], [`error`]), and the
-//! all-at-once physical validation report ([`report`]). Files use unit-suffixed field
-//! names (`wing_area_ft2`, `weight_lb`); `to_si()` converts once, at this boundary.
+//! Aircraft data model forms (`point_mass`, `jet_transport_seed000`, …) and the TOML schema
+//! building blocks they share ([`schema`]), loaded and validated through `skyward-data`
+//! (errors that name file, line, column and field; the all-at-once validation report; both
+//! re-exported here for convenience). Files use unit-suffixed field names (`wing_area_ft2`,
+//! `weight_lb`); `to_si()` converts once, at this boundary.
 //!
 //! ```text
 //! text ──toml + serde_path_to_error──▶ T (schema)   bad TOML / type / unknown / missing
@@ -39,15 +40,11 @@
 
 pub mod autopilot_gains;
 pub mod catalog;
-pub mod error;
 pub mod jet_transport;
-pub mod load;
 pub mod point_mass;
-pub mod report;
 pub mod schema;
 
 pub use catalog::{load_aircraft, load_jet_transport, parse_aircraft, Aircraft};
-pub use error::DataError;
-pub use load::{load_toml, parse_toml, parse_toml_unvalidated};
 pub use point_mass::{PointMassAircraft, EXAMPLE_GLIDER_TOML};
-pub use report::{Problem, Validate, ValidationReport};
+pub use skyward_data::{load_toml, parse_toml, parse_toml_unvalidated, DataError};
+pub use skyward_data::{Problem, Validate, ValidationReport};

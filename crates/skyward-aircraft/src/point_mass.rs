@@ -3,10 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::report::{Validate, ValidationReport};
 use skyward_core::table::{OutOfRange, Table1D};
 use skyward_core::units::deg_to_rad;
 use skyward_core::TableError;
+use skyward_data::report::{Validate, ValidationReport};
 
 use crate::schema::{
     check_table_1d, default_out_of_range, AircraftId, Geometry, MassProperties, Table1DSpec,
@@ -145,7 +145,7 @@ impl Validate for DragPolar {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::load::parse_toml;
+    use skyward_data::load::parse_toml;
 
     #[test]
     fn example_glider_is_valid_and_plausible() {
@@ -173,7 +173,7 @@ mod tests {
     fn cl_max_below_table_is_reported() {
         let text = EXAMPLE_GLIDER_TOML.replace("cl_max = 1.42", "cl_max = 1.2");
         let err = parse_toml::<PointMassAircraft>(&text, "g.toml").unwrap_err();
-        let crate::DataError::Invalid { report, .. } = err else {
+        let skyward_data::DataError::Invalid { report, .. } = err else {
             panic!("expected Invalid");
         };
         assert_eq!(report.len(), 1);

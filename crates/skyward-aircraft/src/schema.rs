@@ -10,7 +10,7 @@ use skyward_core::table::{OutOfRange, Table1D, Table2D};
 use skyward_core::units::{G0_M_S2, KG_M2_PER_SLUG_FT2, KG_PER_LB, M2_PER_FT2, M_PER_FT};
 use skyward_core::TableError;
 
-use crate::report::{Validate, ValidationReport};
+use skyward_data::report::{Validate, ValidationReport};
 
 /// Reference geometry, as written in the file (feet).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -274,7 +274,7 @@ impl Validate for Table2DSpec {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::load::parse_toml;
+    use skyward_data::load::parse_toml;
 
     fn problems<V: Validate>(v: &V) -> Vec<String> {
         let mut r = ValidationReport::new();
@@ -338,7 +338,7 @@ mod tests {
     fn table_2d_from_toml() {
         let text = "x = [0.0, 1.0]\ny = [0.0, 10.0, 5.0]\nvalues = [[1.0, 2.0, 3.0], [4.0, 5.0]]\nout_of_range = \"error\"\n";
         let err = parse_toml::<Table2DSpec>(text, "t.toml").unwrap_err();
-        let crate::DataError::Invalid { report, .. } = err else {
+        let skyward_data::DataError::Invalid { report, .. } = err else {
             panic!("expected Invalid");
         };
         let fields: Vec<_> = report.problems().iter().map(|p| p.field.as_str()).collect();

@@ -18,6 +18,7 @@
 //! | eq 3-4 speed-of-sound fit, §6.2 (routine SOUND) | [`seed000::speed_of_sound_m_s`] |
 //! | eq 3-5 TAS = EAS/sqrt(σ) | [`airspeed::tas_from_eas`] |
 //! | eq 3-6 exact CAS–Mach, §6.3 | [`airspeed::mach_from_cas`], [`airspeed::cas_from_mach`] |
+//! | listing MIMAS (TAS limit lines, §7.2) | [`SpeedLimits`] |
 //! | eq 3-7 linear CAS–Mach (M2IAS) | [`seed000::seed000_cas_from_mach_linear`] |
 //! | FOURD S63WP linear IAS→Mach | [`seed000::seed000_nav_mach_from_ias_linear`] |
 //!
@@ -37,11 +38,13 @@ pub mod airspeed;
 mod error;
 mod model;
 pub mod seed000;
+pub mod speed_limits;
 pub mod us1976;
 
 pub use airspeed::Airspeeds;
 pub use error::AtmosError;
 pub use model::AtmosphereModel;
+pub use speed_limits::SpeedLimits;
 pub use us1976::us1976;
 
 /// Thermodynamic state of the air at one point, SI.

@@ -17,7 +17,7 @@
 use rand::Rng;
 use rand_distr::Distribution;
 use serde::{Deserialize, Serialize};
-use skyward_aircraft::{Validate, ValidationReport};
+use skyward_data::{Validate, ValidationReport};
 
 use crate::error::BatchError;
 

@@ -113,6 +113,13 @@ pub fn rad_to_deg(rad: f64) -> f64 {
     rad.to_degrees()
 }
 
+/// A speed-per-altitude slope in kt per ft to (m/s) per m = 1/s (the seed's MIMAS lines and
+/// the controller's speed lines are written in kt/ft).
+#[inline]
+pub fn kt_per_ft_to_per_s(kt_per_ft: f64) -> f64 {
+    kt_per_ft * M_S_PER_KT / M_PER_FT
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

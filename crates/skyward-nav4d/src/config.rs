@@ -5,8 +5,9 @@
 //! [`ControllerConfig`] converts them to SI once, through its accessor methods.
 
 use crate::error::{ConfigProblem, NavError};
-use crate::limits::{kt_per_ft_to_per_s, SpeedLimits};
+use crate::limits::SpeedLimits;
 use serde::{Deserialize, Serialize};
+use skyward_core::units::kt_per_ft_to_per_s;
 use skyward_core::units::{M_PER_FT, M_S_PER_FT_MIN};
 
 /// Named controller profile (spec §11 item 1).

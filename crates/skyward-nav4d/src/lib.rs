@@ -6,10 +6,10 @@
 //! [`NavController::update`]`(&self, &mut NavState, &Measurement) -> Result<Guidance, NavError>`.
 //! All quantities are SI inside; the configuration file uses the seed's imperial units.
 //!
-//! The [`closed_loop`] area (the only part that depends on skyward-sim, skyward-aircraft and
-//! skyward-batch) flies the controller on the 6-DOF 707-320B with the bug-following autopilot:
-//! [`closed_loop::run_closed_loop`], scenario files ([`closed_loop::NavScenario`], bundled in
-//! `examples/nav/`), the Table 5-3 closed-loop runner and Monte Carlo batches.
+//! The crate depends on skyward-core and skyward-atmos only, so another simulator (or a
+//! flight-management prototype) can feed it. The closed loop that flies the controller on the
+//! 6-DOF 707-320B with the bug-following autopilot, the scenario files, the Table 5-3 runners
+//! and the Monte Carlo batches are a study: `skyward_studies::seed000::closed_loop`.
 //!
 //! ```text
 //!  Measurement (t, position or DME, h, TAS[, GS, track])
@@ -29,8 +29,7 @@
 //! | eq 4-3, 4-4 (T1, T2) | [`Guidance::t1_s`], [`Guidance::t2_s`] |
 //! | eq 4-6, 4-7 | [`arrival_window::descent_average_m_s`] |
 //! | eq 4-8 | [`speed_command::commanded_tas`] |
-//! | Table 5-3 | [`table_5_3::table_5_3`] |
-//! | Chapter V piloted tests, §9 pilot stand-in, §8.9 wind | [`closed_loop`] |
+//! | Table 5-3, Chapter V piloted tests, §9 pilot stand-in, §8.9 wind | `skyward_studies::seed000` |
 //!
 //! ```
 //! use skyward_nav4d::*;
@@ -51,14 +50,12 @@
 
 pub mod airspeed;
 pub mod arrival_window;
-pub mod closed_loop;
 pub mod config;
 pub mod controller;
 pub mod error;
 pub mod limits;
 pub mod profile;
 pub mod speed_command;
-pub mod table_5_3;
 pub mod vertical;
 pub mod wind;
 

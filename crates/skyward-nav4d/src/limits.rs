@@ -3,20 +3,16 @@
 //! Seed 000 §4.2, Figure 4-4 heavy lines; spec nav4d-707 §7.2 (decoded listing words are the
 //! reference, spec errata). All values SI: speeds m/s, slopes (m/s) per m = 1/s.
 
+#[cfg(test)]
 use skyward_core::units::{M_PER_FT, M_S_PER_KT};
 
-/// Converts a slope in kt per ft to (m/s) per m.
-pub(crate) fn kt_per_ft_to_per_s(kt_per_ft: f64) -> f64 {
-    kt_per_ft * M_S_PER_KT / M_PER_FT
-}
-
-/// Linearised minimum/maximum TAS against altitude, as coded in MIMAS: the aircraft data
-/// model's envelope (one type for the aircraft file's `[envelope]` and the controller).
+/// Linearised minimum/maximum TAS against altitude, as coded in MIMAS: one type for the
+/// aircraft file's `[envelope]` and the controller, defined in skyward-atmos (below both).
 ///
 /// `V_min(h) = V_min,0 + k_min·h` (all h);
 /// `V_max(h) = V_max,bp + k_below·(h − h_bp)` for h < h_bp, `V_max,bp + k_above·(h − h_bp)` above.
 #[doc(alias = "MIMAS")]
-pub use skyward_aircraft::jet_transport::Envelope as SpeedLimits;
+pub use skyward_atmos::SpeedLimits;
 
 #[cfg(test)]
 mod tests {

@@ -1,8 +1,8 @@
 //! # skyward-sim
 //!
 //! Rigid-body 6-DOF flight simulation on a flat, non-rotating earth, trim, and a
-//! bug-following autopilot/pilot model, with the seed 000 (Corley, MIT 1974, Boeing 707-320B)
-//! validation runs as library functions. Everything inside is SI; frames are NED (earth),
+//! bug-following autopilot/pilot model. The seed 000 (Corley, MIT 1974, Boeing 707-320B)
+//! validation runs built on it are studies (skyward-studies). Everything inside is SI; frames are NED (earth),
 //! body (x fwd, y right, z down) and wind axes (skyward-core).
 //!
 //! ```
@@ -46,7 +46,7 @@
 //! | eqs 2-15…2-26 (aero, engines) | skyward-aircraft, via [`b707`] |
 //! | eq 3-7 (cockpit KIAS) | [`AirspeedLaw::Seed000Linear`] |
 //! | §9 pilot stand-in | [`autopilot`], [`pilot`] |
-//! | Table 5-1, Table 5-2, §7.2 V_max | [`runs::decel`], [`runs::climb`], [`runs::vmax`] |
+//! | Table 5-1, Table 5-2, §7.2 V_max | `skyward_studies::seed000::{decel, climb, vmax}` |
 #![warn(missing_docs)]
 
 pub mod b707;
@@ -65,9 +65,10 @@ pub use model::{AircraftModel, Airflow, BodyLoads, ControlLimits, Controls, Iner
 pub use rigid_body::{MassProperties, MomentEquations};
 pub use state::{AircraftState, StateDerivative, StateVector};
 pub use step::{AirspeedLaw, Measurements, SimSettings, Simulation};
+pub mod auto_flight;
 pub mod autopilot;
 pub mod pilot;
-pub mod runs;
+pub use auto_flight::AutoFlight;
 pub use autopilot::{Autopilot, AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
 pub use pilot::{PilotImperfections, PilotModel};
 pub use trim::{trim, TrimFailure, TrimRequest, TrimResult, TrimSpeed, TrimThrust, TrimTurn};

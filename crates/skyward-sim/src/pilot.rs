@@ -122,7 +122,7 @@ impl PilotModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::runs::AutoFlight;
+    use crate::auto_flight::AutoFlight;
     use crate::trim::{trim, TrimRequest, TrimSpeed};
     use crate::{Environment, JetTransportSim, SimSettings};
     use skyward_core::units::{ft_to_m, kt_to_m_s};

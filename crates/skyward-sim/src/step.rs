@@ -885,7 +885,7 @@ impl<M: AircraftModel> Simulation<M> {
 }
 
 /// Atmosphere at `altitude_m` as a [`SimError`] (time 0), for setup code.
-pub(crate) fn air_at(atmosphere: &AtmosphereModel, altitude_m: f64) -> Result<AirData, SimError> {
+pub fn air_at(atmosphere: &AtmosphereModel, altitude_m: f64) -> Result<AirData, SimError> {
     atmosphere
         .at(altitude_m)
         .map_err(|source| SimError::Atmosphere { t_s: 0.0, source })

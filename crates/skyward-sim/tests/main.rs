@@ -1,137 +1,17 @@
-//! Integration tests: validation against seed 000 Tables 5-1 and 5-2, energy, quaternion norm,
-//! free-flight sanity, scenario loading.
+//! Integration tests: energy, quaternion norm, free-flight sanity, measurements. (The seed 000
+//! Table 5-1/5-2, V_max and scenario runs are tested in skyward-studies.)
 
 use nalgebra::Vector3;
 use skyward_atmos::AirData;
 use skyward_core::integrator::IntegratorKind;
 use skyward_core::rotation::EulerAngles;
-use skyward_core::units::{ft_to_m, m_s_to_kt, m_to_nmi};
-use skyward_sim::runs::{climb, decel, fly, vmax};
+use skyward_core::units::ft_to_m;
 use skyward_sim::*;
 
 fn b707(weight_lb: f64) -> JetTransportSim {
     JetTransportSim::b707_320b()
         .unwrap()
         .with_weight_lb(weight_lb)
-}
-
-#[test]
-fn val_seed000_table_5_1_deceleration() {
-    let ac = b707(225_000.0);
-    let rows = decel::table_5_1(
-        &ac,
-        &Environment::seed000(),
-        &SimSettings::seed000(),
-        &AutopilotGains::default(),
-    )
-    .unwrap();
-    // Known exception (documented in VALIDATION notes): 35,000 ft, 509 → 447 kt (M 0.88 → 0.78)
-    // takes 60 s here, as in spec §10.5's own point-mass computation (60 s) and the AA column,
-    // against the thesis MIT 54 s (+11 %). It is held to ±12 %; every other cell to ±10 %.
-    let mut worst = 0.0f64;
-    let mut worst_other = 0.0f64;
-    println!("alt_ft  tas_kt  ours_s  mit_s  aa_s  err_vs_mit");
-    for (case, r) in &rows {
-        for i in 1..case.tas_kt.len() {
-            let err = (r.times_s[i] - case.mit_s[i]) / case.mit_s[i];
-            worst = worst.max(err.abs());
-            if !(case.altitude_ft == 35_000.0 && i == 1) {
-                worst_other = worst_other.max(err.abs());
-            }
-            println!(
-                "{:6.0}  {:6.0}  {:6.1}  {:5.0}  {:4.0}  {:+6.1}%",
-                case.altitude_ft,
-                case.tas_kt[i],
-                r.times_s[i],
-                case.mit_s[i],
-                case.american_airlines_s[i],
-                100.0 * err
-            );
-        }
-        println!("  (max altitude deviation {:.1} m)", r.max_altitude_error_m);
-    }
-    println!("worst |error| vs MIT column: {:.1}% (all cells), {:.1}% (without the 35 kft first cell; tolerance 10%)", 100.0 * worst, 100.0 * worst_other);
-    assert!(worst_other <= 0.10 && worst <= 0.12);
-    // Spec §10.9 item 4's stricter check: every cell within ±8 % of the spec's independent
-    // point-mass computation of the same seed model (§10.5), which is what shows the model is
-    // implemented as the seed defines it (the spec's computation also gives 60 s for the cell
-    // above).
-    let spec = include_str!("../../../data/validation/spec_nav4d_table_5_1_point_mass.csv");
-    let mut worst_spec = 0.0f64;
-    let mut cells = 0;
-    for line in spec.lines().skip(1) {
-        let f: Vec<f64> = line
-            .split(',')
-            .skip(3)
-            .map(|v| v.parse().unwrap())
-            .collect();
-        let (alt_ft, tas_kt, want_s) = (f[0], f[1], f[2]);
-        let (case, r) = rows
-            .iter()
-            .find(|(c, _)| c.altitude_ft == alt_ft)
-            .expect("altitude of the spec table");
-        let i = case.tas_kt.iter().position(|&v| v == tas_kt).unwrap();
-        worst_spec = worst_spec.max(((r.times_s[i] - want_s) / want_s).abs());
-        cells += 1;
-    }
-    println!(
-        "worst |error| vs spec §10.5 computation: {:.1}% over {cells} cells (tolerance 8%)",
-        100.0 * worst_spec
-    );
-    assert_eq!(cells, 20);
-    assert!(worst_spec <= 0.08, "{worst_spec}");
-}
-
-#[test]
-fn val_seed000_table_5_2_climb() {
-    let ac = b707(230_000.0);
-    let marks = climb::max_thrust_climb(
-        &ac,
-        &Environment::seed000(),
-        &SimSettings::seed000(),
-        &AutopilotGains::default(),
-        &climb::ClimbSchedule::table_5_2(),
-    )
-    .unwrap();
-    let rows = climb::table_5_2_rows();
-    println!("alt_kft  ours_min  ours_nmi  sim_min  sim_nmi  acft_min  acft_nmi  mach   (increments from 11 kft)");
-    for (m, r) in marks.iter().zip(&rows) {
-        println!(
-            "{:6.0}  {:8.2}  {:8.1}  {:7.0}  {:7.0}  {:8.0}  {:8.0}  {:.3}",
-            r.altitude_kft,
-            m.time_s / 60.0,
-            m_to_nmi(m.distance_m),
-            r.simulator_time_min - rows[0].simulator_time_min,
-            r.simulator_distance_nmi - rows[0].simulator_distance_nmi,
-            r.aircraft_time_min - rows[0].aircraft_time_min,
-            r.aircraft_distance_nmi - rows[0].aircraft_distance_nmi,
-            m.mach
-        );
-    }
-    let last = marks.last().unwrap();
-    let (min, nmi) = (last.time_s / 60.0, m_to_nmi(last.distance_m));
-    println!("11→35 kft: {min:.2} min, {nmi:.1} nmi (bands 13–16 min, 95–110 nmi)");
-    assert!((13.0..=16.0).contains(&min) && (95.0..=110.0).contains(&nmi));
-}
-
-#[test]
-fn val_seed000_vmax_near_mach_086() {
-    let ac = b707(225_000.0);
-    for alt_ft in [25_000.0, 35_000.0] {
-        let v = vmax::level_max_speed(
-            &ac,
-            &Environment::seed000(),
-            &SimSettings::seed000(),
-            ft_to_m(alt_ft),
-        )
-        .unwrap();
-        println!(
-            "vmax at {alt_ft} ft: Mach {:.4}, {:.1} KTAS (spec ≈ M 0.86)",
-            v.mach,
-            m_s_to_kt(v.tas_m_s)
-        );
-        assert!((v.mach - 0.86).abs() <= 0.01);
-    }
 }
 
 /// Test-only aircraft: lift perpendicular to the air velocity (no drag, no thrust, no
@@ -292,52 +172,6 @@ fn free_flight_trimmed_start_stays_trimmed_60s() {
         println!("{integrator:?}: after 60 s open loop Δh = {dh:.3} m, ΔV = {dv:.4} m/s, Δα = {:.2e} rad", m.alpha_rad - t.alpha_rad);
         assert!(dh.abs() < 1.0 && dv.abs() < 0.1);
     }
-}
-
-#[test]
-fn ground_contact_stops_with_partial_history() {
-    let ac = b707(225_000.0);
-    let scenario: fly::Scenario = toml_scenario("duration_s = 900.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\nvertical_speed_fpm = -3000.0\n");
-    let run = fly::fly(&ac, &scenario).unwrap();
-    assert!(
-        matches!(run.outcome, Err(SimError::GroundContact { .. })),
-        "{:?}",
-        run.outcome
-    );
-    assert!(run.samples.len() > 10);
-}
-
-fn toml_scenario(text: &str) -> fly::Scenario {
-    skyward_aircraft::parse_toml(text, "inline.toml").unwrap()
-}
-
-#[test]
-fn bundled_cruise_descent_scenario_runs() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/b707");
-    let scenario = fly::Scenario::load(&dir.join("cruise-descent.toml")).unwrap();
-    let ac = scenario.load_aircraft(&dir).unwrap();
-    let run = fly::fly(&ac, &scenario).unwrap();
-    run.outcome.as_ref().unwrap();
-    let last = run.samples.last().unwrap();
-    println!(
-        "after {} s: h = {:.0} m, CAS = {:.1} kt, ḣ = {:.0} ft/min",
-        last.t_s,
-        last.altitude_m,
-        m_s_to_kt(last.cas_m_s),
-        last.climb_rate_m_s / 0.00508
-    );
-    assert!((m_s_to_kt(last.cas_m_s) - 300.0).abs() < 5.0);
-    assert!((last.climb_rate_m_s / 0.00508 + 2000.0).abs() < 200.0);
-}
-
-#[test]
-fn scenario_with_two_speeds_is_rejected() {
-    let text = "duration_s = 10.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\nmach = 0.5\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
-    let err = skyward_aircraft::parse_toml::<fly::Scenario>(text, "bad.toml").unwrap_err();
-    assert!(
-        err.to_string().contains("initial") || format!("{err:?}").contains("initial"),
-        "{err}"
-    );
 }
 
 #[test]

@@ -8,9 +8,9 @@
 
 use serde::Deserialize;
 
-use crate::report::{Validate, ValidationReport};
 pub use crate::schema::AircraftId;
 use crate::schema::{Geometry, MassProperties};
+use skyward_data::report::{Validate, ValidationReport};
 
 /// Whole aircraft file (seed 000 Chapter II; spec nav4d-707 §2, §4, §5, §7.2).
 #[derive(Debug, Clone, PartialEq, Deserialize)]

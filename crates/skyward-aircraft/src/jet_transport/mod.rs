@@ -27,7 +27,6 @@ mod aero;
 mod bands;
 mod controls;
 mod engines;
-mod envelope;
 mod file;
 
 pub use aero::{
@@ -37,18 +36,18 @@ pub use aero::{
 pub use bands::{Band, BandCountError, LinearBands, MAX_BANDS};
 pub use controls::{ControlDeflections, ControlLimits, SpoilerBlowdown};
 pub use engines::{Engines, ThrustFit};
-pub use envelope::Envelope;
 pub use file::{
     AeroFile, AircraftId, AltitudeBandFile, ControlsFile, DragFile, EnginesFile, EnvelopeFile,
     JetTransportFile, LiftFile, MachBandFile, PitchFile, RollFile, SideFile, StallLaw,
     ThrustFitFile, YawFile,
 };
 
-use skyward_core::units::{ft_to_m, kt_to_m_s, lbf_to_n, M_PER_FT, M_S_PER_KT};
+use skyward_atmos::SpeedLimits;
+use skyward_core::units::{ft_to_m, kt_per_ft_to_per_s, kt_to_m_s, lbf_to_n, M_PER_FT, M_S_PER_KT};
 
-use crate::error::DataError;
-use crate::report::{Validate, ValidationReport};
 use crate::schema::{GeometrySi, MassPropertiesSi};
+use skyward_data::error::DataError;
+use skyward_data::report::{Validate, ValidationReport};
 
 /// The `aircraft.model` string of this model form.
 pub const MODEL_FORM: &str = "jet_transport_seed000";
@@ -83,7 +82,7 @@ pub struct JetTransport {
     /// Engines.
     pub engines: Engines,
     /// MIMAS TAS lines.
-    pub envelope: Envelope,
+    pub envelope: SpeedLimits,
     /// Autopilot gains from the file's `[autopilot]` table (defaults where absent).
     pub autopilot: crate::autopilot_gains::AutopilotGains,
 }
@@ -91,11 +90,6 @@ pub struct JetTransport {
 /// Per-degree coefficient → per-radian.
 fn per_deg_to_per_rad(per_deg: f64) -> f64 {
     per_deg * (180.0 / std::f64::consts::PI)
-}
-
-/// kt/ft slope → (m/s)/m.
-fn kt_per_ft_to_per_s(kt_per_ft: f64) -> f64 {
-    kt_per_ft * M_S_PER_KT / M_PER_FT
 }
 
 /// A band law from the file's bands (their count is checked by the validation; should it
@@ -239,7 +233,7 @@ impl JetTransportFile {
                 max_fit: thrust_fit("engines.max_thrust", &e.max_thrust)?,
                 idle_fit: thrust_fit("engines.idle_thrust", &e.idle_thrust)?,
             },
-            envelope: Envelope {
+            envelope: SpeedLimits {
                 vmin_sl_m_s: kt_to_m_s(env.vmin_sl_kt),
                 vmin_slope_per_s: kt_per_ft_to_per_s(env.vmin_slope_kt_per_ft),
                 vmax_break_altitude_m: ft_to_m(env.vmax_break_alt_ft),
@@ -265,7 +259,7 @@ impl JetTransport {
     /// # Errors
     /// [`DataError::Parse`] (syntax, types, unknown/missing fields) or [`DataError::Invalid`].
     pub fn from_toml(text: &str, file: &str) -> Result<Self, DataError> {
-        let parsed: JetTransportFile = crate::load::parse_toml(text, file)?;
+        let parsed: JetTransportFile = skyward_data::load::parse_toml(text, file)?;
         parsed.build().map_err(|report| DataError::Invalid {
             file: file.to_owned(),
             report,

@@ -829,10 +829,7 @@ fn autopilot_gains_come_from_the_file() {
 fn bundled_envelope_is_the_navigation_programs_mimas_lines() {
     // The aircraft file carries the decoded words; the controller's fallback constant the
     // rounded words of spec §7.2. They describe the same lines to the rounding.
-    let (a, l) = (
-        ac().envelope,
-        skyward_aircraft::jet_transport::Envelope::SEED000_LISTING,
-    );
+    let (a, l) = (ac().envelope, skyward_atmos::SpeedLimits::SEED000_LISTING);
     for h_ft in [0.0, 10_000.0, 25_000.0, 35_000.0] {
         let h = h_ft * FT;
         assert_abs(a.min_tas_m_s(h) / KT, l.min_tas_m_s(h) / KT, 0.05, "V_min");

@@ -12,14 +12,14 @@ use skyward_core::units::{
     deg_to_rad, ft_to_m, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, n_to_lbf,
     rad_to_deg,
 };
-use skyward_sim::runs::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule};
-use skyward_sim::runs::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
-use skyward_sim::runs::fly::{fly, Scenario};
-use skyward_sim::runs::vmax::level_max_speed;
 use skyward_sim::{
     trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
     TrimSpeed, TrimTurn,
 };
+use skyward_studies::seed000::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule};
+use skyward_studies::seed000::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
+use skyward_studies::seed000::fly::{fly, Scenario};
+use skyward_studies::seed000::vmax::level_max_speed;
 
 use crate::args::finite_f64;
 use crate::error::CliError;
@@ -399,10 +399,11 @@ fn climb(a: &ClimbArgs) -> Result<(), CliError> {
         .map(|m| {
             let kft = m_to_ft(m.altitude_m) / 1000.0;
             let t = table.iter().find(|r| (r.altitude_kft - kft).abs() < 0.01);
-            let inc = |f: fn(&skyward_sim::runs::climb::ClimbTableRow) -> f64| match (t, base) {
-                (Some(t), Some(b)) if a.table_5_2 => Some(f(t) - f(&b)),
-                _ => None,
-            };
+            let inc =
+                |f: fn(&skyward_studies::seed000::climb::ClimbTableRow) -> f64| match (t, base) {
+                    (Some(t), Some(b)) if a.table_5_2 => Some(f(t) - f(&b)),
+                    _ => None,
+                };
             json!({
                 "altitude_ft": m_to_ft(m.altitude_m).round(),
                 "time_min": m.time_s / 60.0,

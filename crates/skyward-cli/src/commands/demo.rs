@@ -5,12 +5,12 @@ use skyward_core::units::{ft_to_m, kt_to_m_s, m_s_to_kt};
 
 use std::path::Path;
 
-use skyward_nav4d::closed_loop::scenario::TEST_1A_TOML;
-use skyward_nav4d::closed_loop::NavScenario;
-use skyward_sim::runs::decel::table_5_1;
 use skyward_sim::{
     trim, AircraftModel, Environment, JetTransportSim, SimSettings, TrimRequest, TrimSpeed,
 };
+use skyward_studies::seed000::closed_loop::scenario::TEST_1A_TOML;
+use skyward_studies::seed000::closed_loop::NavScenario;
+use skyward_studies::seed000::decel::table_5_1;
 
 use crate::args::DemoArgs;
 use crate::commands::atmos::air_at;

@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Subcommand};
 use serde_json::{json, Value};
 use skyward_core::units::{m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, nmi_to_m, rad_to_deg};
-use skyward_nav4d::closed_loop::{
+use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
+use skyward_studies::seed000::closed_loop::{
     run_closed_loop, run_monte_carlo, table_5_3_closed_loop, ClosedLoopError, ClosedLoopRun,
     HistorySample, NavScenario, Table53Options,
 };
-use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
 
 use crate::error::CliError;
 use crate::output::{print_json, Stdout};

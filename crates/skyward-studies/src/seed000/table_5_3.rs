@@ -5,10 +5,10 @@
 //! (the "min+s" text is kept beside them). Initial speeds are the listing IC words (IC 1: 804 ft/s
 //! at 35,000 ft; IC 2: 835 ft/s at 25,000 ft); the distance is the table's initial distance.
 
-use crate::error::NavError;
+use skyward_nav4d::error::NavError;
 
 const FILE: &str = "seed000_table_5_3.csv";
-const CSV: &str = include_str!("../../../data/validation/seed000_table_5_3.csv");
+const CSV: &str = include_str!("../../../../data/validation/seed000_table_5_3.csv");
 
 /// One row of Table 5-3 (imperial, as published).
 #[derive(Debug, Clone, PartialEq)]

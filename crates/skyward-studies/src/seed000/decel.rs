@@ -2,13 +2,14 @@
 
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 
-use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
-use crate::environment::Environment;
-use crate::error::SimError;
-use crate::model::AircraftModel;
-use crate::runs::{crossing_time, AutoFlight};
-use crate::step::SimSettings;
-use crate::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
+use crate::seed000::crossing_time;
+use skyward_sim::auto_flight::AutoFlight;
+use skyward_sim::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
+use skyward_sim::environment::Environment;
+use skyward_sim::error::SimError;
+use skyward_sim::model::AircraftModel;
+use skyward_sim::step::SimSettings;
+use skyward_sim::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
 
 /// One Table 5-1 row: altitude and TAS breakpoints, with the thesis' times.
 #[derive(Debug, Clone, PartialEq)]

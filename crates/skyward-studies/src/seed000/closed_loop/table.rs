@@ -12,11 +12,13 @@ use serde::Serialize;
 use skyward_core::units::{ft_to_m, m_s_to_kt, nmi_to_m};
 use skyward_sim::{AutopilotGains, JetTransportSim, PilotImperfections, SimSettings, TrimSpeed};
 
-use crate::closed_loop::error::ClosedLoopError;
-use crate::closed_loop::run::run_closed_loop;
-use crate::closed_loop::setup::{listing_ic_heading_rad, ClosedLoopSetup, InitialCondition};
-use crate::config::{ControllerConfig, ControllerProfile};
-use crate::table_5_3::{table_5_3, Table53Row};
+use crate::seed000::closed_loop::error::ClosedLoopError;
+use crate::seed000::closed_loop::run::run_closed_loop;
+use crate::seed000::closed_loop::setup::{
+    listing_ic_heading_rad, ClosedLoopSetup, InitialCondition,
+};
+use crate::seed000::table_5_3::{table_5_3, Table53Row};
+use skyward_nav4d::config::{ControllerConfig, ControllerProfile};
 
 /// Options of the Table 5-3 closed-loop runner.
 #[derive(Debug, Clone)]

@@ -4,9 +4,9 @@
 //! (plain data that tests compare), while the closed loop wraps the simulation's and the data
 //! loader's errors, which carry I/O sources and are neither.
 
-use crate::error::NavError;
 use skyward_aircraft::DataError;
 use skyward_batch::BatchError;
+use skyward_nav4d::error::NavError;
 use skyward_sim::SimError;
 
 /// Everything a closed-loop run, scenario, Table 5-3 run or batch can fail with.

@@ -12,10 +12,10 @@ use skyward_sim::{
     WindLayerNed, G_SEED000_M_S2,
 };
 
-use crate::closed_loop::error::ClosedLoopError;
-use crate::config::ControllerConfig;
-use crate::profile::TimedWaypoint;
-use crate::wind::WindForecast;
+use crate::seed000::closed_loop::error::ClosedLoopError;
+use skyward_nav4d::config::ControllerConfig;
+use skyward_nav4d::profile::TimedWaypoint;
+use skyward_nav4d::wind::WindForecast;
 
 /// Initial condition: level, wings-level trim (spec Appendix B.3, trimmed at start-up).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -23,12 +23,12 @@ use skyward_sim::{
     PilotModel, SimError, Simulation, SpeedTarget, TrimRequest, VerticalTarget,
 };
 
-use crate::arrival_window::WindowStage;
-use crate::closed_loop::error::ClosedLoopError;
-use crate::closed_loop::setup::ClosedLoopSetup;
-use crate::controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};
-use crate::profile::{Route, Segment};
-use crate::speed_command::CockpitSpeed;
+use crate::seed000::closed_loop::error::ClosedLoopError;
+use crate::seed000::closed_loop::setup::ClosedLoopSetup;
+use skyward_nav4d::arrival_window::WindowStage;
+use skyward_nav4d::controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};
+use skyward_nav4d::profile::{Route, Segment};
+use skyward_nav4d::speed_command::CockpitSpeed;
 
 /// Inside this distance the heading command is frozen (the bearing to a fix being passed
 /// abeam swings fast; a pilot holds the heading), m.

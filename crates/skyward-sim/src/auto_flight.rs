@@ -1,11 +1,5 @@
-//! Validation runs as library functions (seed 000 Chapter V; spec §10.5, §10.6, §10.9):
-//! [`decel`] (Table 5-1), [`climb`] (Table 5-2), [`vmax`] (§7.2 / §10.9 item 3), [`fly`]
-//! (free run from a scenario file).
-
-pub mod climb;
-pub mod decel;
-pub mod fly;
-pub mod vmax;
+//! A simulation flown by the bug-following autopilot from a trim point: the preamble every
+//! scenario runner and validation study shares (skyward-studies).
 
 use crate::autopilot::{Autopilot, AutopilotGains, AutopilotTargets};
 use crate::environment::Environment;
@@ -55,14 +49,5 @@ impl<M: AircraftModel> AutoFlight<M> {
             .update(&m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
         self.sim.step(&u, m.cas_m_s)?;
         Ok(m)
-    }
-}
-
-/// Linear interpolation of the time at which `f` crosses `level` between two samples.
-pub(crate) fn crossing_time(t0: f64, f0: f64, t1: f64, f1: f64, level: f64) -> f64 {
-    if (f1 - f0).abs() < 1e-15 {
-        t1
-    } else {
-        t0 + (level - f0) / (f1 - f0) * (t1 - t0)
     }
 }

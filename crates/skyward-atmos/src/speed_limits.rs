@@ -1,5 +1,8 @@
-//! Minimum and maximum TAS lines stored for the navigation logic (listing routine MIMAS;
-//! spec nav4d-707 §7.2 and Errata: decoded listing words are the reference).
+//! Minimum and maximum TAS lines linear in altitude: the speed envelope an aircraft file gives
+//! (`[envelope]`) and the one the navigation logic stores on board (seed 000 listing routine
+//! MIMAS; spec nav4d-707 §7.2 and Errata: decoded listing words are the reference). It lives
+//! here, below both the aircraft data models and the pure 4-D controller, so that one type
+//! serves both without the controller depending on the aircraft crate.
 
 use skyward_core::units::{M_PER_FT as FT, M_S_PER_KT};
 
@@ -9,7 +12,7 @@ const KT_PER_FT: f64 = M_S_PER_KT / FT;
 /// MIMAS lines, SI. `V_min(h) = vmin_sl + vmin_slope·h`;
 /// `V_max(h) = vmax_break + slope_below·(h − h_break)` below `h_break`, `slope_above·(…)` above.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Envelope {
+pub struct SpeedLimits {
     /// V_min at sea level, TAS m/s (listing word 261.94 ft/s = 155.19 kt).
     pub vmin_sl_m_s: f64,
     /// V_min slope, (m/s TAS) per m of altitude (0.005466 kt/ft).
@@ -24,11 +27,11 @@ pub struct Envelope {
     pub vmax_slope_above_per_s: f64,
 }
 
-impl Envelope {
+impl SpeedLimits {
     /// The MIMAS lines as the navigation program FOURD stores them (listing words rounded as
     /// spec §7.2 quotes them: 261.94 ft/s, 0.005466 kt/ft, 874.19 ft/s at 25,000 ft,
     /// +0.008932 / −0.002399 kt/ft). Used by a controller that is not given an aircraft.
-    pub const SEED000_LISTING: Envelope = Envelope {
+    pub const SEED000_LISTING: SpeedLimits = SpeedLimits {
         vmin_sl_m_s: 261.94 * FT,
         vmin_slope_per_s: 0.005466 * KT_PER_FT,
         vmax_break_altitude_m: 25_000.0 * FT,

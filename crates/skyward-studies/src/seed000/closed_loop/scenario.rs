@@ -42,15 +42,15 @@ use skyward_sim::{
     AirspeedLaw, AutopilotGains, PilotImperfections, SimSettings, TrimSpeed, G_SEED000_M_S2,
 };
 
-use crate::closed_loop::error::ClosedLoopError;
-use crate::closed_loop::setup::{
+use crate::seed000::closed_loop::error::ClosedLoopError;
+use crate::seed000::closed_loop::setup::{
     ChannelError, ClosedLoopSetup, InitialCondition, MeasurementErrors, WaypointConstraint,
 };
-use crate::config::ControllerConfig;
-use crate::wind::{WindForecast, WindLayer, WindProfile};
+use skyward_nav4d::config::ControllerConfig;
+use skyward_nav4d::wind::{WindForecast, WindLayer, WindProfile};
 
 /// Thesis test 1A (`examples/nav/test-1a.toml`), embedded for `skyward demo`.
-pub const TEST_1A_TOML: &str = include_str!("../../../../examples/nav/test-1a.toml");
+pub const TEST_1A_TOML: &str = include_str!("../../../../../examples/nav/test-1a.toml");
 
 /// A closed-loop scenario file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -100,7 +100,7 @@ fn default_capture_ft() -> f64 {
 }
 
 /// `[aircraft]`: the same section as every scenario file's.
-pub use skyward_sim::runs::fly::ScenarioAircraft as AircraftSection;
+pub use crate::seed000::fly::ScenarioAircraft as AircraftSection;
 
 /// `[initial]`: exactly one of `mach`, `cas_kt`, `tas_kt`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -508,7 +508,7 @@ impl NavScenario {
     pub fn setup(&self, scenario_dir: &Path) -> Result<ClosedLoopSetup, ClosedLoopError> {
         let aircraft = self.aircraft.load(scenario_dir)?;
         let i = &self.initial;
-        let speed = skyward_sim::runs::fly::initial_speed(i.mach, i.cas_kt, i.tas_kt)
+        let speed = crate::seed000::fly::initial_speed(i.mach, i.cas_kt, i.tas_kt)
             .unwrap_or(TrimSpeed::Mach(0.8));
         let initial = InitialCondition {
             altitude_m: ft_to_m(i.altitude_ft),

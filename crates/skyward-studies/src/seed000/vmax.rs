@@ -1,10 +1,10 @@
 //! Level-flight maximum speed: max thrust = drag (spec §7.2 physical cross-check, §10.9 item 3).
 
-use crate::environment::Environment;
-use crate::error::SimError;
-use crate::model::AircraftModel;
-use crate::step::SimSettings;
-use crate::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
+use skyward_sim::environment::Environment;
+use skyward_sim::error::SimError;
+use skyward_sim::model::AircraftModel;
+use skyward_sim::step::SimSettings;
+use skyward_sim::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
 
 /// The level-flight maximum speed at one altitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,7 +67,7 @@ pub fn level_max_speed<M: AircraftModel>(
         }
     }
     let mach = 0.5 * (lo + hi);
-    let a = crate::step::air_at(&env.atmosphere, altitude_m)?.speed_of_sound_m_s;
+    let a = skyward_sim::step::air_at(&env.atmosphere, altitude_m)?.speed_of_sound_m_s;
     Ok(MaxSpeed {
         altitude_m,
         mach,

@@ -1,9 +1,9 @@
 //! Benchmarks of the closed loop (style §7): one 6-DOF descent flown on the 4-D controller's
 //! bugs, and a small Monte Carlo batch (for the 1,000-run estimate: ×1000/16 of its time).
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use skyward_nav4d::closed_loop::table::table_5_3_setup;
-use skyward_nav4d::closed_loop::*;
-use skyward_nav4d::table_5_3::table_5_3;
+use skyward_studies::seed000::closed_loop::table::table_5_3_setup;
+use skyward_studies::seed000::closed_loop::*;
+use skyward_studies::seed000::table_5_3::table_5_3;
 use std::hint::black_box;
 
 fn closed_loop(c: &mut Criterion) {

@@ -8,14 +8,14 @@ use skyward_atmos::AtmosphereModel;
 use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_min_to_m_s, ft_to_m, kt_to_m_s};
 
-use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
-use crate::b707::JetTransportSim;
-use crate::environment::Environment;
-use crate::error::SimError;
-use crate::model::AircraftModel;
-use crate::runs::AutoFlight;
-use crate::step::SimSettings;
-use crate::trim::{trim, TrimRequest, TrimSpeed};
+use skyward_sim::auto_flight::AutoFlight;
+use skyward_sim::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
+use skyward_sim::b707::JetTransportSim;
+use skyward_sim::environment::Environment;
+use skyward_sim::error::SimError;
+use skyward_sim::model::AircraftModel;
+use skyward_sim::step::SimSettings;
+use skyward_sim::trim::{trim, TrimRequest, TrimSpeed};
 
 /// A scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
 #[derive(Debug, Clone, PartialEq, Deserialize)]

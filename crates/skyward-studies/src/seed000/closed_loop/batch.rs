@@ -11,11 +11,11 @@ use skyward_batch::{try_run_batch, ChaCha8Rng, RandomInput, Summary};
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 use skyward_sim::PilotImperfections;
 
-use crate::closed_loop::error::ClosedLoopError;
-use crate::closed_loop::run::run_closed_loop;
-use crate::closed_loop::scenario::RandomSection;
-use crate::closed_loop::setup::{ChannelError, ClosedLoopSetup};
-use crate::wind::{WindForecast, WindLayer, WindProfile};
+use crate::seed000::closed_loop::error::ClosedLoopError;
+use crate::seed000::closed_loop::run::run_closed_loop;
+use crate::seed000::closed_loop::scenario::RandomSection;
+use crate::seed000::closed_loop::setup::{ChannelError, ClosedLoopSetup};
+use skyward_nav4d::wind::{WindForecast, WindLayer, WindProfile};
 
 /// Arrival-error statistics of a batch (successful runs only; failures counted).
 #[derive(Debug, Clone, PartialEq, Serialize)]

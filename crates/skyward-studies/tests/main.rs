@@ -1,0 +1,572 @@
+//! Integration tests of skyward-studies: the seed-000 studies (Table 5-3 open loop and closed
+//! loop). The Table 5-1/5-2/V_max runs are tested in skyward-sim's suite for now.
+
+use skyward_core::units::{ft_to_m, kt_to_m_s, nmi_to_m};
+use skyward_nav4d::*;
+use skyward_studies::seed000::table_5_3::{table_5_3, Table53Row};
+
+/// EPTA/LPTA at the initial condition of a Table 5-3 test (clock starts at 0).
+fn initial_window(profile: ControllerProfile, row: &Table53Row) -> Guidance {
+    let wp = TimedWaypoint {
+        east_m: 0.0,
+        north_m: 0.0,
+        altitude_m: Some(ft_to_m(10_000.0)),
+        cas_m_s: Some(kt_to_m_s(250.0)),
+        ata_s: row.ata_s,
+    };
+    let nav = NavController::new(
+        ControllerConfig::with_profile(profile),
+        Route::direct(wp),
+        WindForecast::None,
+    )
+    .unwrap();
+    let start = Measurement {
+        t_s: 0.0,
+        fix: HorizontalFix::DistanceToGo {
+            distance_m: nmi_to_m(row.distance_nmi),
+        },
+        altitude_m: ft_to_m(row.initial_altitude_ft),
+        tas_m_s: ft_to_m(row.initial_tas_ft_s),
+        ground_speed_m_s: None,
+        track_rad: None,
+    };
+    nav.update(&mut NavState::default(), &start).unwrap()
+}
+
+fn mmss(t: f64) -> String {
+    let s = t.round() as i64;
+    format!("{}+{:02}", s / 60, s % 60)
+}
+
+/// Seed 000 Table 5-3 (thesis p. 97), spec §10.9 item 6: delay spread LPTA − EPTA at the initial
+/// condition. Tolerances: 25,000-ft tests ±20 s (4A ±35 s) with the listing profile; 35,000-ft
+/// tests ±20 s with the table-calibrated profile; 1B absolute EPTA and LPTA ±10 s.
+#[test]
+fn val_seed000_table_5_3_delay_spread() {
+    let rows = table_5_3().unwrap();
+    println!("test  h0_ft  D_nmi | profile          | EPTA ours/thesis | LPTA ours/thesis | spread ours/thesis  err_s | tol_s");
+    let mut worst: f64 = 0.0;
+    let mut failures = Vec::new();
+    for row in &rows {
+        let high = row.initial_altitude_ft > 30_000.0;
+        let profile = if high {
+            ControllerProfile::TableCalibrated
+        } else {
+            ControllerProfile::Listing
+        };
+        let g = initial_window(profile, row);
+        let spread = g.lpta_s - g.epta_s;
+        let thesis_spread = row.thesis_lpta_s - row.thesis_epta_s;
+        let err = spread - thesis_spread;
+        let tol = if row.test == "4A" { 35.0 } else { 20.0 };
+        println!(
+            "{:4} {:6} {:6.1} | {:16} | {:>7} / {:>6} | {:>7} / {:>6} | {:7.1} / {:6.1}  {:+6.1} | ±{}",
+            row.test,
+            row.initial_altitude_ft,
+            row.distance_nmi,
+            format!("{profile:?}"),
+            mmss(g.epta_s),
+            mmss(row.thesis_epta_s),
+            mmss(g.lpta_s),
+            mmss(row.thesis_lpta_s),
+            spread,
+            thesis_spread,
+            err,
+            tol
+        );
+        // Listing profile on the 35,000-ft tests for the record (known gap, §11 item 1).
+        if high {
+            let l = initial_window(ControllerProfile::Listing, row);
+            println!(
+                "      listing profile: EPTA {} LPTA {} spread err {:+.1} s (known §11 item 1 gap)",
+                mmss(l.epta_s),
+                mmss(l.lpta_s),
+                l.lpta_s - l.epta_s - thesis_spread
+            );
+        }
+        worst = worst.max(err.abs());
+        if err.abs() > tol {
+            failures.push(format!("{}: spread error {err:+.1} s > ±{tol} s", row.test));
+        }
+        if row.test == "1B" {
+            let (de, dl) = (g.epta_s - row.thesis_epta_s, g.lpta_s - row.thesis_lpta_s);
+            println!("      1B absolute: EPTA {de:+.1} s, LPTA {dl:+.1} s (tol ±10 s)");
+            if de.abs() > 10.0 || dl.abs() > 10.0 {
+                failures.push(format!(
+                    "1B absolute EPTA {de:+.1} s / LPTA {dl:+.1} s > ±10 s"
+                ));
+            }
+        }
+    }
+    println!("worst |spread error| = {worst:.1} s");
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Spec §10.9 item 6: 1A absolute with the table-calibrated profile 17+11 / 26+11 vs 17+10 / 26+10.
+#[test]
+fn val_seed000_table_5_3_test_1a_absolute_table_calibrated() {
+    let rows = table_5_3().unwrap();
+    let row = rows.iter().find(|r| r.test == "1A").unwrap();
+    let g = initial_window(ControllerProfile::TableCalibrated, row);
+    println!(
+        "1A ours {} / {}  thesis {} / {}",
+        mmss(g.epta_s),
+        mmss(g.lpta_s),
+        mmss(row.thesis_epta_s),
+        mmss(row.thesis_lpta_s)
+    );
+    assert!((g.epta_s - row.thesis_epta_s).abs() < 10.0);
+    assert!((g.lpta_s - row.thesis_lpta_s).abs() < 10.0);
+}
+
+#[test]
+fn every_table_ata_is_feasible_at_the_start() {
+    for row in table_5_3().unwrap() {
+        let profile = if row.initial_altitude_ft > 30_000.0 {
+            ControllerProfile::TableCalibrated
+        } else {
+            ControllerProfile::Listing
+        };
+        let g = initial_window(profile, &row);
+        assert!(g.feasible, "{}", row.test);
+        assert!(
+            g.commanded_tas_m_s >= g.vmin_prime_m_s - 1e-9
+                && g.commanded_tas_m_s <= g.vmax_prime_m_s + 1e-9
+        );
+        // Both initial conditions are above 25,000 ft or at it: 35k → Mach bug, 25k → KIAS bug.
+        match g.cockpit {
+            CockpitSpeed::Mach(m) => {
+                assert!(row.initial_altitude_ft > 25_000.0 && m > 0.4 && m < 0.9)
+            }
+            CockpitSpeed::CasMS(c) => assert!(
+                row.initial_altitude_ft <= 25_000.0 && c > kt_to_m_s(200.0) && c < kt_to_m_s(400.0)
+            ),
+        }
+    }
+}
+
+mod closed_loop {
+    use skyward_core::units::{kt_to_m_s, m_s_to_kt};
+    use skyward_studies::seed000::closed_loop::table::table_5_3_setup;
+    use skyward_studies::seed000::closed_loop::*;
+    use skyward_studies::seed000::table_5_3::table_5_3;
+    use std::path::{Path, PathBuf};
+
+    fn examples_dir() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/nav")
+    }
+
+    fn load(name: &str) -> (NavScenario, ClosedLoopSetup) {
+        let path = examples_dir().join(name);
+        let sc = NavScenario::load(&path).unwrap();
+        let setup = sc.setup(path.parent().unwrap()).unwrap();
+        (sc, setup)
+    }
+
+    fn mean_sd(xs: &[f64]) -> (f64, f64) {
+        let n = xs.len() as f64;
+        let m = xs.iter().sum::<f64>() / n;
+        let v = xs.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0);
+        (m, v.sqrt())
+    }
+
+    /// Seed 000 Table 5-3 flown in closed loop, zero wind (spec §10.9 item 8; issue 4 gate):
+    /// every valid test |arrival error| ≤ 15 s and arrival CAS within ±10 kt of 250 KIAS.
+    /// Ours (mean, sd) is printed beside the thesis pilots' +19 s ± 5 s (not a gate).
+    #[test]
+    fn val_seed000_table_5_3_closed_loop_zero_wind() {
+        let rows = table_5_3_closed_loop(&Table53Options::default()).unwrap();
+        println!("test  D_nmi | EPTA ours/thesis | LPTA ours/thesis |  ATA | arrival err ours/thesis | IAS err ours/thesis kt");
+        let mut failures = Vec::new();
+        let (mut ours, mut theirs) = (Vec::new(), Vec::new());
+        for r in &rows {
+            println!(
+                "{:4} {:6.1} | {:7.0} / {:6.0} | {:7.0} / {:6.0} | {:4.0} | {:+9.2} / {:+4.0}{} | {:+6.2} / {:+4.0}",
+                r.test, r.distance_nmi, r.epta_s, r.thesis_epta_s, r.lpta_s, r.thesis_lpta_s,
+                r.ata_s, r.arrival_error_s, r.thesis_arrival_error_s,
+                if r.valid { "" } else { " (invalid in thesis)" },
+                r.airspeed_error_kt, r.thesis_airspeed_error_kt
+            );
+            assert!(r.feasible_at_start, "{}", r.test);
+            if !r.valid {
+                continue;
+            }
+            ours.push(r.arrival_error_s);
+            theirs.push(r.thesis_arrival_error_s);
+            if r.arrival_error_s.abs() > 15.0 {
+                failures.push(format!(
+                    "{}: arrival error {:+.1} s > ±15 s",
+                    r.test, r.arrival_error_s
+                ));
+            }
+            if r.airspeed_error_kt.abs() > 10.0 {
+                failures.push(format!(
+                    "{}: airspeed error {:+.1} kt > ±10 kt",
+                    r.test, r.airspeed_error_kt
+                ));
+            }
+        }
+        let (m, s) = mean_sd(&ours);
+        let (tm, ts) = mean_sd(&theirs);
+        println!("14 valid tests: ours {m:+.2} s ± {s:.2} s; thesis pilots {tm:+.1} s ± {ts:.1} s (+19 ± 5)");
+        assert!(failures.is_empty(), "{failures:#?}");
+    }
+
+    /// Wind (spec §8.9): 40-kt headwind forecast as 10 kt (30-kt error), feasible ATA.
+    #[test]
+    fn closed_loop_headwind_with_30_kt_forecast_error_meets_time() {
+        let (sc, setup) = load("headwind.toml");
+        assert!(setup.wind_aware);
+        let err_kt = sc.wind.along_track_kt.unwrap() - sc.wind.forecast_along_track_kt.unwrap();
+        assert_eq!(err_kt, -30.0);
+        let run = run_closed_loop(&setup).unwrap();
+        run.outcome.as_ref().unwrap();
+        let a = run.arrival.unwrap();
+        println!(
+            "headwind 40 kt, forecast 10 kt: start EPTA {:.0} LPTA {:.0} (ATA {:.0}, feasible {}); \
+             arrival error {:+.2} s, IAS error {:+.2} kt",
+            run.start.epta_s, run.start.lpta_s, setup.waypoint.ata_s, run.start.feasible,
+            a.arrival_error_s, m_s_to_kt(a.airspeed_error_m_s)
+        );
+        assert!(run.start.feasible);
+        assert!(a.arrival_error_s.abs() <= 15.0, "{}", a.arrival_error_s);
+        assert!(m_s_to_kt(a.airspeed_error_m_s).abs() <= 10.0);
+    }
+
+    /// Layered wind (altitude profile) in the sim; thesis controller (no forecast) and a
+    /// wind-aware controller whose layered forecast is 30 kt too weak at every layer.
+    #[test]
+    fn closed_loop_layered_wind_forecast_wrong_by_30_kt() {
+        let rows = table_5_3().unwrap();
+        let row = rows.iter().find(|r| r.test == "1B").unwrap();
+        let layers = |k: f64| {
+            WindForecastLayers::build(&[
+                (0.0, 20.0 * k),
+                (15_000.0, 40.0 * k),
+                (30_000.0, 60.0 * k),
+            ])
+        };
+        for (name, aware, forecast) in [
+            (
+                "thesis controller, no forecast",
+                false,
+                skyward_nav4d::WindForecast::None,
+            ),
+            ("wind-aware, forecast 30 kt weak", true, layers_minus_30()),
+        ] {
+            let mut s = table_5_3_setup(row, &Table53Options::default()).unwrap();
+            // Headwind: the wind blows from the course (107°).
+            s.actual_wind = layers(1.0);
+            s.forecast_wind = forecast;
+            s.wind_aware = aware;
+            let run = run_closed_loop(&s).unwrap();
+            run.outcome.as_ref().unwrap();
+            let a = run.arrival.unwrap();
+            println!(
+                "{name}: start feasible {} EPTA {:.0} LPTA {:.0}; arrival error {:+.2} s, IAS {:+.2} kt",
+                run.start.feasible, run.start.epta_s, run.start.lpta_s, a.arrival_error_s,
+                m_s_to_kt(a.airspeed_error_m_s)
+            );
+            assert!(
+                a.arrival_error_s.abs() <= 15.0,
+                "{name}: {}",
+                a.arrival_error_s
+            );
+        }
+    }
+
+    struct WindForecastLayers;
+    impl WindForecastLayers {
+        fn build(alt_ft_speed_kt: &[(f64, f64)]) -> skyward_nav4d::WindForecast {
+            skyward_nav4d::WindForecast::Layers(
+                skyward_nav4d::WindProfile::new(
+                    alt_ft_speed_kt
+                        .iter()
+                        .map(|&(h, v)| skyward_nav4d::WindLayer {
+                            altitude_m: h * skyward_core::units::M_PER_FT,
+                            speed_m_s: kt_to_m_s(v),
+                            from_rad: 107f64.to_radians(),
+                        })
+                        .collect(),
+                )
+                .unwrap(),
+            )
+        }
+    }
+    fn layers_minus_30() -> skyward_nav4d::WindForecast {
+        WindForecastLayers::build(&[(0.0, 0.0), (15_000.0, 10.0), (30_000.0, 30.0)])
+    }
+
+    /// Spec §11 item 16: an ATA before EPTA (or after LPTA) is flagged at the start with the
+    /// predicted miss, and the run still completes.
+    #[test]
+    fn infeasible_ata_flagged_at_start_and_run_completes() {
+        let rows = table_5_3().unwrap();
+        let row = rows.iter().find(|r| r.test == "1B").unwrap();
+        for ata_s in [600.0, 1500.0] {
+            let mut s = table_5_3_setup(row, &Table53Options::default()).unwrap();
+            s.waypoint.ata_s = ata_s;
+            let run = run_closed_loop(&s).unwrap();
+            run.outcome.as_ref().unwrap();
+            let a = run.arrival.unwrap();
+            println!(
+                "ATA {ata_s}: feasible {} predicted miss {:+.1} s, actual {:+.1} s (EPTA {:.0}, LPTA {:.0})",
+                run.start.feasible, run.start.predicted_miss_s, a.arrival_error_s,
+                run.start.epta_s, run.start.lpta_s
+            );
+            assert!(!run.start.feasible);
+            if ata_s < run.start.epta_s {
+                assert!(run.start.predicted_miss_s > 0.0 && a.arrival_error_s > 0.0);
+            } else {
+                assert!(run.start.predicted_miss_s < 0.0 && a.arrival_error_s < 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn stopped_run_keeps_its_history_and_error() {
+        let rows = table_5_3().unwrap();
+        let mut s = table_5_3_setup(&rows[1], &Table53Options::default()).unwrap();
+        s.time_limit_s = 60.5;
+        s.output_interval_s = 10.0;
+        let run = run_closed_loop(&s).unwrap();
+        assert!(matches!(run.outcome, Err(ClosedLoopError::Timeout { .. })));
+        assert!(run.arrival.is_none());
+        assert_eq!(run.history.len(), 7); // t = 0, 10, …, 60 s
+    }
+
+    /// Style §6 determinism: same seed ⇒ bit-identical batch on 1 and on 2 threads.
+    #[test]
+    fn det_monte_carlo_same_on_1_and_2_threads() {
+        let (sc, setup) = load("monte-carlo.toml");
+        let go = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| run_monte_carlo(&setup, &sc.random, 8, 99, None).unwrap())
+        };
+        let (a, b) = (go(1), go(2));
+        println!("8-run batch: {a:?}");
+        assert_eq!(a.runs + a.failed_runs, 8);
+        assert_eq!(a, b);
+        let bits = |s: &MonteCarloSummary| {
+            s.errors_s
+                .iter()
+                .map(|e| e.map(f64::to_bits))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&a), bits(&b));
+    }
+
+    #[test]
+    fn bundled_scenarios_load_and_test_1a_is_embedded() {
+        for f in ["test-1a.toml", "headwind.toml", "monte-carlo.toml"] {
+            load(f);
+        }
+        let sc = NavScenario::parse(scenario::TEST_1A_TOML, "test-1a.toml").unwrap();
+        assert_eq!(sc.waypoint.assigned_time_s, 1320.0);
+        let (_, mc) = load("monte-carlo.toml");
+        assert!(mc.pilot.is_some());
+    }
+
+    #[test]
+    fn scenario_errors_name_line_and_field_and_come_all_at_once() {
+        let text =
+            scenario::TEST_1A_TOML.replace("tas_kt = 476.36", "tas_kt = 476.36\nspeed_kt = 3.0");
+        let e = NavScenario::parse(&text, "x.toml").unwrap_err().to_string();
+        assert!(e.contains("x.toml:") && e.contains("speed_kt"), "{e}");
+        let text = scenario::TEST_1A_TOML
+            .replace("tas_kt = 476.36", "tas_kt = 476.36\nmach = 0.8")
+            .replace("cas_kt = 250.0", "cas_kt = 9.0")
+            + "\n[wind]\nalong_track_kt = 10.0\nforecast_along_track_kt = 0.0\nwind_aware = false\n\
+               [random]\nposition_noise_ft = { distribution = \"uniform\", min = 0.0, max = 1.0 }\n";
+        let e = NavScenario::parse(&text, "x.toml").unwrap_err().to_string();
+        for field in [
+            "initial",
+            "waypoint.cas_kt",
+            "wind.wind_aware",
+            "random.position_noise_ft",
+        ] {
+            assert!(e.contains(field), "{field} missing in {e}");
+        }
+    }
+}
+
+/// The seed-000 validation runs (Table 5-1, Table 5-2, V_max) and the `fly` scenario runner.
+mod seed000_runs {
+    use skyward_core::units::{ft_to_m, m_s_to_kt, m_to_nmi};
+    use skyward_sim::*;
+    use skyward_studies::seed000::{climb, decel, fly, vmax};
+
+    fn b707(weight_lb: f64) -> JetTransportSim {
+        JetTransportSim::b707_320b()
+            .unwrap()
+            .with_weight_lb(weight_lb)
+    }
+
+    #[test]
+    fn val_seed000_table_5_1_deceleration() {
+        let ac = b707(225_000.0);
+        let rows = decel::table_5_1(
+            &ac,
+            &Environment::seed000(),
+            &SimSettings::seed000(),
+            &AutopilotGains::default(),
+        )
+        .unwrap();
+        // Known exception (documented in VALIDATION notes): 35,000 ft, 509 → 447 kt (M 0.88 → 0.78)
+        // takes 60 s here, as in spec §10.5's own point-mass computation (60 s) and the AA column,
+        // against the thesis MIT 54 s (+11 %). It is held to ±12 %; every other cell to ±10 %.
+        let mut worst = 0.0f64;
+        let mut worst_other = 0.0f64;
+        println!("alt_ft  tas_kt  ours_s  mit_s  aa_s  err_vs_mit");
+        for (case, r) in &rows {
+            for i in 1..case.tas_kt.len() {
+                let err = (r.times_s[i] - case.mit_s[i]) / case.mit_s[i];
+                worst = worst.max(err.abs());
+                if !(case.altitude_ft == 35_000.0 && i == 1) {
+                    worst_other = worst_other.max(err.abs());
+                }
+                println!(
+                    "{:6.0}  {:6.0}  {:6.1}  {:5.0}  {:4.0}  {:+6.1}%",
+                    case.altitude_ft,
+                    case.tas_kt[i],
+                    r.times_s[i],
+                    case.mit_s[i],
+                    case.american_airlines_s[i],
+                    100.0 * err
+                );
+            }
+            println!("  (max altitude deviation {:.1} m)", r.max_altitude_error_m);
+        }
+        println!("worst |error| vs MIT column: {:.1}% (all cells), {:.1}% (without the 35 kft first cell; tolerance 10%)", 100.0 * worst, 100.0 * worst_other);
+        assert!(worst_other <= 0.10 && worst <= 0.12);
+        // Spec §10.9 item 4's stricter check: every cell within ±8 % of the spec's independent
+        // point-mass computation of the same seed model (§10.5), which is what shows the model is
+        // implemented as the seed defines it (the spec's computation also gives 60 s for the cell
+        // above).
+        let spec = include_str!("../../../data/validation/spec_nav4d_table_5_1_point_mass.csv");
+        let mut worst_spec = 0.0f64;
+        let mut cells = 0;
+        for line in spec.lines().skip(1) {
+            let f: Vec<f64> = line
+                .split(',')
+                .skip(3)
+                .map(|v| v.parse().unwrap())
+                .collect();
+            let (alt_ft, tas_kt, want_s) = (f[0], f[1], f[2]);
+            let (case, r) = rows
+                .iter()
+                .find(|(c, _)| c.altitude_ft == alt_ft)
+                .expect("altitude of the spec table");
+            let i = case.tas_kt.iter().position(|&v| v == tas_kt).unwrap();
+            worst_spec = worst_spec.max(((r.times_s[i] - want_s) / want_s).abs());
+            cells += 1;
+        }
+        println!(
+            "worst |error| vs spec §10.5 computation: {:.1}% over {cells} cells (tolerance 8%)",
+            100.0 * worst_spec
+        );
+        assert_eq!(cells, 20);
+        assert!(worst_spec <= 0.08, "{worst_spec}");
+    }
+
+    #[test]
+    fn val_seed000_table_5_2_climb() {
+        let ac = b707(230_000.0);
+        let marks = climb::max_thrust_climb(
+            &ac,
+            &Environment::seed000(),
+            &SimSettings::seed000(),
+            &AutopilotGains::default(),
+            &climb::ClimbSchedule::table_5_2(),
+        )
+        .unwrap();
+        let rows = climb::table_5_2_rows();
+        println!("alt_kft  ours_min  ours_nmi  sim_min  sim_nmi  acft_min  acft_nmi  mach   (increments from 11 kft)");
+        for (m, r) in marks.iter().zip(&rows) {
+            println!(
+                "{:6.0}  {:8.2}  {:8.1}  {:7.0}  {:7.0}  {:8.0}  {:8.0}  {:.3}",
+                r.altitude_kft,
+                m.time_s / 60.0,
+                m_to_nmi(m.distance_m),
+                r.simulator_time_min - rows[0].simulator_time_min,
+                r.simulator_distance_nmi - rows[0].simulator_distance_nmi,
+                r.aircraft_time_min - rows[0].aircraft_time_min,
+                r.aircraft_distance_nmi - rows[0].aircraft_distance_nmi,
+                m.mach
+            );
+        }
+        let last = marks.last().unwrap();
+        let (min, nmi) = (last.time_s / 60.0, m_to_nmi(last.distance_m));
+        println!("11→35 kft: {min:.2} min, {nmi:.1} nmi (bands 13–16 min, 95–110 nmi)");
+        assert!((13.0..=16.0).contains(&min) && (95.0..=110.0).contains(&nmi));
+    }
+
+    #[test]
+    fn val_seed000_vmax_near_mach_086() {
+        let ac = b707(225_000.0);
+        for alt_ft in [25_000.0, 35_000.0] {
+            let v = vmax::level_max_speed(
+                &ac,
+                &Environment::seed000(),
+                &SimSettings::seed000(),
+                ft_to_m(alt_ft),
+            )
+            .unwrap();
+            println!(
+                "vmax at {alt_ft} ft: Mach {:.4}, {:.1} KTAS (spec ≈ M 0.86)",
+                v.mach,
+                m_s_to_kt(v.tas_m_s)
+            );
+            assert!((v.mach - 0.86).abs() <= 0.01);
+        }
+    }
+
+    #[test]
+    fn ground_contact_stops_with_partial_history() {
+        let ac = b707(225_000.0);
+        let scenario: fly::Scenario = toml_scenario("duration_s = 900.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\nvertical_speed_fpm = -3000.0\n");
+        let run = fly::fly(&ac, &scenario).unwrap();
+        assert!(
+            matches!(run.outcome, Err(SimError::GroundContact { .. })),
+            "{:?}",
+            run.outcome
+        );
+        assert!(run.samples.len() > 10);
+    }
+
+    fn toml_scenario(text: &str) -> fly::Scenario {
+        skyward_aircraft::parse_toml(text, "inline.toml").unwrap()
+    }
+
+    #[test]
+    fn bundled_cruise_descent_scenario_runs() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/b707");
+        let scenario = fly::Scenario::load(&dir.join("cruise-descent.toml")).unwrap();
+        let ac = scenario.load_aircraft(&dir).unwrap();
+        let run = fly::fly(&ac, &scenario).unwrap();
+        run.outcome.as_ref().unwrap();
+        let last = run.samples.last().unwrap();
+        println!(
+            "after {} s: h = {:.0} m, CAS = {:.1} kt, ḣ = {:.0} ft/min",
+            last.t_s,
+            last.altitude_m,
+            m_s_to_kt(last.cas_m_s),
+            last.climb_rate_m_s / 0.00508
+        );
+        assert!((m_s_to_kt(last.cas_m_s) - 300.0).abs() < 5.0);
+        assert!((last.climb_rate_m_s / 0.00508 + 2000.0).abs() < 200.0);
+    }
+
+    #[test]
+    fn scenario_with_two_speeds_is_rejected() {
+        let text = "duration_s = 10.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\nmach = 0.5\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
+        let err = skyward_aircraft::parse_toml::<fly::Scenario>(text, "bad.toml").unwrap_err();
+        assert!(
+            err.to_string().contains("initial") || format!("{err:?}").contains("initial"),
+            "{err}"
+        );
+    }
+}
