@@ -2,8 +2,8 @@
 //! bug-following autopilot, scenario files, the Table 5-3 closed-loop runner and Monte Carlo.
 //!
 //! Seed 000 Chapter V (the piloted tests), spec nav4d-707 §8.9 (wind), §9 (pilot stand-in),
-//! §10.7–10.9 (Table 5-3, acceptance). The controller modules of this crate stay pure; only
-//! this area depends on the simulation.
+//! §10.7–10.9 (Table 5-3, acceptance). The controller itself (skyward-nav4d) stays pure; this
+//! study feeds it the simulated measurements.
 //!
 //! ```text
 //!  scenario.rs  NavScenario (TOML) ──setup()──► ClosedLoopSetup (SI)        setup.rs
