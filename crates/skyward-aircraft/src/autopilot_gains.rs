@@ -77,53 +77,82 @@ impl Default for AutopilotGains {
     }
 }
 
+/// Physical ranges of the gains (SI, as the field names say): every gain ≥ 0 and bounded
+/// well above any tuning that flies, so no gain can overflow the autopilot's arithmetic.
+pub mod ranges {
+    use skyward_data::Range;
+
+    /// Throttle per m/s of speed error.
+    pub const SPEED_KP_PER_M_S: Range = Range::new(0.0, 10.0, "1/(m/s)");
+    /// Throttle per m of integrated speed error.
+    pub const SPEED_KI_PER_M: Range = Range::new(0.0, 1.0, "1/m");
+    /// Spoiler margin.
+    pub const SPOILER_MARGIN_M_S: Range = Range::new(0.0, 50.0, "m/s");
+    /// Spoiler per m/s.
+    pub const SPOILER_PER_M_S: Range = Range::new(0.0, 10.0, "rad/(m/s)");
+    /// Altitude-hold gain.
+    pub const ALTITUDE_GAIN_PER_S: Range = Range::new(0.0, 10.0, "1/s");
+    /// Largest ḣ of altitude hold.
+    pub const MAX_CLIMB_RATE_M_S: Range = Range::new(0.1, 100.0, "m/s");
+    /// Flight-path correction gains (per m/s and per m).
+    pub const CLIMB_RATE_GAIN: Range = Range::new(0.0, 1.0, "rad/(m/s) or rad/m");
+    /// Largest pitch correction (spec §9: ±5°; at most 20°).
+    pub const PITCH_CHANGE_LIMIT_RAD: Range = Range::new(0.0, 0.349_065_850_398_865_9, "rad");
+    /// α low-pass time constant.
+    pub const ALPHA_FILTER_S: Range = Range::new(0.0, 100.0, "s");
+    /// Inner-loop gains (pitch, roll, yaw damper: rad/rad, 1/s, s).
+    pub const INNER_LOOP_GAIN: Range = Range::new(0.0, 100.0, "rad/rad, 1/s or s");
+    /// Speed-on-pitch gains.
+    pub const SPEED_ON_PITCH_GAIN: Range = Range::new(0.0, 1.0, "rad/(m/s) or rad/m");
+    /// Bank per rad of heading error.
+    pub const HEADING_KP: Range = Range::new(0.0, 10.0, "rad/rad");
+    /// Bank limit (at most 60°).
+    pub const BANK_LIMIT_RAD: Range = Range::new(0.0, 1.047_197_551_196_597_6, "rad");
+}
+
 impl Validate for AutopilotGains {
-    fn validate(&self, report: &mut ValidationReport) {
-        let fields = [
-            ("speed_kp_per_m_s", self.speed_kp_per_m_s),
-            ("speed_ki_per_m", self.speed_ki_per_m),
-            ("spoiler_margin_m_s", self.spoiler_margin_m_s),
-            ("spoiler_per_m_s", self.spoiler_per_m_s),
-            ("altitude_gain_per_s", self.altitude_gain_per_s),
-            (
-                "altitude_max_climb_rate_m_s",
-                self.altitude_max_climb_rate_m_s,
-            ),
-            ("climb_rate_kp_rad_per_m_s", self.climb_rate_kp_rad_per_m_s),
-            ("climb_rate_ki_rad_per_m", self.climb_rate_ki_rad_per_m),
-            ("pitch_change_limit_rad", self.pitch_change_limit_rad),
-            ("alpha_filter_s", self.alpha_filter_s),
-            ("pitch_kp", self.pitch_kp),
-            ("pitch_ki_per_s", self.pitch_ki_per_s),
-            ("pitch_rate_kd_s", self.pitch_rate_kd_s),
-            (
-                "speed_on_pitch_kp_rad_per_m_s",
-                self.speed_on_pitch_kp_rad_per_m_s,
-            ),
-            (
-                "speed_on_pitch_ki_rad_per_m",
-                self.speed_on_pitch_ki_rad_per_m,
-            ),
-            ("heading_kp", self.heading_kp),
-            ("bank_limit_rad", self.bank_limit_rad),
-            ("roll_kp", self.roll_kp),
-            ("roll_rate_kd_s", self.roll_rate_kd_s),
-            ("yaw_damper_s", self.yaw_damper_s),
-        ];
-        for (name, value) in fields {
-            report.non_negative(name, value);
-        }
-        report.in_range(
-            "bank_limit_rad",
-            self.bank_limit_rad,
-            0.0,
-            60f64.to_radians(),
+    fn validate(&self, r: &mut ValidationReport) {
+        use ranges::*;
+        use skyward_data::check;
+        check!(r, within, self.speed_kp_per_m_s, &SPEED_KP_PER_M_S);
+        check!(r, within, self.speed_ki_per_m, &SPEED_KI_PER_M);
+        check!(r, within, self.spoiler_margin_m_s, &SPOILER_MARGIN_M_S);
+        check!(r, within, self.spoiler_per_m_s, &SPOILER_PER_M_S);
+        check!(r, within, self.altitude_gain_per_s, &ALTITUDE_GAIN_PER_S);
+        check!(
+            r,
+            within,
+            self.altitude_max_climb_rate_m_s,
+            &MAX_CLIMB_RATE_M_S
         );
-        report.in_range(
-            "pitch_change_limit_rad",
+        check!(r, within, self.climb_rate_kp_rad_per_m_s, &CLIMB_RATE_GAIN);
+        check!(r, within, self.climb_rate_ki_rad_per_m, &CLIMB_RATE_GAIN);
+        check!(
+            r,
+            within,
             self.pitch_change_limit_rad,
-            0.0,
-            20f64.to_radians(),
+            &PITCH_CHANGE_LIMIT_RAD
         );
+        check!(r, within, self.alpha_filter_s, &ALPHA_FILTER_S);
+        check!(r, within, self.pitch_kp, &INNER_LOOP_GAIN);
+        check!(r, within, self.pitch_ki_per_s, &INNER_LOOP_GAIN);
+        check!(r, within, self.pitch_rate_kd_s, &INNER_LOOP_GAIN);
+        check!(
+            r,
+            within,
+            self.speed_on_pitch_kp_rad_per_m_s,
+            &SPEED_ON_PITCH_GAIN
+        );
+        check!(
+            r,
+            within,
+            self.speed_on_pitch_ki_rad_per_m,
+            &SPEED_ON_PITCH_GAIN
+        );
+        check!(r, within, self.heading_kp, &HEADING_KP);
+        check!(r, within, self.bank_limit_rad, &BANK_LIMIT_RAD);
+        check!(r, within, self.roll_kp, &INNER_LOOP_GAIN);
+        check!(r, within, self.roll_rate_kd_s, &INNER_LOOP_GAIN);
+        check!(r, within, self.yaw_damper_s, &INNER_LOOP_GAIN);
     }
 }

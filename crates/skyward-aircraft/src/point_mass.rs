@@ -98,6 +98,22 @@ impl DragPolar {
     }
 }
 
+/// Physical ranges of the point-mass aerodynamics (dimensionless unless stated).
+pub mod ranges {
+    use skyward_data::Range;
+
+    /// CL_max.
+    pub const CL_MAX: Range = Range::new(0.1, 5.0, "");
+    /// Lift-curve breakpoints.
+    pub const ALPHA_DEG: Range = Range::new(-90.0, 90.0, "deg");
+    /// Lift coefficients of the curve.
+    pub const CL: Range = Range::new(-5.0, 5.0, "");
+    /// Zero-lift drag coefficient.
+    pub const CD0: Range = Range::new(1e-4, 1.0, "");
+    /// Induced-drag factor k = 1/(π·e·AR).
+    pub const K: Range = Range::new(1e-4, 1.0, "");
+}
+
 impl Validate for PointMassAircraft {
     fn validate(&self, r: &mut ValidationReport) {
         r.nested("aircraft", |r| self.aircraft.check_model(r, MODEL_FORM));
@@ -109,7 +125,7 @@ impl Validate for PointMassAircraft {
 
 impl Validate for PointMassAero {
     fn validate(&self, r: &mut ValidationReport) {
-        r.positive("cl_max", self.cl_max);
+        r.within("cl_max", self.cl_max, &ranges::CL_MAX);
         r.check("lift", &self.lift);
         r.check("drag", &self.drag);
         let table_max = self
@@ -122,8 +138,11 @@ impl Validate for PointMassAero {
         if self.cl_max.is_finite() && table_max.is_finite() && self.cl_max < table_max {
             r.push(
                 "cl_max",
-                format!("at least the largest lift.cl ({table_max})"),
-                self.cl_max.to_string(),
+                format!(
+                    "at least the largest lift.cl ({})",
+                    skyward_data::fmt_num(table_max)
+                ),
+                skyward_data::fmt_num(self.cl_max),
             );
         }
     }
@@ -132,13 +151,24 @@ impl Validate for PointMassAero {
 impl Validate for LiftCurve {
     fn validate(&self, r: &mut ValidationReport) {
         check_table_1d(r, ("alpha_deg", &self.alpha_deg), ("cl", &self.cl));
+        for (name, values, range) in [
+            ("alpha_deg", &self.alpha_deg, &ranges::ALPHA_DEG),
+            ("cl", &self.cl, &ranges::CL),
+        ] {
+            if let Some(i) = values
+                .iter()
+                .position(|v| v.is_finite() && !range.contains(*v))
+            {
+                r.within(&format!("{name}[{i}]"), values[i], range);
+            }
+        }
     }
 }
 
 impl Validate for DragPolar {
     fn validate(&self, r: &mut ValidationReport) {
-        r.positive("cd0", self.cd0);
-        r.positive("k", self.k);
+        r.within("cd0", self.cd0, &ranges::CD0);
+        r.within("k", self.k, &ranges::K);
     }
 }
 

@@ -53,11 +53,32 @@ impl Geometry {
     }
 }
 
+/// Physical ranges of the shared geometry and mass fields (units as in the field names).
+pub mod ranges {
+    use skyward_data::Range;
+
+    /// Reference wing area (a model glider to the largest transport).
+    pub const WING_AREA_FT2: Range = Range::new(1.0, 100_000.0, "ft²");
+    /// Span.
+    pub const SPAN_FT: Range = Range::new(1.0, 1_000.0, "ft");
+    /// Mean aerodynamic chord.
+    pub const MEAN_CHORD_FT: Range = Range::new(0.1, 200.0, "ft");
+    /// Gross weight.
+    pub const WEIGHT_LB: Range = Range::new(10.0, 2_000_000.0, "lb");
+    /// Principal moments of inertia.
+    pub const INERTIA_SLUG_FT2: Range = Range::new(1e-3, 1e10, "slug·ft²");
+    /// Product of inertia Ixz.
+    pub const PRODUCT_OF_INERTIA_SLUG_FT2: Range = Range::new(-1e10, 1e10, "slug·ft²");
+}
+
+use ranges::*;
+use skyward_data::{check, fmt_num};
+
 impl Validate for Geometry {
     fn validate(&self, r: &mut ValidationReport) {
-        r.positive("wing_area_ft2", self.wing_area_ft2);
-        r.positive("span_ft", self.span_ft);
-        r.positive("mean_chord_ft", self.mean_chord_ft);
+        check!(r, within, self.wing_area_ft2, &WING_AREA_FT2);
+        check!(r, within, self.span_ft, &SPAN_FT);
+        check!(r, within, self.mean_chord_ft, &MEAN_CHORD_FT);
     }
 }
 
@@ -113,26 +134,29 @@ impl Validate for MassProperties {
     /// tensor: positive definite (Ixx·Izz > Ixz²) and each moment at most the sum of the
     /// other two (triangle inequality of rigid bodies).
     fn validate(&self, r: &mut ValidationReport) {
-        r.positive("weight_lb", self.weight_lb);
-        r.positive("ixx_slug_ft2", self.ixx_slug_ft2);
-        r.positive("iyy_slug_ft2", self.iyy_slug_ft2);
-        r.positive("izz_slug_ft2", self.izz_slug_ft2);
-        r.finite("ixz_slug_ft2", self.ixz_slug_ft2);
+        check!(r, within, self.weight_lb, &WEIGHT_LB);
+        check!(r, within, self.ixx_slug_ft2, &INERTIA_SLUG_FT2);
+        check!(r, within, self.iyy_slug_ft2, &INERTIA_SLUG_FT2);
+        check!(r, within, self.izz_slug_ft2, &INERTIA_SLUG_FT2);
+        check!(r, within, self.ixz_slug_ft2, &PRODUCT_OF_INERTIA_SLUG_FT2);
         let (ixx, iyy, izz, ixz) = (
             self.ixx_slug_ft2,
             self.iyy_slug_ft2,
             self.izz_slug_ft2,
             self.ixz_slug_ft2,
         );
-        let all_ok = [ixx, iyy, izz].iter().all(|v| v.is_finite() && *v > 0.0) && ixz.is_finite();
+        let all_ok = [ixx, iyy, izz]
+            .iter()
+            .all(|v| INERTIA_SLUG_FT2.contains(*v))
+            && PRODUCT_OF_INERTIA_SLUG_FT2.contains(ixz);
         if !all_ok {
             return; // the checks below would only repeat the problems above
         }
         if ixx * izz <= ixz * ixz {
             r.push(
                 "ixz_slug_ft2",
-                format!("|Ixz| < sqrt(Ixx·Izz) = {}", (ixx * izz).sqrt()),
-                ixz.to_string(),
+                format!("|Ixz| < sqrt(Ixx·Izz) = {}", fmt_num((ixx * izz).sqrt())),
+                fmt_num(ixz),
             );
         }
         for (field, this, a, b) in [
@@ -143,8 +167,11 @@ impl Validate for MassProperties {
             if this > a + b {
                 r.push(
                     field,
-                    format!("at most the sum of the other two moments ({})", a + b),
-                    this.to_string(),
+                    format!(
+                        "at most the sum of the other two moments ({})",
+                        fmt_num(a + b)
+                    ),
+                    fmt_num(this),
                 );
             }
         }
@@ -315,7 +342,7 @@ mod tests {
     #[test]
     fn impossible_inertia_is_reported() {
         let m = MassProperties {
-            weight_lb: 1.0,
+            weight_lb: 1_000.0,
             ixx_slug_ft2: 1.0,
             iyy_slug_ft2: 1.0,
             izz_slug_ft2: 3.0,

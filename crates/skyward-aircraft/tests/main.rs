@@ -145,7 +145,11 @@ fn three_physical_problems_are_reported_at_once() {
     assert_eq!(
         got,
         [
-            ("geometry.wing_area_ft2", "a positive finite number", "-113"),
+            (
+                "geometry.wing_area_ft2",
+                "a value in [1, 100000] ft²",
+                "-113"
+            ),
             ("aero.lift.alpha_deg[4]", "values increasing", "3 after 4"),
             (
                 "aero.lift.cl",
@@ -169,7 +173,7 @@ fn three_physical_problems_are_reported_at_once() {
         "{shown}"
     );
     assert!(shown.contains(&format!(
-        "examples/broken.toml:{area_line}:17: field 'geometry.wing_area_ft2': expected a positive finite number, found -113"
+        "examples/broken.toml:{area_line}:17: field 'geometry.wing_area_ft2': expected a value in [1, 100000] ft², found -113"
     )), "{shown}");
     assert!(
         shown.contains(
@@ -185,14 +189,15 @@ fn non_finite_numbers_are_rejected() {
     let err = parse_toml::<PointMassAircraft>(&text, FILE).unwrap_err();
     assert!(
         err.to_string()
-            .contains("field 'aero.drag.cd0': expected a positive finite number, found NaN"),
+            .contains("field 'aero.drag.cd0': expected a value in [0.0001, 1], found NaN"),
         "{err}"
     );
     let text = example_with("ixz_slug_ft2 defaults to 0", "x\nixz_slug_ft2 = inf");
     let err = parse_toml::<PointMassAircraft>(&text, FILE).unwrap_err();
     assert!(
-        err.to_string()
-            .contains("field 'mass.ixz_slug_ft2': expected a finite number, found inf"),
+        err.to_string().contains(
+            "field 'mass.ixz_slug_ft2': expected a value in [-1e10, 1e10] slug·ft², found inf"
+        ),
         "{err}"
     );
 }

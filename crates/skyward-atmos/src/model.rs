@@ -5,9 +5,11 @@ use crate::{seed000::seed000_fast, us1976, AirData, AtmosError};
 /// The atmosphere model used by a simulation (chosen at build time, immutable afterwards).
 ///
 /// Serialised with an internal tag: `{"model": "us1976", "isa_dev_k": 10.0}` or
-/// `{"model": "seed000-fast"}` (`isa_dev_k` defaults to 0 K).
+/// `{"model": "seed000-fast"}` (`isa_dev_k` defaults to 0 K). Reading refuses unknown fields
+/// (`isa_dev = 15`) and `isa_dev_k` with `seed000-fast` (its fits are standard-day only); the
+/// deviation's physical range is checked by the file that holds the table.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize, serde::Serialize)]
-#[serde(tag = "model", rename_all = "kebab-case")]
+#[serde(tag = "model", rename_all = "kebab-case", try_from = "AtmosphereTable")]
 pub enum AtmosphereModel {
     /// U.S. Standard Atmosphere 1976, exact equations, on an ISA + ΔT day ([`us1976()`]).
     Us1976 {
@@ -18,6 +20,46 @@ pub enum AtmosphereModel {
     /// The seed 000 density and speed-of-sound fits, eqs 3-2 and 3-4
     /// ([`crate::seed000::seed000_fast`]); standard day only.
     Seed000Fast,
+}
+
+/// The `model` names of [`AtmosphereModel`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+enum ModelName {
+    Us1976,
+    Seed000Fast,
+}
+
+/// The table as written (`{ model = "…", isa_dev_k = … }`), before the combination check.
+#[derive(Debug, Clone, Copy, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AtmosphereTable {
+    model: ModelName,
+    #[serde(default)]
+    isa_dev_k: Option<f64>,
+}
+
+/// `isa_dev_k` given with `model = "seed000-fast"`.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error(
+    "isa_dev_k = {isa_dev_k} K needs model = \"us1976\" (the seed000-fast fits are standard-day only)"
+)]
+pub struct SeedModelIsStandardDay {
+    /// The deviation given, K.
+    pub isa_dev_k: f64,
+}
+
+impl TryFrom<AtmosphereTable> for AtmosphereModel {
+    type Error = SeedModelIsStandardDay;
+    fn try_from(t: AtmosphereTable) -> Result<Self, Self::Error> {
+        match (t.model, t.isa_dev_k) {
+            (ModelName::Us1976, dev) => Ok(Self::Us1976 {
+                isa_dev_k: dev.unwrap_or(0.0),
+            }),
+            (ModelName::Seed000Fast, None) => Ok(Self::Seed000Fast),
+            (ModelName::Seed000Fast, Some(isa_dev_k)) => Err(SeedModelIsStandardDay { isa_dev_k }),
+        }
+    }
 }
 
 impl Default for AtmosphereModel {
@@ -110,6 +152,20 @@ mod tests {
         let m: AtmosphereModel = serde_json::from_str(r#"{"model":"us1976"}"#).unwrap();
         assert_eq!(m, AtmosphereModel::default());
         assert!(serde_json::from_str::<AtmosphereModel>(r#"{"model":"icao"}"#).is_err());
+    }
+
+    #[test]
+    fn regress_issue_9_unknown_fields_and_seed_deviation_are_refused() {
+        let e = serde_json::from_str::<AtmosphereModel>(r#"{"model":"us1976","isa_dev":15}"#)
+            .unwrap_err();
+        assert!(e.to_string().contains("unknown field `isa_dev`"), "{e}");
+        let e =
+            serde_json::from_str::<AtmosphereModel>(r#"{"model":"seed000-fast","isa_dev_k":15}"#)
+                .unwrap_err();
+        assert!(e.to_string().contains("needs model = \"us1976\""), "{e}");
+        let m: AtmosphereModel =
+            serde_json::from_str(r#"{"model":"us1976","isa_dev_k":-7.5}"#).unwrap();
+        assert_eq!(m, AtmosphereModel::Us1976 { isa_dev_k: -7.5 });
     }
 
     #[test]

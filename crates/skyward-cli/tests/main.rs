@@ -1018,3 +1018,187 @@ mod figures_unchanged {
         check_csv("fly_cruise.csv", &csv);
     }
 }
+
+/// The mutation test through the real binary (issue 9 item 13): exit codes and messages. The
+/// in-process part with many more cases is skyward-studies' `fuzz` test; the long run its
+/// `fuzz_inputs` example.
+mod fuzz_binary {
+    use super::*;
+    use skyward_data::mutate::mutate;
+    use std::time::Duration;
+
+    const B707: &str = include_str!("../../../data/aircraft/b707-320b.toml");
+    const FLY: &str = include_str!("../../../examples/b707/cruise-descent.toml");
+
+    fn dir() -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("skyward-fuzz-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// Runs `args`; returns the exit code and stderr after checking the contract: no signal,
+    /// no panic, no timeout; exit 2 says file:line:col (or names the unreadable file); exit 0
+    /// JSON holds no null (NaN/∞); exit 1 names a physical failure.
+    fn contract(args: &[&str], case: &str) -> i32 {
+        let out = skyward()
+            .args(args)
+            .timeout(Duration::from_secs(120))
+            .output()
+            .expect("runs");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        let code = out
+            .status
+            .code()
+            .unwrap_or_else(|| panic!("{case}: signal or timeout"));
+        assert!(!stderr.contains("panicked"), "{case}: {stderr}");
+        match code {
+            0 => {
+                if args.contains(&"--json") {
+                    let v: Value = serde_json::from_str(&stdout).expect("JSON");
+                    let text = v.to_string();
+                    assert!(
+                        !text.contains("null") || text.contains("\"error\":null"),
+                        "{case}: {text}"
+                    );
+                }
+            }
+            2 => {
+                let located = stderr.lines().filter(|l| l.contains(".toml")).all(|l| {
+                    l.contains("cannot read") || l.contains("problem(s) found") || {
+                        // file:line:col: …
+                        let after = l.split(".toml:").nth(1).unwrap_or("");
+                        after.split(':').take(2).all(|n| n.parse::<usize>().is_ok())
+                    }
+                });
+                assert!(located && stderr.contains(".toml"), "{case}: {stderr}");
+            }
+            1 => {
+                let physical = ["trim", "alpha", "ground", "α", "atmosphere", "altitude"];
+                assert!(
+                    physical.iter().any(|w| stderr.to_lowercase().contains(w)),
+                    "{case}: exit 1 without a physical reason: {stderr}"
+                );
+            }
+            other => panic!("{case}: exit {other}: {stderr}"),
+        }
+        code
+    }
+
+    #[test]
+    fn mutated_files_exit_0_1_or_2_by_the_contract() {
+        let d = dir();
+        let short_fly = FLY.replace("duration_s = 600.0", "duration_s = 3.0");
+        let mut codes = std::collections::BTreeMap::new();
+        for seed in 0..16u64 {
+            // An aircraft file, checked and flown for 3 s.
+            let (aircraft, m) = mutate(B707, seed);
+            let ac = d.join(format!("ac{seed}.toml"));
+            std::fs::write(&ac, &aircraft).unwrap();
+            let case = format!("b707-320b.toml seed {seed} {m:?}");
+            let c = contract(&["aircraft", "check", ac.to_str().unwrap()], &case);
+            *codes.entry(("aircraft check", c)).or_insert(0) += 1;
+            let sc = d.join(format!("fly-ac{seed}.toml"));
+            std::fs::write(
+                &sc,
+                short_fly.replace("../../data/aircraft/b707-320b.toml", ac.to_str().unwrap()),
+            )
+            .unwrap();
+            let c = contract(&["b707", "fly", sc.to_str().unwrap(), "--json"], &case);
+            *codes.entry(("fly (aircraft)", c)).or_insert(0) += 1;
+            // A fly scenario (the aircraft by bundled name).
+            let (scenario, m) = mutate(
+                &short_fly.replace("../../data/aircraft/b707-320b.toml", "b707-320b"),
+                seed,
+            );
+            if scenario.contains("duration_s = 1e5") || scenario.contains("duration_s = 30") {
+                continue; // a valid but long run: not a door test
+            }
+            let sc = d.join(format!("fly{seed}.toml"));
+            std::fs::write(&sc, &scenario).unwrap();
+            let case = format!("cruise-descent.toml seed {seed} {m:?}");
+            let c = contract(&["b707", "fly", sc.to_str().unwrap(), "--json"], &case);
+            *codes.entry(("fly (scenario)", c)).or_insert(0) += 1;
+        }
+        println!("{codes:?}");
+        // Every exit code occurs: the test sees refusals and runs alike.
+        assert!(codes.keys().any(|(_, c)| *c == 0) && codes.keys().any(|(_, c)| *c == 2));
+    }
+
+    #[test]
+    fn regress_issue_9_bad_relations_and_inline_fields_exit_2_at_their_line() {
+        let d = dir();
+        for (name, from, to, field) in [
+            (
+                "incidence",
+                "incidence_deg = 1.9",
+                "incidence_deg = 30",
+                "aero.lift.incidence_deg",
+            ),
+            (
+                "ki",
+                "speed_ki_per_m = 0.01",
+                "speed_ki_per_m = 1e308",
+                "autopilot.speed_ki_per_m",
+            ),
+            (
+                "k",
+                "offset = 0.0524",
+                "offset = -0.0524",
+                "aero.drag.k_bands[0].offset",
+            ),
+        ] {
+            let ac = d.join(format!("rel-{name}.toml"));
+            std::fs::write(&ac, B707.replace(from, to)).unwrap();
+            let (_, stderr) = run(&["aircraft", "check", ac.to_str().unwrap()], 2);
+            assert!(stderr.contains(&format!("field '{field}'")), "{stderr}");
+            assert!(!stderr.contains("000000000"), "{stderr}");
+            let sc = d.join(format!("rel-{name}-fly.toml"));
+            std::fs::write(
+                &sc,
+                FLY.replace("../../data/aircraft/b707-320b.toml", ac.to_str().unwrap()),
+            )
+            .unwrap();
+            run(&["b707", "fly", sc.to_str().unwrap()], 2);
+            run(
+                &[
+                    "b707",
+                    "fly",
+                    sc.to_str().unwrap(),
+                    "--csv",
+                    d.join("x.csv").to_str().unwrap(),
+                ],
+                2,
+            );
+        }
+        for (from, to, field) in [
+            (
+                "atmosphere = { model = \"seed000-fast\" }",
+                "atmosphere = { model = \"us1976\", isa_dev = 15 }",
+                "unknown field `isa_dev`",
+            ),
+            (
+                "atmosphere = { model = \"seed000-fast\" }",
+                "atmosphere = { model = \"seed000-fast\", isa_dev_k = 15 }",
+                "needs model = \"us1976\"",
+            ),
+            (
+                "heading_deg = 90.0\n\n[autopilot]",
+                "heading_deg = nan\n\n[autopilot]",
+                "initial.heading_deg",
+            ),
+            ("cas_kt = 300.0", "cas_kt = -300.0", "autopilot.cas_kt"),
+            ("cas_kt = 300.0", "mach = 2.0", "autopilot.mach"),
+        ] {
+            let sc = d.join("bad-fly.toml");
+            let text = FLY
+                .replace("../../data/aircraft/b707-320b.toml", "b707-320b")
+                .replace(from, to);
+            assert_ne!(text, FLY, "{from}");
+            std::fs::write(&sc, text).unwrap();
+            let (_, stderr) = run(&["b707", "fly", sc.to_str().unwrap()], 2);
+            assert!(stderr.contains(field), "{stderr}");
+            assert!(stderr.contains("bad-fly.toml:"), "{stderr}");
+        }
+    }
+}

@@ -41,10 +41,32 @@
 //! ```
 #![warn(missing_docs)]
 
+/// Run a [`ValidationReport`] check helper on a struct field, naming the field after the
+/// expression so the name is written once: `check!(r, within, self.dt_s, &DT_S)` is
+/// `r.within("dt_s", self.dt_s, &DT_S)`.
+///
+/// ```
+/// use skyward_data::{check, Range, ValidationReport};
+/// struct Leg { distance_nmi: f64 }
+/// let leg = Leg { distance_nmi: -1.0 };
+/// let mut r = ValidationReport::new();
+/// check!(r, within, leg.distance_nmi, &Range::new(1.0, 1_000.0, "nmi"));
+/// assert_eq!(r.problems()[0].field, "distance_nmi");
+/// assert_eq!(r.problems()[0].expected, "a value in [1, 1000] nmi");
+/// ```
+#[macro_export]
+macro_rules! check {
+    ($r:expr, $helper:ident, $s:ident . $field:ident $(, $arg:expr)* $(,)?) => {
+        $r.$helper(stringify!($field), $s.$field $(, $arg)*)
+    };
+}
+
 pub mod error;
 pub mod load;
+#[cfg(feature = "mutate")]
+pub mod mutate;
 pub mod report;
 
 pub use error::DataError;
 pub use load::{load_toml, parse_toml, parse_toml_unvalidated};
-pub use report::{Problem, Validate, ValidationReport};
+pub use report::{fmt_num, Problem, Range, Validate, ValidationReport};

@@ -47,6 +47,53 @@ impl fmt::Display for Problem {
     }
 }
 
+/// A number as messages show it: Rust's shortest round-trip form, in exponent form outside
+/// 1e-4 ≤ |v| < 1e7 (never 300 digits), and `0` for both zeros (never `-0`).
+pub fn fmt_num(value: f64) -> String {
+    let a = value.abs();
+    if value == 0.0 {
+        "0".to_owned()
+    } else if a.is_finite() && !(1e-4..1e7).contains(&a) {
+        format!("{value:e}")
+    } else {
+        value.to_string()
+    }
+}
+
+/// A closed physical range with its unit, stated once and used by validation and docs
+/// (`Range::new(100.0, 45_000.0, "ft")` → "a value in [100, 45000] ft").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Smallest allowed value.
+    pub min: f64,
+    /// Largest allowed value.
+    pub max: f64,
+    /// Unit as written in the file (`"ft"`, `"kt"`, `""` for dimensionless).
+    pub unit: &'static str,
+}
+
+impl Range {
+    /// The range `[min, max]` in `unit`.
+    pub const fn new(min: f64, max: f64, unit: &'static str) -> Self {
+        Self { min, max, unit }
+    }
+
+    /// `true` when `value` lies in `[min, max]` (NaN never does).
+    pub fn contains(&self, value: f64) -> bool {
+        value >= self.min && value <= self.max
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "[{}, {}]", fmt_num(self.min), fmt_num(self.max))?;
+        if !self.unit.is_empty() {
+            write!(f, " {}", self.unit)?;
+        }
+        Ok(())
+    }
+}
+
 /// Every problem found while validating one file, in the order the checks ran.
 ///
 /// The report also carries the current field prefix used by [`ValidationReport::nested`];
@@ -161,28 +208,28 @@ impl ValidationReport {
     /// `value` must be finite and strictly greater than zero (masses, areas, lengths).
     pub fn positive(&mut self, field: &str, value: f64) {
         if !(value.is_finite() && value > 0.0) {
-            self.push(field, "a positive finite number", value.to_string());
+            self.push(field, "a positive finite number", fmt_num(value));
         }
     }
 
     /// `value` must be finite and zero or greater.
     pub fn non_negative(&mut self, field: &str, value: f64) {
         if !(value.is_finite() && value >= 0.0) {
-            self.push(field, "a non-negative finite number", value.to_string());
+            self.push(field, "a non-negative finite number", fmt_num(value));
         }
     }
 
     /// `value` must be finite (not NaN nor ±infinity).
     pub fn finite(&mut self, field: &str, value: f64) {
         if !value.is_finite() {
-            self.push(field, "a finite number", value.to_string());
+            self.push(field, "a finite number", fmt_num(value));
         }
     }
 
     /// Every element of `values` must be finite; reports the first offender as `field[i]`.
     pub fn all_finite(&mut self, field: &str, values: &[f64]) {
         if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            self.push(&format!("{field}[{i}]"), "a finite number", v.to_string());
+            self.push(&format!("{field}[{i}]"), "a finite number", fmt_num(*v));
         }
     }
 
@@ -191,9 +238,16 @@ impl ValidationReport {
         if !(value >= min && value <= max) {
             self.push(
                 field,
-                format!("a value in [{min}, {max}]"),
-                value.to_string(),
+                format!("a value in [{}, {}]", fmt_num(min), fmt_num(max)),
+                fmt_num(value),
             );
+        }
+    }
+
+    /// `value` must lie in the physical `range`; the message states the range and its unit.
+    pub fn within(&mut self, field: &str, value: f64, range: &Range) {
+        if !range.contains(value) {
+            self.push(field, format!("a value in {range}"), fmt_num(value));
         }
     }
 
@@ -201,14 +255,14 @@ impl ValidationReport {
     /// offending index only: `field[3]: expected values increasing, found 4 after 5`.
     pub fn strictly_increasing(&mut self, field: &str, values: &[f64]) {
         if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            self.push(&format!("{field}[{i}]"), "a finite number", v.to_string());
+            self.push(&format!("{field}[{i}]"), "a finite number", fmt_num(*v));
             return;
         }
         if let Some(i) = (1..values.len()).find(|&i| values[i] <= values[i - 1]) {
             self.push(
                 &format!("{field}[{i}]"),
                 "values increasing",
-                format!("{} after {}", values[i], values[i - 1]),
+                format!("{} after {}", fmt_num(values[i]), fmt_num(values[i - 1])),
             );
         }
     }
@@ -325,6 +379,26 @@ impl<T: Validate> Validate for Option<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short_and_never_minus_zero() {
+        assert_eq!(fmt_num(-0.0), "0");
+        assert_eq!(fmt_num(1e308), "1e308");
+        assert_eq!(fmt_num(-2.5e-9), "-2.5e-9");
+        assert_eq!(fmt_num(45_000.0), "45000");
+        assert_eq!(fmt_num(0.001), "0.001");
+        assert_eq!(fmt_num(f64::NAN), "NaN");
+        assert_eq!(fmt_num(f64::NEG_INFINITY), "-inf");
+        let mut r = ValidationReport::new();
+        r.within("cas_kt", -300.0, &Range::new(60.0, 450.0, "kt"));
+        r.within("mach", 1e300, &Range::new(0.1, 0.95, ""));
+        r.within("ok", 450.0, &Range::new(60.0, 450.0, "kt"));
+        assert_eq!(
+            r.to_string(),
+            "field 'cas_kt': expected a value in [60, 450] kt, found -300\n\
+             field 'mach': expected a value in [0.1, 0.95], found 1e300"
+        );
+    }
 
     #[test]
     fn strictly_increasing_reports_first_offender() {

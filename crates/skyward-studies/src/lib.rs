@@ -18,4 +18,5 @@
 //! engagements), `nesc` (the NASA check-cases).
 #![warn(missing_docs)]
 
+pub mod scenario;
 pub mod seed000;

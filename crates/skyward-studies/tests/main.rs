@@ -570,3 +570,5 @@ mod seed000_runs {
         );
     }
 }
+
+mod fuzz;

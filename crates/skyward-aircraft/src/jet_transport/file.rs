@@ -262,18 +262,84 @@ pub struct EnvelopeFile {
 
 // ------------------------------------------------------------------ validation
 
-/// Damping derivatives must be finite and ≤ 0 (they must damp).
-fn non_positive(report: &mut ValidationReport, field: &str, value: f64) {
-    if !(value.is_finite() && value <= 0.0) {
-        report.push(field, "a finite number ≤ 0 (damping)", value.to_string());
-    }
+/// Physical ranges of every number of a jet-transport file (units as in the field names;
+/// `docs/aircraft-file-format.md`, "Ranges"). Generous enough for any transport aircraft, tight
+/// enough that no value the model can be given overflows or flips a bound.
+pub mod ranges {
+    use skyward_data::Range;
+
+    /// Mach range over which the Mach laws (C_Lα(M), C_Dmin(M), k(M)) must stay physical.
+    pub const MACH_DOMAIN: Range = Range::new(0.0, 1.0, "");
+    /// Altitude range over which the thrust fits and the MIMAS lines must stay physical, ft.
+    pub const ALTITUDE_DOMAIN_FT: Range = Range::new(0.0, 45_000.0, "ft");
+    /// C_Lα(M) coefficients c0, c1, c2.
+    pub const CL_ALPHA_COEFF_PER_RAD: Range = Range::new(-20.0, 20.0, "per rad");
+    /// C_Lα(M) itself over [`MACH_DOMAIN`].
+    pub const CL_ALPHA_PER_RAD: Range = Range::new(0.5, 20.0, "per rad");
+    /// Wing incidence.
+    pub const INCIDENCE_DEG: Range = Range::new(-10.0, 10.0, "deg");
+    /// Flap thresholds.
+    pub const FLAP_THRESHOLD_DEG: Range = Range::new(0.0, 90.0, "deg");
+    /// Critical wing angle α0,s.
+    pub const STALL_ALPHA0_DEG: Range = Range::new(1.0, 45.0, "deg");
+    /// Fuselage stall angle α0,s − incidence (the trim and the α check bound α with it).
+    pub const STALL_ALPHA_FUSELAGE_DEG: Range = Range::new(2.0, 40.0, "deg");
+    /// Static and damping derivatives per rad of α, β or rate (C_Lα,F, C_yβ, C_lβ, C_mα, C_nβ).
+    pub const DERIVATIVE_PER_RAD: Range = Range::new(-50.0, 50.0, "per rad");
+    /// Damping derivatives (C_lp, C_nr, C_mq + C_mα̇): they must damp.
+    pub const DAMPING_PER_RAD: Range = Range::new(-200.0, 0.0, "per rad");
+    /// Control and flap derivatives per degree of deflection.
+    pub const CONTROL_PER_DEG: Range = Range::new(-0.1, 0.1, "per deg");
+    /// Drag increments per degree of flap or spoiler (drag, never thrust).
+    pub const DRAG_PER_DEG: Range = Range::new(0.0, 0.01, "per deg");
+    /// C_m0.
+    pub const CM_0: Range = Range::new(-1.0, 1.0, "");
+    /// ΔC_D of the gear.
+    pub const CD_GEAR: Range = Range::new(0.0, 0.1, "");
+    /// Spoiler blow-down onset, KIAS.
+    pub const BLOWDOWN_ONSET_KT: Range = Range::new(0.0, 500.0, "kt");
+    /// Spoiler blow-down slope.
+    pub const BLOWDOWN_SLOPE_DEG_PER_KT: Range = Range::new(0.0, 10.0, "deg/kt");
+    /// Mach band edges and reference Machs.
+    pub const BAND_MACH: Range = Range::new(0.0, 5.0, "");
+    /// Mach band offsets (C_Dmin, k).
+    pub const BAND_OFFSET: Range = Range::new(-1.0, 1.0, "");
+    /// Mach band slopes.
+    pub const BAND_SLOPE_PER_MACH: Range = Range::new(-100.0, 100.0, "per Mach");
+    /// C_Dmin(M) and k(M) over [`MACH_DOMAIN`] (a negative drag or induced-drag factor is not
+    /// physical).
+    pub const BAND_VALUE: Range = Range::new(0.0, 2.0, "");
+    /// Elevator, aileron and rudder limits (each side must allow some travel).
+    pub const SURFACE_LIMIT_DEG: Range = Range::new(0.1, 60.0, "deg");
+    /// Spoiler and flap full extension.
+    pub const EXTENSION_DEG: Range = Range::new(0.0, 90.0, "deg");
+    /// Flap full-travel time.
+    pub const FLAP_TRAVEL_S: Range = Range::new(0.1, 600.0, "s");
+    /// Engine count.
+    pub const ENGINE_COUNT: Range = Range::new(1.0, 16.0, "engines");
+    /// Throttle law exponent n.
+    pub const THROTTLE_EXPONENT: Range = Range::new(0.5, 4.0, "");
+    /// Static sea-level thrust per engine.
+    pub const STATIC_THRUST_LBF: Range = Range::new(0.0, 200_000.0, "lbf");
+    /// Static thrust lapse with altitude.
+    pub const THRUST_LAPSE_LBF_PER_FT: Range = Range::new(-100.0, 100.0, "lbf/ft");
+    /// Thrust-gradient band edges and reference altitudes.
+    pub const BAND_ALTITUDE_FT: Range = Range::new(-2_000.0, 100_000.0, "ft");
+    /// Thrust Mach gradient ∂T/∂M.
+    pub const THRUST_GRADIENT_LBF_PER_MACH: Range = Range::new(-200_000.0, 200_000.0, "lbf/Mach");
+    /// ∂²T/∂h∂M.
+    pub const THRUST_GRADIENT_SLOPE_LBF_PER_MACH_FT: Range =
+        Range::new(-100.0, 100.0, "lbf/(Mach·ft)");
+    /// MIMAS speeds (V_min at sea level, V_max at the break).
+    pub const ENVELOPE_SPEED_KT: Range = Range::new(10.0, 1_500.0, "kt");
+    /// MIMAS slopes.
+    pub const ENVELOPE_SLOPE_KT_PER_FT: Range = Range::new(-0.1, 0.1, "kt/ft");
+    /// Altitude of the V_max break.
+    pub const ENVELOPE_BREAK_FT: Range = Range::new(0.0, 100_000.0, "ft");
 }
 
-fn check_finite_all(report: &mut ValidationReport, fields: &[(&str, f64)]) {
-    for (name, value) in fields {
-        report.finite(name, *value);
-    }
-}
+use ranges::*;
+use skyward_data::{check, fmt_num};
 
 impl Validate for JetTransportFile {
     fn validate(&self, report: &mut ValidationReport) {
@@ -302,198 +368,345 @@ impl Validate for AeroFile {
 }
 
 impl Validate for LiftFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        check_finite_all(
-            report,
-            &[
-                ("cl_alpha_c0_per_rad", self.cl_alpha_c0_per_rad),
-                ("cl_alpha_c1_per_rad", self.cl_alpha_c1_per_rad),
-                ("cl_alpha_c2_per_rad", self.cl_alpha_c2_per_rad),
-                ("incidence_deg", self.incidence_deg),
-                (
-                    "cl_alpha_flap_increment_per_rad",
-                    self.cl_alpha_flap_increment_per_rad,
-                ),
-                ("cl_flap_per_deg", self.cl_flap_per_deg),
-                ("cl_elevator_per_deg", self.cl_elevator_per_deg),
-            ],
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.cl_alpha_c0_per_rad, &CL_ALPHA_COEFF_PER_RAD);
+        check!(r, within, self.cl_alpha_c1_per_rad, &CL_ALPHA_COEFF_PER_RAD);
+        check!(r, within, self.cl_alpha_c2_per_rad, &CL_ALPHA_COEFF_PER_RAD);
+        check!(r, within, self.incidence_deg, &INCIDENCE_DEG);
+        check!(r, within, self.flap_threshold_deg, &FLAP_THRESHOLD_DEG);
+        check!(
+            r,
+            within,
+            self.cl_alpha_flap_increment_per_rad,
+            &DERIVATIVE_PER_RAD
         );
-        report.positive("cl_alpha_c0_per_rad", self.cl_alpha_c0_per_rad);
-        report.in_range("flap_threshold_deg", self.flap_threshold_deg, 0.0, 90.0);
-        report.in_range("stall_alpha0_deg", self.stall_alpha0_deg, 1.0, 45.0);
+        check!(r, within, self.cl_flap_per_deg, &CONTROL_PER_DEG);
+        check!(r, within, self.cl_elevator_per_deg, &CONTROL_PER_DEG);
+        check!(r, within, self.stall_alpha0_deg, &STALL_ALPHA0_DEG);
+        // C_Lα(M) = c0 + c1·M + c2·M² must stay a lift slope over the Mach domain: its
+        // extremes are at the ends and at the vertex −c1/(2·c2).
+        let c = [
+            self.cl_alpha_c0_per_rad,
+            self.cl_alpha_c1_per_rad,
+            self.cl_alpha_c2_per_rad,
+        ];
+        if c.iter().all(|v| CL_ALPHA_COEFF_PER_RAD.contains(*v)) {
+            let at = |m: f64| c[0] + c[1] * m + c[2] * m * m;
+            let mut machs = vec![MACH_DOMAIN.min, MACH_DOMAIN.max];
+            if c[2] != 0.0 {
+                let vertex = -c[1] / (2.0 * c[2]);
+                if MACH_DOMAIN.contains(vertex) {
+                    machs.push(vertex);
+                }
+            }
+            if let Some(m) = machs
+                .into_iter()
+                .find(|m| !CL_ALPHA_PER_RAD.contains(at(*m)))
+            {
+                r.push(
+                    "cl_alpha_c0_per_rad",
+                    format!(
+                        "C_Lα(M) = c0 + c1·M + c2·M² in {CL_ALPHA_PER_RAD} for M in {MACH_DOMAIN}"
+                    ),
+                    format!("C_Lα({}) = {}", fmt_num(m), fmt_num(at(m))),
+                );
+            }
+        }
+        // The α range of the trim and of the run is −10° … (α0,s − incidence) + 2°.
+        let stall_fuselage_deg = self.stall_alpha0_deg - self.incidence_deg;
+        if INCIDENCE_DEG.contains(self.incidence_deg)
+            && STALL_ALPHA0_DEG.contains(self.stall_alpha0_deg)
+            && !STALL_ALPHA_FUSELAGE_DEG.contains(stall_fuselage_deg)
+        {
+            r.push(
+                "incidence_deg",
+                format!(
+                    "stall_alpha0_deg − incidence_deg (the fuselage stall angle) in \
+                     {STALL_ALPHA_FUSELAGE_DEG}"
+                ),
+                format!(
+                    "{} − {} = {}",
+                    fmt_num(self.stall_alpha0_deg),
+                    fmt_num(self.incidence_deg),
+                    fmt_num(stall_fuselage_deg)
+                ),
+            );
+        }
+    }
+}
+
+/// A band table: 1 to [`super::MAX_BANDS`] bands, lower edges strictly increasing (reported
+/// at the offending band, so the message carries its line), each field in its range, and the
+/// law's value in `value_range` over `domain` (checked at both ends of every band).
+fn validate_bands<B>(
+    r: &mut ValidationReport,
+    field: &str,
+    bands: &[B],
+    edge: (&str, fn(&B) -> f64),
+    eval: fn(&B, f64) -> f64,
+    domain: &skyward_data::Range,
+    value_range: &skyward_data::Range,
+) {
+    let before = r.len();
+    r.min_len(field, bands.len(), 1);
+    r.max_len(field, bands.len(), super::MAX_BANDS);
+    let (edge_name, edge_of) = edge;
+    for i in 1..bands.len() {
+        let (prev, this) = (edge_of(&bands[i - 1]), edge_of(&bands[i]));
+        if prev.is_finite() && this.is_finite() && this <= prev {
+            r.push(
+                &format!("{field}[{i}].{edge_name}"),
+                "band edges increasing",
+                format!("{} after {}", fmt_num(this), fmt_num(prev)),
+            );
+        }
+    }
+    if r.len() > before {
+        return; // the law is not well formed; its values would only repeat the problem
+    }
+    for (i, band) in bands.iter().enumerate() {
+        let lo = if i == 0 {
+            domain.min
+        } else {
+            edge_of(band).max(domain.min)
+        };
+        let hi = bands
+            .get(i + 1)
+            .map_or(domain.max, |next| edge_of(next).min(domain.max));
+        if lo > hi {
+            continue; // the band lies outside the domain
+        }
+        for x in [lo, hi] {
+            let v = eval(band, x);
+            if !value_range.contains(v) {
+                r.push(
+                    &format!("{field}[{i}].offset"),
+                    format!("the band's value in {value_range} over its part of {domain}"),
+                    format!("{} at {}", fmt_num(v), fmt_num(x)),
+                );
+                break;
+            }
+        }
     }
 }
 
 fn validate_mach_bands(report: &mut ValidationReport, field: &str, bands: &[MachBandFile]) {
-    report.min_len(field, bands.len(), 1);
-    report.max_len(field, bands.len(), super::MAX_BANDS);
-    let edges: Vec<f64> = bands.iter().map(|b| b.from_mach).collect();
-    report.strictly_increasing(&format!("{field}.from_mach"), &edges);
+    let before = report.len();
     for (i, b) in bands.iter().enumerate() {
-        let name = format!("{field}[{i}]");
-        report.nested(&name, |r| {
-            r.non_negative("from_mach", b.from_mach);
-            r.finite("offset", b.offset);
-            r.finite("slope_per_mach", b.slope_per_mach);
-            r.finite("ref_mach", b.ref_mach);
+        report.nested(&format!("{field}[{i}]"), |r| {
+            check!(r, within, b.from_mach, &BAND_MACH);
+            check!(r, within, b.offset, &BAND_OFFSET);
+            check!(r, within, b.slope_per_mach, &BAND_SLOPE_PER_MACH);
+            check!(r, within, b.ref_mach, &BAND_MACH);
         });
     }
+    if report.len() > before {
+        return;
+    }
+    validate_bands(
+        report,
+        field,
+        bands,
+        ("from_mach", |b| b.from_mach),
+        |b, m| b.offset + b.slope_per_mach * (m - b.ref_mach),
+        &MACH_DOMAIN,
+        &BAND_VALUE,
+    );
 }
 
 impl Validate for DragFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        validate_mach_bands(report, "cd_min_bands", &self.cd_min_bands);
-        validate_mach_bands(report, "k_bands", &self.k_bands);
-        report.non_negative("cd_gear", self.cd_gear);
-        report.finite("cd_flap_per_deg", self.cd_flap_per_deg);
-        report.non_negative("cd_spoiler_per_deg", self.cd_spoiler_per_deg);
-        report.non_negative(
-            "spoiler_blowdown_onset_kias_kt",
+    fn validate(&self, r: &mut ValidationReport) {
+        validate_mach_bands(r, "cd_min_bands", &self.cd_min_bands);
+        validate_mach_bands(r, "k_bands", &self.k_bands);
+        check!(r, within, self.cd_gear, &CD_GEAR);
+        check!(r, within, self.cd_flap_per_deg, &DRAG_PER_DEG);
+        check!(r, within, self.cd_spoiler_per_deg, &DRAG_PER_DEG);
+        check!(
+            r,
+            within,
             self.spoiler_blowdown_onset_kias_kt,
+            &BLOWDOWN_ONSET_KT
         );
-        report.non_negative(
-            "spoiler_blowdown_slope_deg_per_kt",
+        check!(
+            r,
+            within,
             self.spoiler_blowdown_slope_deg_per_kt,
+            &BLOWDOWN_SLOPE_DEG_PER_KT
         );
     }
 }
 
 impl Validate for SideFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.finite("cy_beta_per_rad", self.cy_beta_per_rad);
-        report.finite("cy_rudder_per_deg", self.cy_rudder_per_deg);
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.cy_beta_per_rad, &DERIVATIVE_PER_RAD);
+        check!(r, within, self.cy_rudder_per_deg, &CONTROL_PER_DEG);
     }
 }
 
 impl Validate for RollFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.finite("cl_beta_per_rad", self.cl_beta_per_rad);
-        report.finite("cl_aileron_per_deg", self.cl_aileron_per_deg);
-        report.finite("cl_rudder_per_deg", self.cl_rudder_per_deg);
-        // Damping must damp.
-        non_positive(report, "cl_p_per_rad", self.cl_p_per_rad);
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.cl_beta_per_rad, &DERIVATIVE_PER_RAD);
+        check!(r, within, self.cl_aileron_per_deg, &CONTROL_PER_DEG);
+        check!(r, within, self.cl_rudder_per_deg, &CONTROL_PER_DEG);
+        check!(r, within, self.cl_p_per_rad, &DAMPING_PER_RAD);
     }
 }
 
 impl Validate for PitchFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.finite("cm_0", self.cm_0);
-        report.finite("cm_alpha_per_rad", self.cm_alpha_per_rad);
-        report.finite("cm_elevator_per_deg", self.cm_elevator_per_deg);
-        report.in_range(
-            "cm_flap_threshold_deg",
-            self.cm_flap_threshold_deg,
-            0.0,
-            90.0,
-        );
-        report.finite("cm_flap_per_deg", self.cm_flap_per_deg);
-        non_positive(
-            report,
-            "cm_q_plus_alpha_dot_per_rad",
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.cm_0, &CM_0);
+        check!(r, within, self.cm_alpha_per_rad, &DERIVATIVE_PER_RAD);
+        check!(r, within, self.cm_elevator_per_deg, &CONTROL_PER_DEG);
+        check!(r, within, self.cm_flap_threshold_deg, &FLAP_THRESHOLD_DEG);
+        check!(r, within, self.cm_flap_per_deg, &CONTROL_PER_DEG);
+        check!(
+            r,
+            within,
             self.cm_q_plus_alpha_dot_per_rad,
+            &DAMPING_PER_RAD
         );
     }
 }
 
 impl Validate for YawFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.finite("cn_beta_per_rad", self.cn_beta_per_rad);
-        report.finite("cn_rudder_per_deg", self.cn_rudder_per_deg);
-        non_positive(report, "cn_r_per_rad", self.cn_r_per_rad);
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.cn_beta_per_rad, &DERIVATIVE_PER_RAD);
+        check!(r, within, self.cn_rudder_per_deg, &CONTROL_PER_DEG);
+        check!(r, within, self.cn_r_per_rad, &DAMPING_PER_RAD);
     }
 }
 
 impl Validate for ControlsFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.in_range(
-            "elevator_te_down_max_deg",
-            self.elevator_te_down_max_deg,
-            0.0,
-            90.0,
-        );
-        report.in_range(
-            "elevator_te_up_max_deg",
-            self.elevator_te_up_max_deg,
-            0.0,
-            90.0,
-        );
-        report.in_range("aileron_max_deg", self.aileron_max_deg, 0.0, 90.0);
-        report.in_range("rudder_max_deg", self.rudder_max_deg, 0.0, 90.0);
-        report.in_range("spoiler_max_deg", self.spoiler_max_deg, 0.0, 90.0);
-        report.in_range("flap_max_deg", self.flap_max_deg, 0.0, 90.0);
-        report.positive("flap_full_travel_s", self.flap_full_travel_s);
+    /// Every limit in range: the elevator, aileron and rudder limits are at least 0.1° so
+    /// that each clamp and trim bound has min < max.
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.elevator_te_down_max_deg, &SURFACE_LIMIT_DEG);
+        check!(r, within, self.elevator_te_up_max_deg, &SURFACE_LIMIT_DEG);
+        check!(r, within, self.aileron_max_deg, &SURFACE_LIMIT_DEG);
+        check!(r, within, self.rudder_max_deg, &SURFACE_LIMIT_DEG);
+        check!(r, within, self.spoiler_max_deg, &EXTENSION_DEG);
+        check!(r, within, self.flap_max_deg, &EXTENSION_DEG);
+        check!(r, within, self.flap_full_travel_s, &FLAP_TRAVEL_S);
     }
 }
 
 impl Validate for EnginesFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        if self.count == 0 {
-            report.push("count", "at least 1 engine", "0");
-        }
-        report.positive("throttle_exponent", self.throttle_exponent);
-        report.check("max_thrust", &self.max_thrust);
-        report.check("idle_thrust", &self.idle_thrust);
+    fn validate(&self, r: &mut ValidationReport) {
+        r.within("count", f64::from(self.count), &ENGINE_COUNT);
+        check!(r, within, self.throttle_exponent, &THROTTLE_EXPONENT);
+        r.check("max_thrust", &self.max_thrust);
+        r.check("idle_thrust", &self.idle_thrust);
         // Static sea-level ordering T_max ≥ T_idle ≥ 0 (Errata §5; the guard handles altitude).
         if self.max_thrust.thrust_static_sl_lbf < self.idle_thrust.thrust_static_sl_lbf {
-            report.push(
+            r.push(
                 "max_thrust.thrust_static_sl_lbf",
                 format!(
-                    "at least idle_thrust.thrust_static_sl_lbf ({})",
-                    self.idle_thrust.thrust_static_sl_lbf
+                    "at least idle_thrust.thrust_static_sl_lbf ({} lbf)",
+                    fmt_num(self.idle_thrust.thrust_static_sl_lbf)
                 ),
-                self.max_thrust.thrust_static_sl_lbf.to_string(),
+                fmt_num(self.max_thrust.thrust_static_sl_lbf),
             );
         }
     }
 }
 
 impl Validate for ThrustFitFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.non_negative("thrust_static_sl_lbf", self.thrust_static_sl_lbf);
-        report.finite("static_lapse_lbf_per_ft", self.static_lapse_lbf_per_ft);
-        report.min_len("mach_gradient_bands", self.mach_gradient_bands.len(), 1);
-        report.max_len(
-            "mach_gradient_bands",
-            self.mach_gradient_bands.len(),
-            super::MAX_BANDS,
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.thrust_static_sl_lbf, &STATIC_THRUST_LBF);
+        check!(
+            r,
+            within,
+            self.static_lapse_lbf_per_ft,
+            &THRUST_LAPSE_LBF_PER_FT
         );
-        let edges: Vec<f64> = self
-            .mach_gradient_bands
-            .iter()
-            .map(|b| b.from_altitude_ft)
-            .collect();
-        report.strictly_increasing("mach_gradient_bands.from_altitude_ft", &edges);
+        let field = "mach_gradient_bands";
         for (i, b) in self.mach_gradient_bands.iter().enumerate() {
-            report.nested(&format!("mach_gradient_bands[{i}]"), |r| {
-                r.finite("offset_lbf_per_mach", b.offset_lbf_per_mach);
-                r.finite("slope_lbf_per_mach_ft", b.slope_lbf_per_mach_ft);
-                r.finite("ref_altitude_ft", b.ref_altitude_ft);
+            r.nested(&format!("{field}[{i}]"), |r| {
+                check!(r, within, b.from_altitude_ft, &BAND_ALTITUDE_FT);
+                check!(
+                    r,
+                    within,
+                    b.offset_lbf_per_mach,
+                    &THRUST_GRADIENT_LBF_PER_MACH
+                );
+                check!(
+                    r,
+                    within,
+                    b.slope_lbf_per_mach_ft,
+                    &THRUST_GRADIENT_SLOPE_LBF_PER_MACH_FT
+                );
+                check!(r, within, b.ref_altitude_ft, &BAND_ALTITUDE_FT);
             });
         }
+        // G(h) may take any sign; only its form (count, edge order) is checked here.
+        const ANY: skyward_data::Range = skyward_data::Range::new(f64::MIN, f64::MAX, "");
+        validate_bands(
+            r,
+            field,
+            &self.mach_gradient_bands,
+            ("from_altitude_ft", |b| b.from_altitude_ft),
+            |_, _| 0.0,
+            &ALTITUDE_DOMAIN_FT,
+            &ANY,
+        );
     }
 }
 
 impl Validate for EnvelopeFile {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.positive("vmin_sl_kt", self.vmin_sl_kt);
-        report.finite("vmin_slope_kt_per_ft", self.vmin_slope_kt_per_ft);
-        report.finite("vmax_break_alt_ft", self.vmax_break_alt_ft);
-        report.positive("vmax_break_kt", self.vmax_break_kt);
-        report.finite(
-            "vmax_slope_below_kt_per_ft",
+    fn validate(&self, r: &mut ValidationReport) {
+        let before = r.len();
+        check!(r, within, self.vmin_sl_kt, &ENVELOPE_SPEED_KT);
+        check!(
+            r,
+            within,
+            self.vmin_slope_kt_per_ft,
+            &ENVELOPE_SLOPE_KT_PER_FT
+        );
+        check!(r, within, self.vmax_break_alt_ft, &ENVELOPE_BREAK_FT);
+        check!(r, within, self.vmax_break_kt, &ENVELOPE_SPEED_KT);
+        check!(
+            r,
+            within,
             self.vmax_slope_below_kt_per_ft,
+            &ENVELOPE_SLOPE_KT_PER_FT
         );
-        report.finite(
-            "vmax_slope_above_kt_per_ft",
+        check!(
+            r,
+            within,
             self.vmax_slope_above_kt_per_ft,
+            &ENVELOPE_SLOPE_KT_PER_FT
         );
-        // Ordered lines at the break: V_min(h_break) < V_max(h_break).
-        let vmin_at_break = self.vmin_sl_kt + self.vmin_slope_kt_per_ft * self.vmax_break_alt_ft;
-        if vmin_at_break >= self.vmax_break_kt {
-            report.push(
+        if r.len() > before {
+            return;
+        }
+        // Ordered lines: 0 < V_min(h) < V_max(h) at the ends of the altitude domain and at the
+        // break (both lines are linear between those points).
+        let vmin = |h: f64| self.vmin_sl_kt + self.vmin_slope_kt_per_ft * h;
+        let vmax = |h: f64| {
+            let slope = if h < self.vmax_break_alt_ft {
+                self.vmax_slope_below_kt_per_ft
+            } else {
+                self.vmax_slope_above_kt_per_ft
+            };
+            self.vmax_break_kt + slope * (h - self.vmax_break_alt_ft)
+        };
+        let mut heights = vec![ALTITUDE_DOMAIN_FT.min, ALTITUDE_DOMAIN_FT.max];
+        if ALTITUDE_DOMAIN_FT.contains(self.vmax_break_alt_ft) {
+            heights.push(self.vmax_break_alt_ft);
+        }
+        if let Some(h) = heights
+            .into_iter()
+            .find(|h| !(vmin(*h) > 0.0 && vmin(*h) < vmax(*h)))
+        {
+            r.push(
                 "vmax_break_kt",
-                format!("greater than V_min at the break ({vmin_at_break} kt)"),
-                self.vmax_break_kt.to_string(),
+                format!("0 < V_min(h) < V_max(h) for h in {ALTITUDE_DOMAIN_FT}"),
+                format!(
+                    "V_min = {} kt, V_max = {} kt at {} ft",
+                    fmt_num(vmin(h)),
+                    fmt_num(vmax(h)),
+                    fmt_num(h)
+                ),
             );
         }
     }

@@ -749,12 +749,18 @@ fn broken_file_reports_every_problem_at_once() {
         Err(DataError::Invalid { report, .. }) => {
             let fields: Vec<&str> = report.problems().iter().map(|p| p.field.as_str()).collect();
             assert!(fields.contains(&"geometry.wing_area_ft2"), "{fields:?}");
-            assert!(
-                fields
-                    .iter()
-                    .any(|f| f.starts_with("aero.drag.cd_min_bands.from_mach")),
-                "{fields:?}"
-            );
+            // The ordering error names the offending band and carries its line (issue 9 item 12).
+            let order = report
+                .problems()
+                .iter()
+                .find(|p| p.field == "aero.drag.cd_min_bands[3].from_mach")
+                .unwrap_or_else(|| panic!("{fields:?}"));
+            let line = text
+                .lines()
+                .position(|l| l.starts_with("from_mach = 0.75\n") || l == "from_mach = 0.75")
+                .unwrap()
+                + 1;
+            assert_eq!(order.location, Some((line, 13)), "{order:?}");
             assert!(
                 fields.contains(&"controls.elevator_te_up_max_deg"),
                 "{fields:?}"

@@ -4,6 +4,11 @@ use std::path::Path;
 
 use serde::Deserialize;
 use skyward_aircraft::{Validate, ValidationReport};
+use skyward_data::check;
+
+use crate::scenario::{
+    exactly_one, ranges, validate_initial_speed, validate_output_interval, SimSection,
+};
 use skyward_atmos::AtmosphereModel;
 use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_min_to_m_s, ft_to_m, kt_to_m_s};
@@ -17,23 +22,29 @@ use skyward_sim::model::AircraftModel;
 use skyward_sim::step::SimSettings;
 use skyward_sim::trim::{trim, TrimRequest, TrimSpeed};
 
-/// A scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
+/// A `b707 fly` scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
+///
+/// The shared sections (`[aircraft]`, the initial speed, `[sim]`) and their ranges are
+/// [`crate::scenario`]'s. The older top-level `dt_s`, `integrator` and `atmosphere` are still
+/// read as a `[sim]` table (not both at once).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Simulated duration, s.
     pub duration_s: f64,
-    /// Step size, s (default 0.02).
-    #[serde(default = "default_dt_s")]
-    pub dt_s: f64,
     /// Interval between output samples, s (default 1).
     #[serde(default = "default_output_interval_s")]
     pub output_interval_s: f64,
-    /// Integrator (`"rk4"` default, `"ab2"` seed scheme, `"euler"`).
+    /// `[sim]`: step, integrator, atmosphere, airspeed law ([`SimSection`] defaults).
+    #[serde(default)]
+    pub sim: Option<SimSection>,
+    /// Step size, s: the older top-level spelling of `sim.dt_s`.
+    #[serde(default)]
+    pub dt_s: Option<f64>,
+    /// Integrator: the older top-level spelling of `sim.integrator`.
     #[serde(default)]
     pub integrator: Option<IntegratorKind>,
-    /// Atmosphere (`{ model = "seed000-fast" }` or `{ model = "us1976", isa_dev_k = 0 }`);
-    /// default US 1976.
+    /// Atmosphere: the older top-level spelling of `sim.atmosphere`.
     #[serde(default)]
     pub atmosphere: Option<AtmosphereModel>,
     /// Aircraft.
@@ -44,68 +55,13 @@ pub struct Scenario {
     pub autopilot: ScenarioAutopilot,
 }
 
-fn default_dt_s() -> f64 {
-    0.02
-}
 fn default_output_interval_s() -> f64 {
     1.0
 }
 
-/// `[aircraft]` of any scenario file (`b707 fly`, `nav run`): which aircraft, at what weight.
-#[derive(Debug, Clone, PartialEq, Deserialize, serde::Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct ScenarioAircraft {
-    /// Aircraft file relative to the scenario file (or absolute), or a bundled name
-    /// (`"b707-320b"`) when no such file exists.
-    pub file: String,
-    /// Gross weight, lb (default: the file's).
-    #[serde(default)]
-    pub weight_lb: Option<f64>,
-}
-
-impl Validate for ScenarioAircraft {
-    fn validate(&self, report: &mut ValidationReport) {
-        if let Some(w) = self.weight_lb {
-            report.in_range("weight_lb", w, 1_000.0, 2_000_000.0);
-        }
-    }
-}
-
-impl ScenarioAircraft {
-    /// Loads the aircraft (a path relative to `scenario_dir`, else a bundled name) at the
-    /// section's weight.
-    ///
-    /// # Errors
-    /// [`SimError::Data`] if the aircraft file fails to load or validate.
-    pub fn load(&self, scenario_dir: &Path) -> Result<JetTransportSim, SimError> {
-        let path = scenario_dir.join(&self.file);
-        let source = if path.exists() {
-            path.display().to_string()
-        } else {
-            self.file.clone()
-        };
-        let ac = JetTransportSim::new(skyward_aircraft::load_jet_transport(&source)?);
-        Ok(match self.weight_lb {
-            Some(w) => ac.with_weight_lb(w),
-            None => ac,
-        })
-    }
-}
-
-/// The one initial speed of an `[initial]` table (`mach`, `cas_kt` or `tas_kt`, checked by
-/// validation to be exactly one); `None` if none is given.
-pub fn initial_speed(
-    mach: Option<f64>,
-    cas_kt: Option<f64>,
-    tas_kt: Option<f64>,
-) -> Option<TrimSpeed> {
-    match (mach, cas_kt, tas_kt) {
-        (Some(m), _, _) => Some(TrimSpeed::Mach(m)),
-        (None, Some(c), _) => Some(TrimSpeed::Cas(kt_to_m_s(c))),
-        (None, None, Some(t)) => Some(TrimSpeed::Tas(kt_to_m_s(t))),
-        _ => None,
-    }
-}
+pub use crate::scenario::initial_speed;
+/// `[aircraft]` of any scenario file (`b707 fly`, `nav run`): the shared [`AircraftRef`].
+pub use crate::scenario::AircraftRef as ScenarioAircraft;
 
 /// `[initial]`: exactly one of `mach`, `cas_kt`, `tas_kt`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -153,78 +109,94 @@ pub struct ScenarioAutopilot {
     pub gains: Option<AutopilotGains>,
 }
 
-fn exactly_one(report: &mut ValidationReport, field: &str, names: &str, present: &[bool]) {
-    let n = present.iter().filter(|p| **p).count();
-    if n != 1 {
-        report.push(
-            field,
-            format!("exactly one of {names}"),
-            format!("{n} given"),
+impl Validate for ScenarioInitial {
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.altitude_ft, &ranges::ALTITUDE_FT);
+        check!(r, within, self.heading_deg, &ranges::HEADING_DEG);
+        validate_initial_speed(r, "", self.mach, self.cas_kt, self.tas_kt);
+    }
+}
+
+impl Validate for ScenarioAutopilot {
+    fn validate(&self, r: &mut ValidationReport) {
+        exactly_one(
+            r,
+            "",
+            "cas_kt, mach",
+            &[self.cas_kt.is_some(), self.mach.is_some()],
         );
+        exactly_one(
+            r,
+            "",
+            "vertical_speed_fpm, altitude_ft",
+            &[
+                self.vertical_speed_fpm.is_some(),
+                self.altitude_ft.is_some(),
+            ],
+        );
+        for (name, value, range) in [
+            ("cas_kt", self.cas_kt, &ranges::CAS_KT),
+            ("mach", self.mach, &ranges::MACH),
+            (
+                "vertical_speed_fpm",
+                self.vertical_speed_fpm,
+                &ranges::VERTICAL_SPEED_FPM,
+            ),
+            ("altitude_ft", self.altitude_ft, &ranges::ALTITUDE_FT),
+            ("heading_deg", self.heading_deg, &ranges::HEADING_DEG),
+        ] {
+            if let Some(v) = value {
+                r.within(name, v, range);
+            }
+        }
+        r.check("gains", &self.gains);
     }
 }
 
 impl Validate for Scenario {
-    fn validate(&self, report: &mut ValidationReport) {
-        report.in_range("duration_s", self.duration_s, 0.0, 1.0e6);
-        report.in_range("dt_s", self.dt_s, 1e-4, 1.0);
-        report.in_range(
-            "output_interval_s",
-            self.output_interval_s,
-            self.dt_s,
-            1.0e6,
-        );
-        report.check("aircraft", &self.aircraft);
-        let i = &self.initial;
-        report.in_range("initial.altitude_ft", i.altitude_ft, 100.0, 45_000.0);
-        exactly_one(
-            report,
-            "initial",
-            "mach, cas_kt, tas_kt",
-            &[i.mach.is_some(), i.cas_kt.is_some(), i.tas_kt.is_some()],
-        );
-        let a = &self.autopilot;
-        exactly_one(
-            report,
-            "autopilot",
-            "cas_kt, mach",
-            &[a.cas_kt.is_some(), a.mach.is_some()],
-        );
-        exactly_one(
-            report,
-            "autopilot",
-            "vertical_speed_fpm, altitude_ft",
-            &[a.vertical_speed_fpm.is_some(), a.altitude_ft.is_some()],
-        );
-        report.check("autopilot.gains", &a.gains);
+    fn validate(&self, r: &mut ValidationReport) {
+        check!(r, within, self.duration_s, &ranges::DURATION_S);
+        let legacy = self.dt_s.is_some() || self.integrator.is_some() || self.atmosphere.is_some();
+        if self.sim.is_some() && legacy {
+            r.push(
+                "sim",
+                "either a [sim] table or the top-level dt_s, integrator, atmosphere",
+                "both",
+            );
+        }
+        let sim = self.sim_section();
+        let sim_field = if self.sim.is_some() { "sim" } else { "" };
+        r.check(sim_field, &sim);
+        validate_output_interval(r, self.output_interval_s, sim.dt_s);
+        r.check("aircraft", &self.aircraft);
+        r.check("initial", &self.initial);
+        r.check("autopilot", &self.autopilot);
     }
 }
 
 impl Scenario {
-    /// Settings of the run.
-    pub fn settings(&self) -> SimSettings {
-        // The seed atmosphere goes with the seed's cockpit CAS law (eq 3-7), as in `b707`.
-        let base = match self.atmosphere {
-            Some(AtmosphereModel::Seed000Fast) => SimSettings::seed000(),
-            _ => SimSettings::default(),
-        };
-        SimSettings {
-            dt_s: self.dt_s,
-            integrator: self.integrator.unwrap_or_default(),
-            ..base
-        }
+    /// The run's `[sim]` section: the table, or the older top-level fields with the
+    /// [`SimSection`] defaults for those left out.
+    pub fn sim_section(&self) -> SimSection {
+        self.sim.unwrap_or_else(|| {
+            let d = SimSection::default();
+            SimSection {
+                dt_s: self.dt_s.unwrap_or(d.dt_s),
+                integrator: self.integrator.unwrap_or(d.integrator),
+                atmosphere: self.atmosphere.unwrap_or(d.atmosphere),
+                airspeed_law: None,
+            }
+        })
     }
 
-    /// Environment of the run (calm; seed gravity with the seed atmosphere, else standard).
+    /// Settings of the run ([`SimSection::settings`]).
+    pub fn settings(&self) -> SimSettings {
+        self.sim_section().settings()
+    }
+
+    /// Environment of the run ([`SimSection::environment`]).
     pub fn environment(&self) -> Environment {
-        match self.atmosphere {
-            Some(AtmosphereModel::Seed000Fast) => Environment::seed000(),
-            Some(a) => Environment {
-                atmosphere: a,
-                ..Environment::default()
-            },
-            None => Environment::default(),
-        }
+        self.sim_section().environment()
     }
 
     /// Autopilot targets (SI).

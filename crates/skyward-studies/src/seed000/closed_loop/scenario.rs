@@ -18,7 +18,7 @@
 //! [controller] every ControllerConfig field (listing defaults)
 //! [autopilot] optional complete AutopilotGains set (SI; absent = the aircraft file's gains)
 //! [sim]       dt_s = 0.02, integrator = "rk4", atmosphere = {model = "seed000-fast"},
-//!             airspeed_law = "seed000-linear"
+//!             airspeed_law (default: follows the atmosphere)   (crate::scenario::SimSection)
 //! [random]    runs, seed, wind_error_kt, airspeed_noise_kt, position_noise_ft, pilot_delay_s,
 //!             weight_lb  (skyward-batch RandomInput tables)
 //! ```
@@ -34,13 +34,125 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 use skyward_aircraft::{Validate, ValidationReport};
-use skyward_atmos::AtmosphereModel;
+use skyward_data::{check, fmt_num, Range};
+
+use crate::scenario::{ranges, validate_initial_speed, validate_output_interval};
+
+/// Distance from the start to the waypoint, `[initial] distance_nmi`.
+pub const DISTANCE_NMI: Range = Range::new(1.0, 1_000.0, "nmi");
+/// `[waypoint] altitude_ft` (below the initial altitude too).
+pub const WAYPOINT_ALTITUDE_FT: Range = Range::new(0.0, 39_900.0, "ft");
+/// `[waypoint] cas_kt`.
+pub const WAYPOINT_CAS_KT: Range = Range::new(100.0, 399.0, "kt");
+/// `[waypoint] assigned_time_s`.
+pub const ASSIGNED_TIME_S: Range = Range::new(0.0, 100_000.0, "s");
+/// Along-track winds (+ tailwind).
+pub const ALONG_TRACK_KT: Range = Range::new(-300.0, 300.0, "kt");
+/// Wind-layer altitudes.
+pub const LAYER_ALTITUDE_FT: Range = Range::new(-1_000.0, 60_000.0, "ft");
+/// Wind-layer speeds.
+pub const LAYER_SPEED_KT: Range = Range::new(0.0, 300.0, "kt");
+/// Direction the wind blows from.
+pub const DIRECTION_DEG: Range = Range::new(0.0, 360.0, "deg");
+/// Position measurement bias and noise.
+pub const POSITION_BIAS_FT: Range = Range::new(-60_000.0, 60_000.0, "ft");
+/// Position measurement noise (sd).
+pub const POSITION_SD_FT: Range = Range::new(0.0, 60_000.0, "ft");
+/// Altitude measurement bias.
+pub const ALTITUDE_BIAS_FT: Range = Range::new(-5_000.0, 5_000.0, "ft");
+/// Altitude measurement noise (sd).
+pub const ALTITUDE_SD_FT: Range = Range::new(0.0, 5_000.0, "ft");
+/// Airspeed measurement bias.
+pub const AIRSPEED_BIAS_KT: Range = Range::new(-100.0, 100.0, "kt");
+/// Airspeed measurement noise (sd).
+pub const AIRSPEED_SD_KT: Range = Range::new(0.0, 100.0, "kt");
+/// Pilot reaction delay.
+pub const REACTION_DELAY_S: Range = Range::new(0.0, 5.0, "s");
+/// Pilot speed dead band.
+pub const DEAD_BAND_KT: Range = Range::new(0.0, 50.0, "kt");
+/// Pilot display update interval.
+pub const DISPLAY_INTERVAL_S: Range = Range::new(0.0, 10.0, "s");
+
+/// The physical ranges of the `[controller]` fields (their signs and the V_max > V_min
+/// relation are also checked by [`ControllerConfig::problems`]).
+struct ControllerRanges<'a>(&'a ControllerConfig);
+
+impl Validate for ControllerRanges<'_> {
+    fn validate(&self, r: &mut ValidationReport) {
+        let c = self.0;
+        check!(r, within, c.descent_cot_gamma, &Range::new(5.0, 60.0, ""));
+        check!(
+            r,
+            within,
+            c.decel_segment_ft,
+            &Range::new(0.0, 500_000.0, "ft")
+        );
+        check!(r, within, c.accel_ft_s2, &Range::new(0.1, 20.0, "ft/s²"));
+        check!(r, within, c.decel_ft_s2, &Range::new(0.1, 20.0, "ft/s²"));
+        check!(r, within, c.lookahead_s, &Range::new(1.0, 600.0, "s"));
+        check!(r, within, c.tolerance_ft, &Range::new(0.0, 20_000.0, "ft"));
+        check!(
+            r,
+            within,
+            c.reaction_distance_ft,
+            &Range::new(0.0, 50_000.0, "ft")
+        );
+        check!(r, within, c.command_exponent, &Range::new(0.5, 4.0, ""));
+        check!(
+            r,
+            within,
+            c.search_resolution_ft_s,
+            &Range::new(0.01, 100.0, "ft/s")
+        );
+        check!(r, within, c.update_rate_hz, &Range::new(0.1, 100.0, "Hz"));
+        check!(
+            r,
+            within,
+            c.max_descent_rate_ft_min,
+            &Range::new(500.0, 20_000.0, "ft/min")
+        );
+        check!(
+            r,
+            within,
+            c.cockpit_mach_above_ft,
+            &Range::new(0.0, 45_000.0, "ft")
+        );
+        let speed = Range::new(10.0, 2_500.0, "ft/s");
+        let slope = Range::new(-0.1, 0.1, "kt/ft");
+        for (name, value, range) in [
+            ("vmin_sl_ft_s", c.vmin_sl_ft_s, &speed),
+            ("vmin_slope_kt_per_ft", c.vmin_slope_kt_per_ft, &slope),
+            (
+                "vmax_breakpoint_ft",
+                c.vmax_breakpoint_ft,
+                &Range::new(0.0, 100_000.0, "ft"),
+            ),
+            ("vmax_at_breakpoint_ft_s", c.vmax_at_breakpoint_ft_s, &speed),
+            (
+                "vmax_slope_below_kt_per_ft",
+                c.vmax_slope_below_kt_per_ft,
+                &slope,
+            ),
+            (
+                "vmax_slope_above_kt_per_ft",
+                c.vmax_slope_above_kt_per_ft,
+                &slope,
+            ),
+            (
+                "search_max_passes",
+                c.search_max_passes.map(f64::from),
+                &Range::new(1.0, 1_000.0, "passes"),
+            ),
+        ] {
+            if let Some(v) = value {
+                r.within(name, v, range);
+            }
+        }
+    }
+}
 use skyward_batch::RandomInput;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_to_m, kt_to_m_s, nmi_to_m};
-use skyward_sim::{
-    AirspeedLaw, AutopilotGains, PilotImperfections, SimSettings, TrimSpeed, G_SEED000_M_S2,
-};
+use skyward_sim::{AutopilotGains, PilotImperfections, TrimSpeed};
 
 use crate::seed000::closed_loop::error::ClosedLoopError;
 use crate::seed000::closed_loop::setup::{
@@ -100,7 +212,7 @@ fn default_capture_ft() -> f64 {
 }
 
 /// `[aircraft]`: the same section as every scenario file's.
-pub use crate::seed000::fly::ScenarioAircraft as AircraftSection;
+pub use crate::scenario::AircraftRef as AircraftSection;
 
 /// `[initial]`: exactly one of `mach`, `cas_kt`, `tas_kt`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -222,31 +334,8 @@ impl Default for PilotSection {
     }
 }
 
-/// `[sim]`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SimSection {
-    /// Step, s (default 0.02).
-    pub dt_s: f64,
-    /// Integrator (default `"rk4"`).
-    pub integrator: IntegratorKind,
-    /// Atmosphere (default `{ model = "seed000-fast" }`, with the seed's 32.2 ft/s² gravity;
-    /// US 1976 uses standard gravity).
-    pub atmosphere: AtmosphereModel,
-    /// Cockpit CAS ↔ Mach law (default `"seed000-linear"`, eq 3-7).
-    pub airspeed_law: AirspeedLaw,
-}
-
-impl Default for SimSection {
-    fn default() -> Self {
-        Self {
-            dt_s: 0.02,
-            integrator: IntegratorKind::Rk4,
-            atmosphere: AtmosphereModel::Seed000Fast,
-            airspeed_law: AirspeedLaw::Seed000Linear,
-        }
-    }
-}
+/// `[sim]`: the section every scenario file shares ([`crate::scenario::SimSection`]).
+pub use crate::scenario::SimSection;
 
 /// `[random]`: inputs drawn once per Monte Carlo run (skyward-batch `RandomInput`).
 ///
@@ -299,54 +388,44 @@ fn layers_problems(report: &mut ValidationReport, field: &str, layers: &[LayerSe
     report.nested(field, |r| {
         for (i, l) in layers.iter().enumerate() {
             r.nested(&format!("[{i}]"), |r| {
-                r.in_range("altitude_ft", l.altitude_ft, -1_000.0, 60_000.0);
-                r.in_range("speed_kt", l.speed_kt, 0.0, 300.0);
-                r.finite("from_deg", l.from_deg);
+                r.within("altitude_ft", l.altitude_ft, &LAYER_ALTITUDE_FT);
+                r.within("speed_kt", l.speed_kt, &LAYER_SPEED_KT);
+                r.within("from_deg", l.from_deg, &DIRECTION_DEG);
             });
         }
-        let alts: Vec<f64> = layers.iter().map(|l| l.altitude_ft).collect();
-        r.strictly_increasing("altitude_ft", &alts);
+        // Ordering is reported at the offending layer, so the message carries its line.
+        for i in 1..layers.len() {
+            let (prev, this) = (layers[i - 1].altitude_ft, layers[i].altitude_ft);
+            if prev.is_finite() && this.is_finite() && this <= prev {
+                r.push(
+                    &format!("[{i}].altitude_ft"),
+                    "layer altitudes increasing",
+                    format!("{} after {}", fmt_num(this), fmt_num(prev)),
+                );
+            }
+        }
     });
 }
 
 impl Validate for NavScenario {
     fn validate(&self, r: &mut ValidationReport) {
-        r.in_range("output_interval_s", self.output_interval_s, 1e-3, 1e4);
+        validate_output_interval(r, self.output_interval_s, self.sim.dt_s);
         r.in_range(
             "altitude_capture_ft",
             self.altitude_capture_ft,
             0.0,
             2_000.0,
         );
-        if let Some(w) = self.aircraft.weight_lb {
-            r.in_range("aircraft.weight_lb", w, 50_000.0, 400_000.0);
-        }
+        r.check("aircraft", &self.aircraft);
         let i = &self.initial;
-        r.in_range("initial.altitude_ft", i.altitude_ft, 1_000.0, 45_000.0);
-        r.in_range("initial.distance_nmi", i.distance_nmi, 1.0, 1_000.0);
-        r.finite("initial.heading_deg", i.heading_deg);
-        let n = [i.mach.is_some(), i.cas_kt.is_some(), i.tas_kt.is_some()]
-            .iter()
-            .filter(|p| **p)
-            .count();
-        if n != 1 {
-            r.push(
-                "initial",
-                "exactly one of mach, cas_kt, tas_kt",
-                format!("{n} given"),
-            );
-        }
-        if let Some(m) = i.mach {
-            r.in_range("initial.mach", m, 0.1, 0.95);
-        }
-        if let Some(c) = i.cas_kt {
-            r.in_range("initial.cas_kt", c, 100.0, 450.0);
-        }
-        if let Some(t) = i.tas_kt {
-            r.in_range("initial.tas_kt", t, 100.0, 600.0);
-        }
+        r.nested("initial", |r| {
+            check!(r, within, i.altitude_ft, &ranges::ALTITUDE_FT);
+            check!(r, within, i.distance_nmi, &DISTANCE_NMI);
+            check!(r, within, i.heading_deg, &ranges::HEADING_DEG);
+        });
+        validate_initial_speed(r, "initial", i.mach, i.cas_kt, i.tas_kt);
         let w = &self.waypoint;
-        r.in_range("waypoint.altitude_ft", w.altitude_ft, 0.0, 39_900.0);
+        r.within("waypoint.altitude_ft", w.altitude_ft, &WAYPOINT_ALTITUDE_FT);
         if w.altitude_ft >= i.altitude_ft {
             r.push(
                 "waypoint.altitude_ft",
@@ -354,8 +433,12 @@ impl Validate for NavScenario {
                 w.altitude_ft.to_string(),
             );
         }
-        r.in_range("waypoint.cas_kt", w.cas_kt, 100.0, 399.0);
-        r.in_range("waypoint.assigned_time_s", w.assigned_time_s, 0.0, 1e5);
+        r.within("waypoint.cas_kt", w.cas_kt, &WAYPOINT_CAS_KT);
+        r.within(
+            "waypoint.assigned_time_s",
+            w.assigned_time_s,
+            &ASSIGNED_TIME_S,
+        );
         let wind = &self.wind;
         if wind.along_track_kt.is_some() && wind.layers.is_some() {
             r.push("wind", "at most one of along_track_kt, layers", "both");
@@ -368,10 +451,10 @@ impl Validate for NavScenario {
             );
         }
         if let Some(a) = wind.along_track_kt {
-            r.in_range("wind.along_track_kt", a, -300.0, 300.0);
+            r.within("wind.along_track_kt", a, &ALONG_TRACK_KT);
         }
         if let Some(a) = wind.forecast_along_track_kt {
-            r.in_range("wind.forecast_along_track_kt", a, -300.0, 300.0);
+            r.within("wind.forecast_along_track_kt", a, &ALONG_TRACK_KT);
         }
         if let Some(l) = &wind.layers {
             layers_problems(r, "wind.layers", l);
@@ -388,22 +471,46 @@ impl Validate for NavScenario {
             );
         }
         let e = &self.errors;
-        for (name, c) in [
-            ("errors.position_ft", e.position_ft),
-            ("errors.altitude_ft", e.altitude_ft),
-            ("errors.airspeed_kt", e.airspeed_kt),
+        for (name, c, bias, sd) in [
+            (
+                "errors.position_ft",
+                e.position_ft,
+                &POSITION_BIAS_FT,
+                &POSITION_SD_FT,
+            ),
+            (
+                "errors.altitude_ft",
+                e.altitude_ft,
+                &ALTITUDE_BIAS_FT,
+                &ALTITUDE_SD_FT,
+            ),
+            (
+                "errors.airspeed_kt",
+                e.airspeed_kt,
+                &AIRSPEED_BIAS_KT,
+                &AIRSPEED_SD_KT,
+            ),
         ] {
             r.nested(name, |r| {
-                r.finite("bias", c.bias);
-                r.non_negative("sd", c.sd);
+                r.within("bias", c.bias, bias);
+                r.within("sd", c.sd, sd);
             });
         }
         if let Some(p) = &self.pilot {
-            r.in_range("pilot.reaction_delay_s", p.reaction_delay_s, 0.0, 5.0);
-            r.non_negative("pilot.speed_dead_band_kt", p.speed_dead_band_kt);
-            r.in_range("pilot.display_interval_s", p.display_interval_s, 0.0, 10.0);
+            r.nested("pilot", |r| {
+                check!(r, within, p.reaction_delay_s, &REACTION_DELAY_S);
+                check!(r, within, p.speed_dead_band_kt, &DEAD_BAND_KT);
+                check!(r, within, p.display_interval_s, &DISPLAY_INTERVAL_S);
+            });
         }
-        for p in self.controller.problems() {
+        r.check("controller", &ControllerRanges(&self.controller));
+        // The relation the ranges cannot see: V_max above V_min at the breakpoint.
+        for p in self
+            .controller
+            .problems()
+            .into_iter()
+            .filter(|p| p.field == "vmax_at_breakpoint_ft_s")
+        {
             r.push(
                 &format!("controller.{}", p.field),
                 p.expected,
@@ -411,7 +518,7 @@ impl Validate for NavScenario {
             );
         }
         r.check("autopilot", &self.autopilot);
-        r.in_range("sim.dt_s", self.sim.dt_s, 1e-3, 0.2);
+        r.check("sim", &self.sim);
         let rs = &self.random;
         if let Some(n) = rs.runs {
             r.in_range("random.runs", n as f64, 1.0, 1e6);
@@ -508,7 +615,7 @@ impl NavScenario {
     pub fn setup(&self, scenario_dir: &Path) -> Result<ClosedLoopSetup, ClosedLoopError> {
         let aircraft = self.aircraft.load(scenario_dir)?;
         let i = &self.initial;
-        let speed = crate::seed000::fly::initial_speed(i.mach, i.cas_kt, i.tas_kt)
+        let speed = crate::scenario::initial_speed(i.mach, i.cas_kt, i.tas_kt)
             .unwrap_or(TrimSpeed::Mach(0.8));
         let initial = InitialCondition {
             altitude_m: ft_to_m(i.altitude_ft),
@@ -522,17 +629,10 @@ impl NavScenario {
             ata_s: self.waypoint.assigned_time_s,
         };
         let mut s = ClosedLoopSetup::seed000(aircraft, initial, waypoint);
-        s.atmosphere = self.sim.atmosphere;
-        s.gravity_m_s2 = match self.sim.atmosphere {
-            AtmosphereModel::Seed000Fast => G_SEED000_M_S2,
-            _ => skyward_core::units::G0_M_S2,
-        };
-        s.settings = SimSettings {
-            dt_s: self.sim.dt_s,
-            integrator: self.sim.integrator,
-            airspeed_law: self.sim.airspeed_law,
-            ..SimSettings::seed000()
-        };
+        let env = self.sim.environment();
+        s.atmosphere = env.atmosphere;
+        s.gravity_m_s2 = env.gravity_m_s2;
+        s.settings = self.sim.settings();
         if let Some(g) = self.autopilot {
             s.gains = g;
         }
