@@ -1071,7 +1071,12 @@ mod fuzz_binary {
                         after.split(':').take(2).all(|n| n.parse::<usize>().is_ok())
                     }
                 });
-                assert!(located && stderr.contains(".toml"), "{case}: {stderr}");
+                // An unreadable aircraft reference names the file it could not read.
+                let unreadable = stderr.contains("cannot read ");
+                assert!(
+                    (located && stderr.contains(".toml")) || unreadable,
+                    "{case}: {stderr}"
+                );
             }
             1 => {
                 let physical = ["trim", "alpha", "ground", "α", "atmosphere", "altitude"];
@@ -1090,7 +1095,7 @@ mod fuzz_binary {
         let d = dir();
         let short_fly = FLY.replace("duration_s = 600.0", "duration_s = 3.0");
         let mut codes = std::collections::BTreeMap::new();
-        for seed in 0..16u64 {
+        for seed in 0..48u64 {
             // An aircraft file, checked and flown for 3 s.
             let (aircraft, m) = mutate(B707, seed);
             let ac = d.join(format!("ac{seed}.toml"));
