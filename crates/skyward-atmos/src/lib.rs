@@ -19,6 +19,7 @@
 //! | eq 3-5 TAS = EAS/sqrt(σ) | [`airspeed::tas_from_eas`] |
 //! | eq 3-6 exact CAS–Mach, §6.3 | [`airspeed::mach_from_cas`], [`airspeed::cas_from_mach`] |
 //! | eq 3-7 linear CAS–Mach (M2IAS) | [`seed000::seed000_cas_from_mach_linear`] |
+//! | cockpit CAS ↔ Mach choice (eq 3-6 or eq 3-7) | [`AirspeedLaw`] |
 //! | FOURD S63WP linear IAS→Mach | [`seed000::seed000_nav_mach_from_ias_linear`] |
 //!
 //! ```
@@ -34,12 +35,14 @@
 #![warn(missing_docs)]
 
 pub mod airspeed;
+pub mod airspeed_law;
 mod error;
 mod model;
 pub mod seed000;
 pub mod us1976;
 
 pub use airspeed::Airspeeds;
+pub use airspeed_law::AirspeedLaw;
 pub use error::AtmosError;
 pub use model::AtmosphereModel;
 pub use us1976::us1976;

@@ -1,25 +1,34 @@
-//! Fixed-step ODE integrators behind one trait ([`FixedStep`]).
+//! Fixed-step ODE integrators behind one trait ([`FixedStep`]), over any [`OdeState`].
 //!
 //! * [`Euler`] — explicit Euler, 1st order.
-//! * [`AdamsBashforth2`] — the seed's "trapezoidal" rule, 2nd-order Adams–Bashforth
-//!   (seed 000 eq A-1-1, spec nav4d-707 §3.9).
+//! * [`AdamsBashforth2`] — classical 2nd-order Adams–Bashforth on the whole state (the seed's
+//!   "trapezoidal" rule, seed 000 eq A-1-1, spec nav4d-707 §3.9, applied to every component).
 //! * [`RungeKutta4`] — classical 4th-order Runge–Kutta (the default).
 //!
-//! The derivative closure is called at every stage with `(t_s, &x)` and may fail; the error is
-//! passed through unchanged and the integrator's history is left as before the failed step.
-//! No method allocates (states are moved or cloned; `Clone` of `f64`/`SVector` is a copy).
+//! The state need not be a vector: a struct with named fields (a 6-DOF state with a quaternion)
+//! implements [`OdeState`] with its own derivative type, and the integrators run on it directly
+//! (no packing into an array and out again). The derivative closure is called at every stage
+//! with `(t_s, &x)` and may fail; the error is passed through unchanged and the integrator's
+//! history is left as before the failed step. No method allocates (states are moved or cloned;
+//! `Clone` of `f64`/`SVector`/a struct of them is a copy).
 
 use nalgebra::{Quaternion, SVector};
 
-/// A state that fixed-step integrators can advance: returns self + h·dx.
+/// A state that fixed-step integrators can advance: `self + h·dx` for a time derivative `dx`.
 ///
-/// `dx` is a time derivative (state units per second) and `h` a time step in seconds.
+/// `dx` is in state units per second and `h` a time step in seconds. For vectors the
+/// derivative has the state's own type; for a struct state it is a struct of rates (a
+/// velocity for a position, a quaternion rate for a quaternion).
 pub trait OdeState: Clone {
-    /// Returns `self + h·dx`.
-    fn add_scaled(&self, dx: &Self, h: f64) -> Self;
+    /// The time derivative of the state (state units per second).
+    type Derivative: Clone;
+    /// Returns `self + h·dx`, component by component as `x + dx·h` (one rounding per product
+    /// and per sum, so integrators written on it do the same operations on every form).
+    fn add_scaled(&self, dx: &Self::Derivative, h: f64) -> Self;
 }
 
 impl OdeState for f64 {
+    type Derivative = f64;
     #[inline]
     fn add_scaled(&self, dx: &Self, h: f64) -> Self {
         self + h * dx
@@ -27,6 +36,7 @@ impl OdeState for f64 {
 }
 
 impl<const N: usize> OdeState for SVector<f64, N> {
+    type Derivative = Self;
     #[inline]
     fn add_scaled(&self, dx: &Self, h: f64) -> Self {
         self + dx * h
@@ -35,6 +45,7 @@ impl<const N: usize> OdeState for SVector<f64, N> {
 
 /// Component-wise; the result is not renormalised (see [`crate::quaternion::renormalize`]).
 impl OdeState for Quaternion<f64> {
+    type Derivative = Self;
     #[inline]
     fn add_scaled(&self, dx: &Self, h: f64) -> Self {
         self + dx * h
@@ -47,7 +58,7 @@ pub trait FixedStep<S: OdeState> {
     ///
     /// `t_s`, `dt_s` in seconds; `f` returns the time derivative of the state at `(t, x)`.
     /// Returns the state at `t_s + dt_s`, or the first error `f` returned.
-    fn step<E, F: FnMut(f64, &S) -> Result<S, E>>(
+    fn step<E, F: FnMut(f64, &S) -> Result<S::Derivative, E>>(
         &mut self,
         f: F,
         t_s: f64,
@@ -64,7 +75,8 @@ pub trait FixedStep<S: OdeState> {
 pub struct Euler;
 
 impl<S: OdeState> FixedStep<S> for Euler {
-    fn step<E, F: FnMut(f64, &S) -> Result<S, E>>(
+    #[inline]
+    fn step<E, F: FnMut(f64, &S) -> Result<S::Derivative, E>>(
         &mut self,
         mut f: F,
         t_s: f64,
@@ -93,12 +105,12 @@ impl<S: OdeState> FixedStep<S> for Euler {
 /// `reset` uses ẋ_{−1} = ẋ_0, i.e. it is an Euler step. The seed's listing instead starts the
 /// stored derivative at 0 (first step `x_1 = x_0 + 1.5·Δt·ẋ_0`); that is not reproduced.
 #[doc(alias = "trapezoidal")]
-#[derive(Debug, Clone, PartialEq)]
-pub struct AdamsBashforth2<S> {
-    previous_derivative: Option<S>,
+#[derive(Clone)]
+pub struct AdamsBashforth2<S: OdeState> {
+    previous_derivative: Option<S::Derivative>,
 }
 
-impl<S> AdamsBashforth2<S> {
+impl<S: OdeState> AdamsBashforth2<S> {
     /// A new integrator with no history.
     pub const fn new() -> Self {
         Self {
@@ -107,19 +119,40 @@ impl<S> AdamsBashforth2<S> {
     }
 
     /// The stored derivative ẋ_{n−1} of the previous step, if any.
-    pub fn previous_derivative(&self) -> Option<&S> {
+    pub fn previous_derivative(&self) -> Option<&S::Derivative> {
         self.previous_derivative.as_ref()
     }
 }
 
-impl<S> Default for AdamsBashforth2<S> {
+// By hand: a derive would bound `S`, not the stored `S::Derivative`.
+impl<S: OdeState> core::fmt::Debug for AdamsBashforth2<S>
+where
+    S::Derivative: core::fmt::Debug,
+{
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("AdamsBashforth2")
+            .field("previous_derivative", &self.previous_derivative)
+            .finish()
+    }
+}
+
+impl<S: OdeState> PartialEq for AdamsBashforth2<S>
+where
+    S::Derivative: PartialEq,
+{
+    fn eq(&self, other: &Self) -> bool {
+        self.previous_derivative == other.previous_derivative
+    }
+}
+
+impl<S: OdeState> Default for AdamsBashforth2<S> {
     fn default() -> Self {
         Self::new()
     }
 }
 
 impl<S: OdeState> FixedStep<S> for AdamsBashforth2<S> {
-    fn step<E, F: FnMut(f64, &S) -> Result<S, E>>(
+    fn step<E, F: FnMut(f64, &S) -> Result<S::Derivative, E>>(
         &mut self,
         mut f: F,
         t_s: f64,
@@ -145,23 +178,33 @@ impl<S: OdeState> FixedStep<S> for AdamsBashforth2<S> {
 pub struct RungeKutta4;
 
 impl<S: OdeState> FixedStep<S> for RungeKutta4 {
-    fn step<E, F: FnMut(f64, &S) -> Result<S, E>>(
+    #[inline]
+    fn step<E, F: FnMut(f64, &S) -> Result<S::Derivative, E>>(
         &mut self,
         mut f: F,
         t_s: f64,
         x: &S,
         dt_s: f64,
     ) -> Result<S, E> {
+        // Stage s evaluates at x + a_s·k_(s−1), t + a_s, and adds w_s·k_s to the running sum,
+        // which forms x + h/6·k1 + h/3·k2 + h/3·k3 + h/6·k4 left to right (the textbook
+        // `x.add_scaled(k1, h6).add_scaled(k2, 2·h6)…`, so the same values). One loop, not four
+        // written-out stages: with the derivative inlined, one copy of its code serves all four
+        // stages, and each k_s is dropped as soon as it is added.
         let h2 = 0.5 * dt_s;
-        let k1 = f(t_s, x)?;
-        let k2 = f(t_s + h2, &x.add_scaled(&k1, h2))?;
-        let k3 = f(t_s + h2, &x.add_scaled(&k2, h2))?;
-        let k4 = f(t_s + dt_s, &x.add_scaled(&k3, dt_s))?;
         let h6 = dt_s / 6.0;
-        Ok(x.add_scaled(&k1, h6)
-            .add_scaled(&k2, 2.0 * h6)
-            .add_scaled(&k3, 2.0 * h6)
-            .add_scaled(&k4, h6))
+        let a = [0.0, h2, h2, dt_s];
+        let w = [h6, 2.0 * h6, 2.0 * h6, h6];
+        let mut stage_x = x.clone();
+        let mut sum = x.clone();
+        for s in 0..4 {
+            let k = f(t_s + a[s], &stage_x)?;
+            sum = sum.add_scaled(&k, w[s]);
+            if s < 3 {
+                stage_x = x.add_scaled(&k, a[s + 1]);
+            }
+        }
+        Ok(sum)
     }
 
     fn reset(&mut self) {}
@@ -173,7 +216,8 @@ impl<S: OdeState> FixedStep<S> for RungeKutta4 {
 pub enum IntegratorKind {
     /// Explicit Euler ([`Euler`]).
     Euler,
-    /// Seed 000 "trapezoidal" rule, eq A-1-1 ([`AdamsBashforth2`]).
+    /// Second-order Adams–Bashforth on the whole state ([`AdamsBashforth2`]; the form of the
+    /// seed's eq A-1-1, which skyward-sim's seed scheme applies to rates and velocities only).
     Ab2,
     /// Classical Runge–Kutta 4 ([`RungeKutta4`]).
     #[default]
@@ -181,8 +225,8 @@ pub enum IntegratorKind {
 }
 
 /// An integrator chosen at run time from an [`IntegratorKind`].
-#[derive(Debug, Clone, PartialEq)]
-pub enum Integrator<S> {
+#[derive(Clone)]
+pub enum Integrator<S: OdeState> {
     /// Explicit Euler.
     Euler(Euler),
     /// Second-order Adams–Bashforth (seed 000 eq A-1-1).
@@ -191,7 +235,7 @@ pub enum Integrator<S> {
     Rk4(RungeKutta4),
 }
 
-impl<S> Integrator<S> {
+impl<S: OdeState> Integrator<S> {
     /// A fresh integrator (no history) of the given kind.
     pub const fn new(kind: IntegratorKind) -> Self {
         match kind {
@@ -211,7 +255,33 @@ impl<S> Integrator<S> {
     }
 }
 
-impl<S> Default for Integrator<S> {
+impl<S: OdeState> core::fmt::Debug for Integrator<S>
+where
+    S::Derivative: core::fmt::Debug,
+{
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::Euler(i) => f.debug_tuple("Euler").field(i).finish(),
+            Self::Ab2(i) => f.debug_tuple("Ab2").field(i).finish(),
+            Self::Rk4(i) => f.debug_tuple("Rk4").field(i).finish(),
+        }
+    }
+}
+
+impl<S: OdeState> PartialEq for Integrator<S>
+where
+    S::Derivative: PartialEq,
+{
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Self::Euler(_), Self::Euler(_)) | (Self::Rk4(_), Self::Rk4(_)) => true,
+            (Self::Ab2(a), Self::Ab2(b)) => a == b,
+            _ => false,
+        }
+    }
+}
+
+impl<S: OdeState> Default for Integrator<S> {
     fn default() -> Self {
         Self::new(IntegratorKind::default())
     }
@@ -219,7 +289,7 @@ impl<S> Default for Integrator<S> {
 
 impl<S: OdeState> FixedStep<S> for Integrator<S> {
     #[inline]
-    fn step<E, F: FnMut(f64, &S) -> Result<S, E>>(
+    fn step<E, F: FnMut(f64, &S) -> Result<S::Derivative, E>>(
         &mut self,
         f: F,
         t_s: f64,
@@ -296,6 +366,84 @@ mod tests {
             assert_eq!(Integrator::<f64>::new(kind).kind(), kind);
         }
         assert_eq!(IntegratorKind::default(), IntegratorKind::Rk4);
+    }
+
+    /// A struct state (position and velocity) with its own derivative type.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct Body {
+        x_m: f64,
+        v_m_s: f64,
+    }
+
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct BodyRate {
+        v_m_s: f64,
+        a_m_s2: f64,
+    }
+
+    impl OdeState for Body {
+        type Derivative = BodyRate;
+        fn add_scaled(&self, d: &BodyRate, h: f64) -> Self {
+            Self {
+                x_m: self.x_m + d.v_m_s * h,
+                v_m_s: self.v_m_s + d.a_m_s2 * h,
+            }
+        }
+    }
+
+    #[test]
+    fn struct_state_matches_packed_vector_bit_for_bit() {
+        // Harmonic oscillator with damping, t-dependent forcing: every integrator gives the
+        // struct state exactly the values of the packed 2-vector.
+        let fv = |t: f64, x: &SVector<f64, 2>| {
+            Ok::<_, Infallible>(SVector::<f64, 2>::new(x[1], -x[0] - 0.1 * x[1] + t.sin()))
+        };
+        let fs = |t: f64, x: &Body| {
+            Ok::<_, Infallible>(BodyRate {
+                v_m_s: x.v_m_s,
+                a_m_s2: -x.x_m - 0.1 * x.v_m_s + t.sin(),
+            })
+        };
+        for kind in [
+            IntegratorKind::Euler,
+            IntegratorKind::Ab2,
+            IntegratorKind::Rk4,
+        ] {
+            let mut iv = Integrator::<SVector<f64, 2>>::new(kind);
+            let mut is = Integrator::<Body>::new(kind);
+            let mut xv = SVector::<f64, 2>::new(1.0, 0.25);
+            let mut xs = Body {
+                x_m: 1.0,
+                v_m_s: 0.25,
+            };
+            for n in 0..100 {
+                let t = n as f64 * 0.05;
+                xv = iv.step(fv, t, &xv, 0.05).unwrap();
+                xs = is.step(fs, t, &xs, 0.05).unwrap();
+                assert_eq!((xs.x_m, xs.v_m_s), (xv[0], xv[1]), "{kind:?} step {n}");
+            }
+        }
+    }
+
+    #[test]
+    fn rk4_is_the_textbook_combination() {
+        // k1…k4 by hand for ẋ = t·x, x(0) = 1, h = 0.2, combined as
+        // x + h/6·k1 + h/3·k2 + h/3·k3 + h/6·k4 (left to right).
+        let f = |t: f64, x: &f64| Ok::<_, Infallible>(t * x);
+        let h = 0.2;
+        let k1 = 0.0 * 1.0;
+        let k2 = 0.1 * (1.0 + 0.1 * k1);
+        let k3 = 0.1 * (1.0 + 0.1 * k2);
+        let k4 = 0.2 * (1.0 + h * k3);
+        let h6 = h / 6.0;
+        let expected = 1.0f64
+            .add_scaled(&k1, h6)
+            .add_scaled(&k2, 2.0 * h6)
+            .add_scaled(&k3, 2.0 * h6)
+            .add_scaled(&k4, h6);
+        assert_eq!(RungeKutta4.step(f, 0.0, &1.0, h).unwrap(), expected);
+        // And close to the exact e^{h²/2}.
+        assert!((expected - (h * h / 2.0f64).exp()).abs() < 1e-7);
     }
 
     #[test]

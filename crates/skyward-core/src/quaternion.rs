@@ -124,6 +124,34 @@ pub fn quat_step_exact(
     UnitQuaternion::new_unchecked(p * (0.5 * (3.0 - p.norm_squared())))
 }
 
+/// `v_ned = q ⊗ (0, v_body) ⊗ q*` for an attitude quaternion `q` that may be slightly off unit
+/// length (an RK stage): nalgebra's `UnitQuaternion * Vector3` with nalgebra's operations in
+/// nalgebra's order (t = 2·u × v; v' = w·t + u × t + v, so the same values), always inlined.
+#[inline(always)]
+pub fn rotate_body_to_ned(q: &Quaternion<f64>, v_body: &Vector3<f64>) -> Vector3<f64> {
+    let u = q.vector();
+    let t = u.cross(v_body) * 2.0;
+    let c = u.cross(&t);
+    t * q.w + c + v_body
+}
+
+/// Gravity (0, 0, g) NED in body axes, C_body←NED·(0, 0, g), m/s² for `g` in m/s², for the
+/// attitude quaternion `q`: nalgebra's inverse rotation written out for a vector along z (the
+/// same operations without the products with the zero components: the same values for finite
+/// input, up to signs of zero).
+#[inline(always)]
+pub fn gravity_body_m_s2(q: &Quaternion<f64>, g_m_s2: f64) -> Vector3<f64> {
+    // Inverse rotation: vector part u = −(q1, q2, q3); t = 2·u × (0, 0, g);
+    // result = (0, 0, g) + w·t + u × t.
+    let (w, ux, uy, uz) = (q.w, -q.i, -q.j, -q.k);
+    let tx = (uy * g_m_s2) * 2.0;
+    let ty = -(ux * g_m_s2) * 2.0;
+    let cx = -(uz * ty);
+    let cy = uz * tx;
+    let cz = ux * ty - uy * tx;
+    Vector3::new(w * tx + cx, w * ty + cy, g_m_s2 + cz)
+}
+
 /// Normalises a quaternion to unit length, e.g. after integrating [`quat_derivative`].
 ///
 /// Returns `None` if the norm is zero, subnormal or not finite (no attitude can be recovered).
@@ -171,6 +199,25 @@ mod tests {
             assert!((a.pitch_rad - b.pitch_rad).abs() < 1e-12, "{a:?} {b:?}");
             assert!((a.yaw_rad - b.yaw_rad).abs() < 1e-12, "{a:?} {b:?}");
         }
+    }
+
+    #[test]
+    fn rotate_helpers_equal_nalgebra_bit_for_bit() {
+        for (r, p, y) in [(0.3, -0.2, 1.1), (-2.0, 1.2, -3.0), (0.0, 0.0, 0.0)] {
+            let q = quat_from_euler(&EulerAngles::new(r, p, y));
+            let v = Vector3::new(230.0, -4.5, 12.25);
+            assert_eq!(rotate_body_to_ned(q.quaternion(), &v), q * v);
+            let g = q.inverse() * Vector3::new(0.0, 0.0, 9.81456);
+            let mine = gravity_body_m_s2(q.quaternion(), 9.81456);
+            for i in 0..3 {
+                // Equal values (signs of zero aside).
+                assert!(mine[i] == g[i], "{mine:?} {g:?}");
+            }
+        }
+        // Pitch 90° nose up: gravity points along −x body, magnitude g.
+        let up = quat_from_euler(&EulerAngles::new(0.0, FRAC_PI_2, 0.0));
+        let g = gravity_body_m_s2(up.quaternion(), 9.8);
+        assert!((g - Vector3::new(-9.8, 0.0, 0.0)).norm() < 1e-12);
     }
 
     #[test]

@@ -1,11 +1,10 @@
 //! Benchmarks of the 6-DOF step and trim (style §7).
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::ft_to_m;
 use skyward_sim::*;
 use std::hint::black_box;
 
-fn setup(integrator: IntegratorKind) -> (Simulation<JetTransportSim>, Controls) {
+fn setup(integrator: StepScheme) -> (Simulation<SixDof<JetTransportSim>>, Controls) {
     let ac = JetTransportSim::b707_320b().unwrap();
     let env = Environment::seed000();
     let settings = SimSettings {
@@ -20,7 +19,7 @@ fn setup(integrator: IntegratorKind) -> (Simulation<JetTransportSim>, Controls) 
     )
     .unwrap();
     (
-        Simulation::new(ac, env, settings, t.state, 0.0).unwrap(),
+        Simulation::new(ac, env, settings, t.state, t.controls).unwrap(),
         t.controls,
     )
 }
@@ -29,8 +28,8 @@ fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
     g.throughput(Throughput::Elements(1));
     for (name, kind) in [
-        ("step_6dof_707_rk4", IntegratorKind::Rk4),
-        ("step_6dof_707_ab2", IntegratorKind::Ab2),
+        ("step_6dof_707_rk4", StepScheme::Rk4),
+        ("step_6dof_707_ab2", StepScheme::Seed000),
     ] {
         let (mut sim, u) = setup(kind);
         let start = sim.state;
@@ -49,8 +48,8 @@ fn step(c: &mut Criterion) {
     g.sample_size(10);
     g.throughput(Throughput::Elements(180_000));
     for (name, kind) in [
-        ("one_hour_flight_50hz", IntegratorKind::Rk4),
-        ("one_hour_flight_50hz_ab2", IntegratorKind::Ab2),
+        ("one_hour_flight_50hz", StepScheme::Rk4),
+        ("one_hour_flight_50hz_ab2", StepScheme::Seed000),
     ] {
         g.bench_function(name, |b| {
             b.iter(|| {

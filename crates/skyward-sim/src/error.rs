@@ -4,10 +4,13 @@ use skyward_atmos::AtmosError;
 
 use crate::trim::TrimFailure;
 
-/// A stage of the simulation step (spec nav4d-707 §3.10; see [`crate::step`]).
+/// A stage of the simulation step that can produce a non-finite value (spec nav4d-707 §3.10;
+/// the numbering of [`crate::step`], ARCHITECTURE.md and the crate docs). Stage 7, the checks,
+/// reports through its own variants ([`SimError::GroundContact`],
+/// [`SimError::AlphaOutOfRange`]) and, for a non-finite state, as [`Stage::Integrate`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
-    /// 1 — control processing (limits, spoiler blow-down, flap travel).
+    /// 1 — controls: processing (limits, spoiler blow-down, flap travel) and hold.
     Controls,
     /// 2 — atmosphere lookup.
     Atmosphere,
@@ -15,9 +18,9 @@ pub enum Stage {
     Airflow,
     /// 4 — aerodynamic and thrust loads, body axes.
     Loads,
-    /// 5 — rigid-body equations of motion.
+    /// 5 — rigid body: the equations of motion.
     Eom,
-    /// 6 — integration (state after the step).
+    /// 6 — integration (the state after the step, as stage 7 checks it).
     Integrate,
 }
 

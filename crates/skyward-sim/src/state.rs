@@ -1,12 +1,11 @@
-//! The 6-DOF state as a plain struct ([`AircraftState`]) and its packed form for the
-//! integrators ([`StateVector`]).
+//! The 6-DOF state as a plain struct ([`AircraftState`]) and its time derivative
+//! ([`StateDerivative`]); the integrators of `skyward_core::integrator` run on them directly
+//! through [`OdeState`] (no packed vector).
 
-use nalgebra::{Quaternion, SVector, UnitQuaternion, Vector3};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use skyward_core::integrator::OdeState;
 use skyward_core::quaternion::{dcm_from_quat, euler_from_quat, quat_from_euler};
 use skyward_core::rotation::EulerAngles;
-
-/// Packed state for the integrators: `[n, e, d, u, v, w, p, q, r, q0, q1, q2, q3]`.
-pub type StateVector = SVector<f64, 13>;
 
 /// Rigid-body state on a flat, non-rotating earth (spec §3.1, with a quaternion for attitude
 /// instead of the seed's sine/cosine pairs of §3.7).
@@ -55,30 +54,6 @@ impl AircraftState {
         self.attitude * self.velocity_body_m_s
     }
 
-    /// Packs into the integrator vector.
-    #[inline]
-    pub fn to_vector(&self) -> StateVector {
-        let p = &self.position_ned_m;
-        let v = &self.velocity_body_m_s;
-        let w = &self.omega_body_rad_s;
-        let q = self.attitude.quaternion();
-        StateVector::from([
-            p.x, p.y, p.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.i, q.j, q.k,
-        ])
-    }
-
-    /// Unpacks an integrator vector; the quaternion is taken as is (call
-    /// [`AircraftState::renormalized`] after a step).
-    #[inline]
-    pub fn from_vector(x: &StateVector) -> Self {
-        Self {
-            position_ned_m: Vector3::new(x[0], x[1], x[2]),
-            velocity_body_m_s: Vector3::new(x[3], x[4], x[5]),
-            omega_body_rad_s: Vector3::new(x[6], x[7], x[8]),
-            attitude: UnitQuaternion::new_unchecked(Quaternion::new(x[9], x[10], x[11], x[12])),
-        }
-    }
-
     /// The same state with a unit quaternion (renormalisation policy: once per step).
     /// Returns `None` if the quaternion is degenerate (zero or non-finite).
     #[inline]
@@ -114,16 +89,20 @@ pub struct StateDerivative {
     pub attitude_dot: Quaternion<f64>,
 }
 
-impl StateDerivative {
-    /// Packs into the integrator vector layout.
-    #[inline]
-    pub fn to_vector(&self) -> StateVector {
-        let p = &self.velocity_ned_m_s;
-        let v = &self.accel_body_m_s2;
-        let w = &self.omega_dot_body_rad_s2;
-        let q = &self.attitude_dot;
-        StateVector::from([
-            p.x, p.y, p.z, v.x, v.y, v.z, w.x, w.y, w.z, q.w, q.i, q.j, q.k,
-        ])
+/// `x + h·ẋ` field by field (`x + ẋ·h` per component; the quaternion is not renormalised:
+/// the step renormalises once, after the integrator).
+impl OdeState for AircraftState {
+    type Derivative = StateDerivative;
+
+    #[inline(always)]
+    fn add_scaled(&self, d: &StateDerivative, h: f64) -> Self {
+        Self {
+            position_ned_m: self.position_ned_m + d.velocity_ned_m_s * h,
+            velocity_body_m_s: self.velocity_body_m_s + d.accel_body_m_s2 * h,
+            omega_body_rad_s: self.omega_body_rad_s + d.omega_dot_body_rad_s2 * h,
+            attitude: UnitQuaternion::new_unchecked(
+                self.attitude.quaternion() + d.attitude_dot * h,
+            ),
+        }
     }
 }

@@ -12,10 +12,12 @@ use skyward_core::units::{m_s_to_kt, m_to_ft};
 
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::{AircraftModel, Controls};
+use crate::model::FlightEnvelope;
+use crate::models::jet_transport::{Controls, TransportModel};
 use crate::rigid_body::MassProperties;
+use crate::six_dof::{evaluate, DerivativeContext};
 use crate::state::AircraftState;
-use crate::step::{air_at, evaluate, DerivativeContext, SimSettings};
+use crate::step::{air_at, SimSettings};
 
 /// Airspeed of a trim point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -186,7 +188,7 @@ enum Effort {
     None,
 }
 
-struct Problem<'a, M: AircraftModel> {
+struct Problem<'a, M: TransportModel> {
     ctx: DerivativeContext<'a, M>,
     req: &'a TrimRequest,
     tas_m_s: f64,
@@ -200,10 +202,10 @@ struct Problem<'a, M: AircraftModel> {
 /// Unknown vector: [α, δe, effort, δa, δr, turn].
 type X = SVector<f64, 6>;
 
-impl<M: AircraftModel> Problem<'_, M> {
+impl<M: TransportModel> Problem<'_, M> {
     fn bounds(&self) -> ([f64; 6], [f64; 6]) {
         let l = self.ctx.model.control_limits();
-        let (amin, amax) = self.ctx.model.alpha_range_rad();
+        let (amin, amax) = self.ctx.model.envelope().alpha_range_rad();
         let (elo, ehi) = match self.effort {
             Effort::Throttle => (0.0, 1.0),
             Effort::Spoiler => (0.0, self.spoiler_max_rad),
@@ -370,7 +372,7 @@ impl<M: AircraftModel> Problem<'_, M> {
 /// [`SimError::Trim`] naming the residual that remains and the control at its limit (its
 /// Display is a sentence such as "cannot trim: throttle at its limit 1.000 (max thrust) and u̇
 /// residual −0.31 m/s² remains; …"); atmosphere errors for altitudes out of range.
-pub fn trim<M: AircraftModel>(
+pub fn trim<M: TransportModel>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -414,7 +416,7 @@ pub fn trim<M: AircraftModel>(
         tas_m_s,
         effort,
         fixed_throttle,
-        spoiler_max_rad: model.spoiler_limit_rad(cas_m_s),
+        spoiler_max_rad: model.envelope().speed_brake_max_rad(cas_m_s),
         lateral: req.turn != TrimTurn::WingsLevel,
         g: env.gravity_m_s2,
     };
@@ -521,7 +523,7 @@ pub fn trim<M: AircraftModel>(
         elevator_rad: controls.elevator_rad,
         throttle_norm: controls.throttle_norm,
         spoiler_rad: controls.spoiler_rad,
-        thrust_n: e.loads.thrust_n,
+        thrust_n: e.loads.thrust_force_body_n.x,
         drag_n: e.loads.drag_n,
         lift_n: e.loads.lift_n,
         tas_m_s,
@@ -538,7 +540,7 @@ pub fn trim<M: AircraftModel>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::b707::JetTransportSim;
+    use crate::models::jet_transport::JetTransportSim;
     use skyward_core::units::{ft_to_m, kt_to_m_s};
 
     fn check(req: TrimRequest) -> TrimResult {

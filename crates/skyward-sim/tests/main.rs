@@ -3,7 +3,6 @@
 
 use nalgebra::Vector3;
 use skyward_atmos::AirData;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::rotation::EulerAngles;
 use skyward_core::units::{ft_to_m, m_s_to_kt, m_to_nmi};
 use skyward_sim::runs::{climb, decel, fly, vmax};
@@ -140,6 +139,9 @@ fn val_seed000_vmax_near_mach_086() {
 struct LiftOnly;
 
 impl AircraftModel for LiftOnly {
+    type Controls = Controls;
+    type HeldControls = Controls;
+    type Envelope = Self;
     fn mass_kg(&self) -> f64 {
         100_000.0
     }
@@ -151,27 +153,22 @@ impl AircraftModel for LiftOnly {
             ixz_kg_m2: 5.0e5,
         }
     }
-    type HeldControls = Controls;
+    fn envelope(&self) -> &Self {
+        self
+    }
+    fn process_controls(&self, command: &Controls, _a: &Controls, _c: f64, _dt: f64) -> Controls {
+        *command
+    }
     fn hold_controls(&self, controls: &Controls) -> Controls {
         *controls
     }
     fn loads_held(&self, flow: &Airflow, _air: &AirData, _c: &Controls) -> BodyLoads {
         let lift = flow.qbar_pa * 280.0 * 5.0 * (flow.alpha_rad + 0.02);
-        BodyLoads::from_wind_forces(flow, lift, 0.0, 0.0, Vector3::zeros(), 0.0)
+        BodyLoads::from_wind_forces(flow, lift, 0.0, 0.0, Vector3::zeros(), &Thrust::NONE)
     }
-    fn control_limits(&self) -> ControlLimits {
-        ControlLimits {
-            elevator_min_rad: -0.4,
-            elevator_max_rad: 0.4,
-            aileron_max_rad: 0.3,
-            rudder_max_rad: 0.4,
-            flap_max_rad: 0.0,
-            flap_rate_rad_s: 0.0,
-        }
-    }
-    fn spoiler_limit_rad(&self, _cas_m_s: f64) -> f64 {
-        0.0
-    }
+}
+
+impl FlightEnvelope for LiftOnly {
     fn alpha_range_rad(&self) -> (f64, f64) {
         (-1.5, 1.5)
     }
@@ -180,12 +177,13 @@ impl AircraftModel for LiftOnly {
     }
 }
 
-fn energy_j(sim: &Simulation<LiftOnly>) -> f64 {
+fn energy_j(sim: &Simulation<SixDof<LiftOnly>>) -> f64 {
     let x = &sim.state;
-    let i = sim.mass.tensor_kg_m2;
-    0.5 * sim.mass.mass_kg * x.velocity_body_m_s.norm_squared()
+    let mass = sim.mass();
+    let i = mass.tensor_kg_m2;
+    0.5 * mass.mass_kg * x.velocity_body_m_s.norm_squared()
         + 0.5 * x.omega_body_rad_s.dot(&(i * x.omega_body_rad_s))
-        + sim.mass.mass_kg * sim.env.gravity_m_s2 * x.altitude_m()
+        + mass.mass_kg * sim.env().gravity_m_s2 * x.altitude_m()
 }
 
 #[test]
@@ -201,7 +199,7 @@ fn energy_conserved_without_thrust_and_drag_rk4_50hz_100s() {
         Environment::default(),
         SimSettings::default(),
         state,
-        0.0,
+        Controls::default(),
     )
     .unwrap();
     let e0 = energy_j(&sim);
@@ -228,25 +226,29 @@ fn quaternion_norm_after_a_million_steps() {
     };
     struct Free;
     impl AircraftModel for Free {
+        type Controls = Controls;
+        type HeldControls = Controls;
+        type Envelope = Self;
         fn mass_kg(&self) -> f64 {
             1.0e5
         }
         fn inertia(&self) -> Inertia {
             LiftOnly.inertia()
         }
-        type HeldControls = Controls;
+        fn envelope(&self) -> &Self {
+            self
+        }
+        fn process_controls(&self, c: &Controls, _a: &Controls, _v: f64, _dt: f64) -> Controls {
+            *c
+        }
         fn hold_controls(&self, controls: &Controls) -> Controls {
             *controls
         }
         fn loads_held(&self, _f: &Airflow, _a: &AirData, _c: &Controls) -> BodyLoads {
             BodyLoads::default()
         }
-        fn control_limits(&self) -> ControlLimits {
-            LiftOnly.control_limits()
-        }
-        fn spoiler_limit_rad(&self, _c: f64) -> f64 {
-            0.0
-        }
+    }
+    impl FlightEnvelope for Free {
         fn alpha_range_rad(&self) -> (f64, f64) {
             (-4.0, 4.0)
         }
@@ -257,7 +259,14 @@ fn quaternion_norm_after_a_million_steps() {
     // Altitude must stay inside the atmosphere range: use 10 km.
     let mut state = state;
     state.position_ned_m.z = -10_000.0;
-    let mut sim = Simulation::new(Free, env, SimSettings::default(), state, 0.0).unwrap();
+    let mut sim = Simulation::new(
+        Free,
+        env,
+        SimSettings::default(),
+        state,
+        Controls::default(),
+    )
+    .unwrap();
     for _ in 0..1_000_000 {
         sim.step(&Controls::default(), 0.0).unwrap();
     }
@@ -268,7 +277,7 @@ fn quaternion_norm_after_a_million_steps() {
 
 #[test]
 fn free_flight_trimmed_start_stays_trimmed_60s() {
-    for integrator in [IntegratorKind::Rk4, IntegratorKind::Ab2] {
+    for integrator in [StepScheme::Rk4, StepScheme::Seed000] {
         let ac = b707(225_000.0);
         let env = Environment::seed000();
         let settings = SimSettings {
@@ -282,7 +291,7 @@ fn free_flight_trimmed_start_stays_trimmed_60s() {
             &TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0),
         )
         .unwrap();
-        let mut sim = Simulation::new(ac, env, settings, t.state, 0.0).unwrap();
+        let mut sim = Simulation::new(ac, env, settings, t.state, t.controls).unwrap();
         for _ in 0..3_000 {
             sim.step(&t.controls, 0.0).unwrap();
         }
@@ -370,7 +379,9 @@ fn control_measurements_equal_full_ones_but_for_the_report_fields() {
                         yaw_rad: 1.2,
                     },
                 );
-                let sim = Simulation::new(b707(225_000.0), env, settings, state, 0.0).unwrap();
+                let sim =
+                    Simulation::new(b707(225_000.0), env, settings, state, Controls::default())
+                        .unwrap();
                 let full = sim.measurements().unwrap();
                 let lean = sim.control_measurements().unwrap();
                 assert!(lean.ground_speed_m_s.is_nan());

@@ -72,33 +72,39 @@ pub struct ControlLimits {
 
 impl ControlLimits {
     /// Elevator clamped to `[elevator_min_rad, elevator_max_rad]`, rad.
+    #[inline]
     pub fn clamp_elevator_rad(&self, elevator_rad: f64) -> f64 {
         elevator_rad.clamp(self.elevator_min_rad, self.elevator_max_rad)
     }
 
     /// Aileron clamped to ±`aileron_max_rad`, rad.
+    #[inline]
     pub fn clamp_aileron_rad(&self, aileron_rad: f64) -> f64 {
         aileron_rad.clamp(-self.aileron_max_rad, self.aileron_max_rad)
     }
 
     /// Rudder clamped to ±`rudder_max_rad`, rad.
+    #[inline]
     pub fn clamp_rudder_rad(&self, rudder_rad: f64) -> f64 {
         rudder_rad.clamp(-self.rudder_max_rad, self.rudder_max_rad)
     }
 
     /// Flap clamped to `[0, flap_max_rad]`, rad.
+    #[inline]
     pub fn clamp_flap_rad(&self, flap_rad: f64) -> f64 {
         flap_rad.clamp(0.0, self.flap_max_rad)
     }
 
     /// Spoiler clamped to `[0, δB,max(CAS)]`, rad, with the blow-down limit of eq 2-18 at
     /// calibrated airspeed `cas_m_s` (m/s).
+    #[inline]
     pub fn clamp_spoiler_rad(&self, spoiler_rad: f64, cas_m_s: f64) -> f64 {
         spoiler_rad.clamp(0.0, self.spoiler.max_spoiler_rad(cas_m_s))
     }
 
     /// All five deflections clamped (spoiler at calibrated airspeed `cas_m_s`, m/s).
     /// The flap is only range-clamped; use [`ControlLimits::flap_step_rad`] for its travel.
+    #[inline]
     pub fn clamp(&self, d: &ControlDeflections, cas_m_s: f64) -> ControlDeflections {
         ControlDeflections {
             elevator_rad: self.clamp_elevator_rad(d.elevator_rad),
@@ -112,6 +118,7 @@ impl ControlLimits {
     /// Flap position after `dt_s` seconds moving from `flap_rad` toward `commanded_rad` at
     /// `flap_rate_rad_s` (listing VCD1: the lever commands a position, the flap follows at
     /// 50°/30 s). Result clamped to `[0, flap_max_rad]`, rad.
+    #[inline]
     pub fn flap_step_rad(&self, flap_rad: f64, commanded_rad: f64, dt_s: f64) -> f64 {
         let target = self.clamp_flap_rad(commanded_rad);
         let max_step = self.flap_rate_rad_s * dt_s.max(0.0);

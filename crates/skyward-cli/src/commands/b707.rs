@@ -7,7 +7,6 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Subcommand, ValueEnum};
 use serde_json::{json, Value};
 use skyward_atmos::AtmosphereModel;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{
     deg_to_rad, ft_to_m, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, n_to_lbf,
     rad_to_deg,
@@ -17,8 +16,8 @@ use skyward_sim::runs::decel::{level_idle_deceleration, table_5_1_cases, DecelCa
 use skyward_sim::runs::fly::{fly, Scenario};
 use skyward_sim::runs::vmax::level_max_speed;
 use skyward_sim::{
-    trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
-    TrimSpeed, TrimTurn,
+    trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, StepScheme,
+    TrimRequest, TrimSpeed, TrimTurn,
 };
 
 use crate::args::finite_f64;
@@ -240,9 +239,9 @@ fn setup(
     };
     settings.dt_s = m.dt_s;
     settings.integrator = match m.integrator {
-        IntegratorArg::Rk4 => IntegratorKind::Rk4,
-        IntegratorArg::Ab2 => IntegratorKind::Ab2,
-        IntegratorArg::Euler => IntegratorKind::Euler,
+        IntegratorArg::Rk4 => StepScheme::Rk4,
+        IntegratorArg::Ab2 => StepScheme::Seed000,
+        IntegratorArg::Euler => StepScheme::Euler,
     };
     Ok((model, env, settings))
 }

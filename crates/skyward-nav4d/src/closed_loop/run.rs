@@ -19,8 +19,8 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::Serialize;
 use skyward_atmos::seed000::seed000_cas_from_mach_linear;
 use skyward_sim::{
-    trim, AirspeedLaw, Autopilot, AutopilotTargets, Controls, JetTransportSim, Measurements,
-    PilotModel, SimError, Simulation, SpeedTarget, TrimRequest, VerticalTarget,
+    trim, AirspeedLaw, Autopilot, AutopilotTargets, JetTransportSim, Measurements, Pilot,
+    PilotModel, SimError, Simulation, SixDof, SpeedTarget, TrimRequest, VerticalTarget,
 };
 
 use crate::arrival_window::WindowStage;
@@ -135,27 +135,6 @@ impl ClosedLoopRun {
     }
 }
 
-/// The autopilot, bare or inside the pilot model.
-enum Flyer {
-    Auto(Box<Autopilot>),
-    Pilot(Box<PilotModel>),
-}
-
-impl Flyer {
-    fn update(
-        &mut self,
-        m: &Measurements,
-        t: &AutopilotTargets,
-        dt_s: f64,
-        flap_rad: f64,
-    ) -> Controls {
-        match self {
-            Flyer::Auto(a) => a.update(m, t, dt_s, flap_rad),
-            Flyer::Pilot(p) => p.update(m, t, dt_s, flap_rad),
-        }
-    }
-}
-
 /// Kinematics of the true state needed by the loop.
 #[derive(Debug, Clone, Copy)]
 struct Snap {
@@ -195,13 +174,13 @@ pub fn run_closed_loop(setup: &ClosedLoopSetup) -> Result<ClosedLoopRun, ClosedL
         env,
         setup.settings,
         t.state,
-        t.controls.flap_rad,
+        t.controls,
     )?;
     let m0 = sim.measurements()?;
     let ap = Autopilot::engage(setup.gains, &m0, &t.controls);
-    let flyer = match setup.pilot {
-        Some(p) => Flyer::Pilot(Box::new(PilotModel::new(ap, p))),
-        None => Flyer::Auto(Box::new(ap)),
+    let flyer: Box<dyn Pilot> = match setup.pilot {
+        Some(p) => Box::new(PilotModel::new(ap, p)),
+        None => Box::new(ap),
     };
     let mut flight = Flight {
         setup,
@@ -241,8 +220,9 @@ struct Flight<'a> {
     setup: &'a ClosedLoopSetup,
     nav: NavController,
     nav_state: NavState,
-    sim: Simulation<JetTransportSim>,
-    flyer: Flyer,
+    sim: Simulation<SixDof<JetTransportSim>>,
+    /// The autopilot, bare or inside the pilot model.
+    flyer: Box<dyn Pilot>,
     rng: ChaCha8Rng,
     wp_en: (f64, f64),
     /// (sin, cos) of the inbound course.
@@ -269,7 +249,7 @@ impl Flight<'_> {
         let v = x.air_velocity_ned_m_s()
             + self
                 .sim
-                .env
+                .env()
                 .wind
                 .velocity_ned_m_s(x.altitude_m(), self.sim.t_s);
         (v.x, v.y)
@@ -323,7 +303,7 @@ impl Flight<'_> {
 
     /// Autopilot targets from the bugs.
     fn targets(&mut self, g: &Guidance, m: &Measurements) -> Result<AutopilotTargets, SimError> {
-        let atmosphere = &self.sim.env.atmosphere;
+        let atmosphere = &self.sim.env().atmosphere;
         let atmos_err = |source| SimError::Atmosphere { t_s: m.t_s, source };
         let sound_m_s = atmosphere
             .speed_of_sound_m_s(m.altitude_m)
@@ -333,7 +313,7 @@ impl Flight<'_> {
         let mach = g.commanded_tas_m_s / sound_m_s;
         let speed = match g.cockpit {
             CockpitSpeed::Mach(_) => SpeedTarget::Mach(mach),
-            CockpitSpeed::CasMS(_) => SpeedTarget::Cas(match self.sim.settings.airspeed_law {
+            CockpitSpeed::CasMS(_) => SpeedTarget::Cas(match self.sim.settings().airspeed_law {
                 // The linear law reads only the altitude (no full air data needed).
                 AirspeedLaw::Seed000Linear => seed000_cas_from_mach_linear(mach, m.altitude_m),
                 law @ AirspeedLaw::Exact => {
@@ -397,7 +377,7 @@ impl Flight<'_> {
 
     fn fly(&mut self, first: Guidance) -> Result<Arrival, ClosedLoopError> {
         let setup = self.setup;
-        let dt_s = self.sim.settings.dt_s;
+        let dt_s = self.sim.settings().dt_s;
         let bias = setup.errors.airspeed_m_s.bias;
         let mut g = first;
         let mut next_output_s = 0.0;
@@ -455,7 +435,9 @@ impl Flight<'_> {
             } else {
                 &m
             };
-            let u = self.flyer.update(shown, &targets, dt_s, self.sim.flap_rad);
+            let u = self
+                .flyer
+                .update(shown, &targets, dt_s, &self.sim.applied_controls);
             self.sim.step(&u, m.cas_m_s)?;
             prev = Some(s);
         }

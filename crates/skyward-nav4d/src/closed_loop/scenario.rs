@@ -36,10 +36,10 @@ use serde::{Deserialize, Serialize};
 use skyward_aircraft::{Validate, ValidationReport};
 use skyward_atmos::AtmosphereModel;
 use skyward_batch::RandomInput;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_to_m, kt_to_m_s, nmi_to_m};
 use skyward_sim::{
-    AirspeedLaw, AutopilotGains, PilotImperfections, SimSettings, TrimSpeed, G_SEED000_M_S2,
+    AirspeedLaw, AutopilotGains, PilotImperfections, SimSettings, StepScheme, TrimSpeed,
+    G_SEED000_M_S2,
 };
 
 use crate::closed_loop::error::ClosedLoopError;
@@ -229,7 +229,7 @@ pub struct SimSection {
     /// Step, s (default 0.02).
     pub dt_s: f64,
     /// Integrator (default `"rk4"`).
-    pub integrator: IntegratorKind,
+    pub integrator: StepScheme,
     /// Atmosphere (default `{ model = "seed000-fast" }`, with the seed's 32.2 ft/s² gravity;
     /// US 1976 uses standard gravity).
     pub atmosphere: AtmosphereModel,
@@ -241,7 +241,7 @@ impl Default for SimSection {
     fn default() -> Self {
         Self {
             dt_s: 0.02,
-            integrator: IntegratorKind::Rk4,
+            integrator: StepScheme::Rk4,
             atmosphere: AtmosphereModel::Seed000Fast,
             airspeed_law: AirspeedLaw::Seed000Linear,
         }

@@ -8,10 +8,10 @@
 
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 
-use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
+use crate::control::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::AircraftModel;
+use crate::models::jet_transport::TransportModel;
 use crate::runs::{crossing_time, AutoFlight};
 use crate::step::SimSettings;
 use crate::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
@@ -101,7 +101,7 @@ pub struct ClimbMark {
 ///
 /// # Errors
 /// Trim or simulation errors; [`SimError::RunTimeout`] after 3,600 s.
-pub fn max_thrust_climb<M: AircraftModel + Clone>(
+pub fn max_thrust_climb<M: TransportModel + Clone>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -142,7 +142,7 @@ pub fn max_thrust_climb<M: AircraftModel + Clone>(
             vertical,
             heading_rad: 0.0,
         })?;
-        distance_m += m.ground_speed_m_s * flight.sim.settings.dt_s;
+        distance_m += m.ground_speed_m_s * flight.sim.settings().dt_s;
         let h = flight.sim.state.altitude_m();
         let t1 = flight.sim.t_s;
         if next == 0 && schedule.marks_m[0] <= schedule.start_altitude_m {

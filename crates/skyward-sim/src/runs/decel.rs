@@ -2,10 +2,10 @@
 
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 
-use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
+use crate::control::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::AircraftModel;
+use crate::models::jet_transport::TransportModel;
 use crate::runs::{crossing_time, AutoFlight};
 use crate::step::SimSettings;
 use crate::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
@@ -79,7 +79,7 @@ pub fn table_5_1_cases() -> Vec<DecelCase> {
 /// # Errors
 /// Trim or simulation errors; [`SimError::RunTimeout`] if the last breakpoint is not reached
 /// within 900 s.
-pub fn level_idle_deceleration<M: AircraftModel + Clone>(
+pub fn level_idle_deceleration<M: TransportModel + Clone>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -135,7 +135,7 @@ pub fn level_idle_deceleration<M: AircraftModel + Clone>(
 ///
 /// # Errors
 /// The first failing row's error.
-pub fn table_5_1<M: AircraftModel + Clone>(
+pub fn table_5_1<M: TransportModel + Clone>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,

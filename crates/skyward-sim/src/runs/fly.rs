@@ -5,16 +5,15 @@ use std::path::Path;
 use serde::Deserialize;
 use skyward_aircraft::{Validate, ValidationReport};
 use skyward_atmos::AtmosphereModel;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_min_to_m_s, ft_to_m, kt_to_m_s};
 
-use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
-use crate::b707::JetTransportSim;
+use crate::control::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::AircraftModel;
+use crate::models::jet_transport::JetTransportSim;
+use crate::models::jet_transport::TransportModel;
 use crate::runs::AutoFlight;
-use crate::step::SimSettings;
+use crate::step::{SimSettings, StepScheme};
 use crate::trim::{trim, TrimRequest, TrimSpeed};
 
 /// A scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
@@ -29,9 +28,9 @@ pub struct Scenario {
     /// Interval between output samples, s (default 1).
     #[serde(default = "default_output_interval_s")]
     pub output_interval_s: f64,
-    /// Integrator (`"rk4"` default, `"ab2"` seed scheme, `"euler"`).
+    /// Integrator (`"rk4"` default, `"seed000"` seed scheme (`"ab2"` accepted), `"euler"`).
     #[serde(default)]
-    pub integrator: Option<IntegratorKind>,
+    pub integrator: Option<StepScheme>,
     /// Atmosphere (`{ model = "seed000-fast" }` or `{ model = "us1976", isa_dev_k = 0 }`);
     /// default US 1976.
     #[serde(default)]
@@ -326,7 +325,7 @@ pub struct FlightRun {
 /// # Errors
 /// Setup errors (trim, settings) are returned directly; errors during the flight end up in
 /// [`FlightRun::outcome`] with the history so far.
-pub fn fly<M: AircraftModel + Clone>(
+pub fn fly<M: TransportModel + Clone>(
     model: &M,
     scenario: &Scenario,
 ) -> Result<FlightRun, SimError> {

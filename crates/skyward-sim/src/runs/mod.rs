@@ -7,23 +7,26 @@ pub mod decel;
 pub mod fly;
 pub mod vmax;
 
-use crate::autopilot::{Autopilot, AutopilotGains, AutopilotTargets};
+use crate::control::autopilot::{Autopilot, AutopilotGains, AutopilotTargets};
+use crate::control::pilot::Pilot;
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::AircraftModel;
-use crate::step::{Measurements, SimSettings, Simulation};
+use crate::measurements::Measurements;
+use crate::models::jet_transport::TransportModel;
+use crate::six_dof::SixDof;
+use crate::step::{SimSettings, Simulation};
 use crate::trim::TrimResult;
 
 /// A simulation with an engaged autopilot, started from a trim point.
 #[derive(Debug, Clone)]
-pub struct AutoFlight<M: AircraftModel> {
+pub struct AutoFlight<M: TransportModel> {
     /// The simulation.
-    pub sim: Simulation<M>,
+    pub sim: Simulation<SixDof<M>>,
     /// The autopilot.
     pub autopilot: Autopilot,
 }
 
-impl<M: AircraftModel> AutoFlight<M> {
+impl<M: TransportModel> AutoFlight<M> {
     /// Starts at `trim.state` with the autopilot engaged on `trim.controls`.
     ///
     /// # Errors
@@ -35,7 +38,7 @@ impl<M: AircraftModel> AutoFlight<M> {
         gains: AutopilotGains,
         trim: &TrimResult,
     ) -> Result<Self, SimError> {
-        let sim = Simulation::new(model, env, settings, trim.state, trim.controls.flap_rad)?;
+        let sim = Simulation::new(model, env, settings, trim.state, trim.controls)?;
         let m = sim.measurements()?;
         Ok(Self {
             sim,
@@ -50,9 +53,12 @@ impl<M: AircraftModel> AutoFlight<M> {
     #[inline]
     pub fn step(&mut self, targets: &AutopilotTargets) -> Result<Measurements, SimError> {
         let m = self.sim.measurements()?;
-        let u = self
-            .autopilot
-            .update(&m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
+        let u = self.autopilot.update(
+            &m,
+            targets,
+            self.sim.settings().dt_s,
+            &self.sim.applied_controls,
+        );
         self.sim.step(&u, m.cas_m_s)?;
         Ok(m)
     }

@@ -2,7 +2,7 @@
 
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::AircraftModel;
+use crate::models::jet_transport::TransportModel;
 use crate::step::SimSettings;
 use crate::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
 
@@ -18,7 +18,7 @@ pub struct MaxSpeed {
 }
 
 /// Flight-path angle of a max-thrust steady trim at `mach` (positive: excess thrust).
-fn excess_path_rad<M: AircraftModel>(
+fn excess_path_rad<M: TransportModel>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -35,7 +35,7 @@ fn excess_path_rad<M: AircraftModel>(
 ///
 /// # Errors
 /// [`SimError::InvalidSetting`] if no Mach in the range can hold level flight.
-pub fn level_max_speed<M: AircraftModel>(
+pub fn level_max_speed<M: TransportModel>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,

@@ -1,12 +1,45 @@
-//! [`AircraftModel`] for the seed-000 jet transport ([`JetTransport`], the 707-320B).
+//! [`AircraftModel`] for the seed-000 jet transport ([`JetTransport`], the 707-320B): its
+//! controls type ([`Controls`]), its control processing (the aircraft's own
+//! [`ControlLimits`]: clamps, spoiler blow-down, flap travel), its loads (thrust along body x)
+//! and its envelope ([`FlightEnvelope`] for [`JetTransport`]).
 
 use nalgebra::Vector3;
-use skyward_aircraft::jet_transport::{AeroFlow, ControlDeflections, HeldControls, JetTransport};
+use skyward_aircraft::jet_transport::{
+    AeroFlow, ControlDeflections, ControlLimits, HeldControls, JetTransport,
+};
 use skyward_aircraft::DataError;
 use skyward_atmos::AirData;
 use skyward_core::units::lb_to_kg;
 
-use crate::model::{AircraftModel, Airflow, BodyLoads, ControlLimits, Controls, Inertia};
+use crate::airflow::Airflow;
+use crate::loads::{BodyLoads, Thrust};
+use crate::model::{AircraftModel, FlightEnvelope, Inertia};
+
+/// Control positions, SI (spec nav4d-707 §2.5 sign conventions, Table 2-3).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Controls {
+    /// Elevator δE, rad; trailing edge down positive (nose down).
+    pub elevator_rad: f64,
+    /// Aileron δA, rad; right trailing edge up positive (rolls right).
+    pub aileron_rad: f64,
+    /// Rudder δR, rad; trailing edge left positive (nose left).
+    pub rudder_rad: f64,
+    /// Normalised throttle τ, 0 (idle) … 1 (max continuous), spec §5 eq 2-26.
+    pub throttle_norm: f64,
+    /// Spoiler (speed brake) δB, rad; extension positive.
+    pub spoiler_rad: f64,
+    /// Flap δF, rad; extension positive.
+    pub flap_rad: f64,
+    /// Landing gear down.
+    pub gear_down: bool,
+}
+
+/// A model whose controls are the transport's [`Controls`] and whose surfaces have the
+/// transport's [`ControlLimits`]: what the 6-DOF trim and the bug-following autopilot fly.
+pub trait TransportModel: AircraftModel<Controls = Controls> {
+    /// Control deflection limits (seed Table 2-3).
+    fn control_limits(&self) -> &ControlLimits;
+}
 
 /// Margin beyond the stall angle (fuselage α) after which a run stops, rad (2°): the mirror
 /// stall law (spec §4.3) is only meant for a brief excursion past the stall.
@@ -44,7 +77,47 @@ impl JetTransportSim {
 }
 
 impl AircraftModel for JetTransportSim {
-    fn autopilot_gains(&self) -> crate::autopilot::AutopilotGains {
+    type Controls = Controls;
+    type Envelope = JetTransport;
+
+    fn envelope(&self) -> &JetTransport {
+        &self.aircraft
+    }
+
+    /// Stage 1 (spec §3.11, listing VCD1): every surface clamped to its limit, the throttle to
+    /// [0, 1], the spoiler to the blow-down limit at `cas_m_s` (eq 2-18), and the flap moved from
+    /// its applied position toward the command at the flap rate over `dt_s`.
+    #[inline]
+    fn process_controls(
+        &self,
+        command: &Controls,
+        applied: &Controls,
+        cas_m_s: f64,
+        dt_s: f64,
+    ) -> Controls {
+        let l = &self.aircraft.controls;
+        let d = l.clamp(
+            &ControlDeflections {
+                elevator_rad: command.elevator_rad,
+                aileron_rad: command.aileron_rad,
+                rudder_rad: command.rudder_rad,
+                spoiler_rad: command.spoiler_rad,
+                flap_rad: command.flap_rad,
+            },
+            cas_m_s,
+        );
+        Controls {
+            elevator_rad: d.elevator_rad,
+            aileron_rad: d.aileron_rad,
+            rudder_rad: d.rudder_rad,
+            throttle_norm: command.throttle_norm.clamp(0.0, 1.0),
+            spoiler_rad: d.spoiler_rad,
+            flap_rad: l.flap_step_rad(applied.flap_rad, command.flap_rad, dt_s),
+            gear_down: command.gear_down,
+        }
+    }
+
+    fn autopilot_gains(&self) -> crate::control::autopilot::AutopilotGains {
         self.aircraft.autopilot
     }
 
@@ -80,7 +153,8 @@ impl AircraftModel for JetTransportSim {
         )
     }
 
-    /// Seed eqs 2-15…2-22 (aero), 2-24…2-26 (thrust along body x), eq 2-14 (wind → body).
+    /// Seed eqs 2-15…2-22 (aero), 2-24…2-26 (thrust along body x through the CG), eq 2-14
+    /// (wind → body).
     /// Reads only the density of `air`. Always inlined into the derivative, so the fields it
     /// does not read need not be computed there.
     #[inline(always)]
@@ -113,29 +187,22 @@ impl AircraftModel for JetTransportSim {
                 aero.pitch_moment_n_m,
                 aero.yaw_moment_n_m,
             ),
-            thrust_n,
+            &Thrust::along_body_x(thrust_n),
         )
     }
+}
 
-    fn control_limits(&self) -> ControlLimits {
-        let c = &self.aircraft.controls;
-        ControlLimits {
-            elevator_min_rad: c.elevator_min_rad,
-            elevator_max_rad: c.elevator_max_rad,
-            aileron_max_rad: c.aileron_max_rad,
-            rudder_max_rad: c.rudder_max_rad,
-            flap_max_rad: c.flap_max_rad,
-            flap_rate_rad_s: c.flap_rate_rad_s,
-        }
+impl TransportModel for JetTransportSim {
+    fn control_limits(&self) -> &ControlLimits {
+        &self.aircraft.controls
     }
+}
 
-    fn spoiler_limit_rad(&self, cas_m_s: f64) -> f64 {
-        self.aircraft.spoiler_limit_rad(cas_m_s)
-    }
-
+/// The 707's envelope: α range of the lift model, idle and maximum thrust, spoiler blow-down.
+impl FlightEnvelope for JetTransport {
     /// −10° … (stall α0 − incidence) + 2°, fuselage α.
     fn alpha_range_rad(&self) -> (f64, f64) {
-        let l = &self.aircraft.aero.lift;
+        let l = &self.aero.lift;
         (
             -10f64.to_radians(),
             l.stall_alpha0_rad - l.incidence_rad + POST_STALL_MARGIN_RAD,
@@ -144,8 +211,14 @@ impl AircraftModel for JetTransportSim {
 
     fn thrust_range_n(&self, altitude_m: f64, mach: f64) -> (f64, f64) {
         (
-            self.aircraft.idle_thrust_n(altitude_m, mach),
-            self.aircraft.max_thrust_n(altitude_m, mach),
+            self.idle_thrust_n(altitude_m, mach),
+            self.max_thrust_n(altitude_m, mach),
         )
+    }
+
+    /// Eq 2-18 blow-down at the cockpit CAS.
+    #[inline]
+    fn speed_brake_max_rad(&self, cas_m_s: f64) -> f64 {
+        self.spoiler_limit_rad(cas_m_s)
     }
 }

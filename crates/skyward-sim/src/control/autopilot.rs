@@ -10,8 +10,9 @@
 //! ```
 //! Deterministic; state is only the integrators and a filter, owned by [`Autopilot`].
 
-use crate::model::Controls;
-use crate::step::Measurements;
+use crate::control::pilot::Pilot;
+use crate::measurements::Measurements;
+use crate::models::jet_transport::Controls;
 
 pub use skyward_aircraft::autopilot_gains::AutopilotGains;
 
@@ -89,8 +90,9 @@ impl Autopilot {
         }
     }
 
-    /// One control update (held over the next step of `dt_s`). Pure apart from `self`.
-    pub fn update(
+    /// One control update (held over the next step of `dt_s`), the flap left at `flap_rad`.
+    /// Pure apart from `self`.
+    pub fn controls(
         &mut self,
         m: &Measurements,
         targets: &AutopilotTargets,
@@ -189,5 +191,19 @@ impl Autopilot {
             flap_rad,
             gear_down: false,
         }
+    }
+}
+
+impl Pilot for Autopilot {
+    /// [`Autopilot::controls`] with the flap where it is.
+    #[inline]
+    fn update(
+        &mut self,
+        m: &Measurements,
+        targets: &AutopilotTargets,
+        dt_s: f64,
+        applied: &Controls,
+    ) -> Controls {
+        self.controls(m, targets, dt_s, applied.flap_rad)
     }
 }

@@ -1,9 +1,10 @@
 //! Optional pilot imperfections around the autopilot (spec §9: reaction delay ≈ 1 s, speed
 //! dead band ≈ ±2 kt, bug/display update at 3 Hz). Deterministic, no allocation per step.
 
-use crate::autopilot::{Autopilot, AutopilotTargets, SpeedTarget, VerticalTarget};
-use crate::model::Controls;
-use crate::step::Measurements;
+use crate::control::autopilot::{Autopilot, AutopilotTargets, SpeedTarget, VerticalTarget};
+use crate::control::pilot::Pilot;
+use crate::measurements::Measurements;
+use crate::models::jet_transport::Controls;
 
 /// Longest reaction delay supported, in steps (fixed ring buffer).
 pub const MAX_DELAY_STEPS: usize = 256;
@@ -85,8 +86,8 @@ impl PilotModel {
         (self.head + MAX_DELAY_STEPS - 1 - age.min(self.filled - 1)) % MAX_DELAY_STEPS
     }
 
-    /// One update of the pilot at the simulation rate.
-    pub fn update(
+    /// One update of the pilot at the simulation rate, the flap left at `flap_rad`.
+    pub fn controls(
         &mut self,
         m: &Measurements,
         targets: &AutopilotTargets,
@@ -109,13 +110,27 @@ impl PilotModel {
             SpeedTarget::Cas(c) if (c - m.cas_m_s).abs() < band => SpeedTarget::Cas(m.cas_m_s),
             other => other,
         };
-        let mut controls = self.autopilot.update(m, &acting, dt_s, flap_rad);
+        let mut controls = self.autopilot.controls(m, &acting, dt_s, flap_rad);
         let now = (self.head + MAX_DELAY_STEPS - 1) % MAX_DELAY_STEPS;
         self.levers[now] = (controls.throttle_norm, controls.spoiler_rad);
         let (throttle_norm, spoiler_rad) = self.levers[self.aged(delay_steps)];
         controls.throttle_norm = throttle_norm;
         controls.spoiler_rad = spoiler_rad;
         controls
+    }
+}
+
+impl Pilot for PilotModel {
+    /// [`PilotModel::controls`] with the flap where it is.
+    #[inline]
+    fn update(
+        &mut self,
+        m: &Measurements,
+        targets: &AutopilotTargets,
+        dt_s: f64,
+        applied: &Controls,
+    ) -> Controls {
+        self.controls(m, targets, dt_s, applied.flap_rad)
     }
 }
 
@@ -150,7 +165,7 @@ mod tests {
         let mut last = flight.sim.measurements().unwrap();
         for _ in 0..(240.0 / settings.dt_s) as usize {
             let m = flight.sim.measurements().unwrap();
-            let c = pilot.update(&m, &targets, settings.dt_s, 0.0);
+            let c = pilot.update(&m, &targets, settings.dt_s, &flight.sim.applied_controls);
             flight.sim.step(&c, m.cas_m_s).unwrap();
             max_dh = max_dh.max((m.altitude_m - h).abs());
             last = m;
