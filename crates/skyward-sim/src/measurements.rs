@@ -113,7 +113,7 @@ impl Measurements {
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        with_air(&env.atmosphere, x.altitude_m(), t_s, |air| {
+        with_air!(env.atmosphere, x.altitude_m(), t_s, |air| {
             Self::from_state_with_air::<M, FULL>(model, env, law, x, t_s, air)
         })
     }

@@ -5,7 +5,7 @@
 //! it is always inlined so the optimiser drops what the derivative does not read.
 
 use nalgebra::{Quaternion, Vector3};
-use skyward_atmos::{AirData, AtmosphereModel};
+use skyward_atmos::AirData;
 use skyward_core::quaternion::{gravity_body_m_s2, quat_derivative, rotate_body_to_ned};
 
 use crate::airflow::Airflow;
@@ -16,34 +16,31 @@ use crate::rigid_body::{angular_accel_rad_s2, translational_accel_inv_mass_m_s2}
 use crate::six_dof::{DerivativeContext, Evaluation};
 use crate::state::{AircraftState, StateDerivative};
 
-/// Stage 2: the air data at `altitude_m` handed to `then`, with one copy of `then` per
-/// atmosphere model: with the seed's fits the air data stays in registers and the optimiser
-/// drops the fields `then` does not read (the pressure's `powf`); one shared copy would take
-/// the air data through memory. Used by the derivative and by the measurements.
-///
-/// # Errors
-/// [`SimError::Atmosphere`] (at `t_s`) if the model rejects the altitude; else `then`'s result.
-#[inline(always)]
-pub(crate) fn with_air<T>(
-    atmosphere: &AtmosphereModel,
-    altitude_m: f64,
-    t_s: f64,
-    then: impl FnOnce(AirData) -> Result<T, SimError>,
-) -> Result<T, SimError> {
-    match atmosphere {
-        AtmosphereModel::Seed000Fast => {
-            let air = skyward_atmos::seed000::seed000_fast(altitude_m)
-                .map_err(|source| SimError::Atmosphere { t_s, source })?;
-            then(air)
+/// Stage 2: binds the air data at `$altitude_m` to `$air` and evaluates `$then` with it, with
+/// one copy of `$then` per atmosphere model: with the seed's fits the air data stays in
+/// registers and the optimiser drops the fields `$then` does not read (the pressure's `powf`);
+/// one shared copy would take the air data through memory. A macro, not a function taking a
+/// closure: a closure called from two arms is not inlined, and the copy per model is the point
+/// (measured: the 6-DOF RK4 step 2.4× slower with a closure). Used by the derivative and by
+/// the measurements. Evaluates to `Result<_, SimError>`: [`SimError::Atmosphere`] at `$t_s`
+/// if the model rejects the altitude, else `$then`.
+macro_rules! with_air {
+    ($atmosphere:expr, $altitude_m:expr, $t_s:expr, |$air:ident| $then:expr) => {
+        match $atmosphere {
+            skyward_atmos::AtmosphereModel::Seed000Fast => {
+                match skyward_atmos::seed000::seed000_fast($altitude_m) {
+                    Ok($air) => $then,
+                    Err(source) => Err($crate::error::SimError::Atmosphere { t_s: $t_s, source }),
+                }
+            }
+            ref other => match other.at($altitude_m) {
+                Ok($air) => $then,
+                Err(source) => Err($crate::error::SimError::Atmosphere { t_s: $t_s, source }),
+            },
         }
-        other => {
-            let air = other
-                .at(altitude_m)
-                .map_err(|source| SimError::Atmosphere { t_s, source })?;
-            then(air)
-        }
-    }
+    };
 }
+pub(crate) use with_air;
 
 /// Stages 2–5: time derivative of the 6-DOF state (seed eqs 2-1…2-9, 2-14; spec §3.10 order).
 pub fn evaluate<M: AircraftModel>(
@@ -66,7 +63,7 @@ pub(crate) fn evaluate_inlined<M: AircraftModel>(
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
     // 2 atmosphere
-    with_air(&ctx.env.atmosphere, x.altitude_m(), t_s, |air| {
+    with_air!(ctx.env.atmosphere, x.altitude_m(), t_s, |air| {
         evaluate_with_air(ctx, x, u, t_s, air)
     })
 }

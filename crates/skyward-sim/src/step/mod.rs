@@ -157,7 +157,8 @@ impl<D: Dynamics> Simulation<D> {
     /// `cas_m_s` is the cockpit CAS for airspeed-dependent control limits (the 707's spoiler
     /// blow-down).
     ///
-    /// On error the state, time, applied controls and history are left as before the step.
+    /// On error the state, time and applied controls are left as before the step (the seed
+    /// scheme's history too, unless only the stage-7 checks failed).
     pub fn step(&mut self, command: &D::Controls, cas_m_s: f64) -> Result<(), SimError> {
         let setup = &*self.setup;
         let d = &setup.dynamics;
@@ -167,12 +168,12 @@ impl<D: Dynamics> Simulation<D> {
         // RK stage.
         let u = d.process_controls(command, &self.applied_controls, cas_m_s, dt_s);
         let held = d.hold(&u);
-        // 2–5 inside, at every stage; 6 integrate.
-        let mut seed = self.seed;
+        // 2–5 inside, at every stage; 6 integrate (the seed scheme's history is updated
+        // once its derivative succeeded, before the checks, as the listing keeps it).
         let next = integrate::integrate(
             d,
             setup.settings.integrator,
-            &mut seed,
+            &mut self.seed,
             t_s,
             &self.state,
             &held,
@@ -184,7 +185,6 @@ impl<D: Dynamics> Simulation<D> {
         self.state = next;
         self.t_s = t1;
         self.applied_controls = u;
-        self.seed = seed;
         Ok(())
     }
 
