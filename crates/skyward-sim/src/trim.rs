@@ -24,7 +24,7 @@ use crate::step::{air_at, SimSettings};
 pub enum TrimSpeed {
     /// True airspeed, m/s.
     Tas(f64),
-    /// Calibrated airspeed, m/s (per the settings' [`AirspeedLaw`](crate::step::AirspeedLaw)).
+    /// Calibrated airspeed, m/s (per the settings' [`AirspeedLaw`](crate::AirspeedLaw)).
     Cas(f64),
     /// Mach number.
     Mach(f64),

@@ -1,7 +1,7 @@
 //! Stages 2–5 of the flat-earth 6-DOF step: atmosphere → airflow → loads → rigid body
 //! (seed 000 eqs 2-1…2-9, 2-14; order as spec nav4d-707 §3.10).
 //!
-//! The integrators call [`evaluate_inlined`] at every stage and keep only the derivative;
+//! The integrators call `evaluate_inlined` at every stage and keep only the derivative;
 //! it is always inlined so the optimiser drops what the derivative does not read.
 
 use nalgebra::{Quaternion, Vector3};
