@@ -70,7 +70,8 @@ struct HeaderId {
 /// [`BUNDLED`]) or a file path. An existing file wins over a bundled name.
 ///
 /// # Errors
-/// [`DataError::Io`] if it is neither a readable file nor a bundled name.
+/// [`DataError::Io`] if it is neither a readable file nor a bundled name;
+/// [`DataError::TooLarge`] for a file above [`crate::load::MAX_DATA_FILE_BYTES`].
 pub fn aircraft_source(name_or_path: &str) -> Result<(String, String), DataError> {
     let path = Path::new(name_or_path);
     if !path.exists() {
@@ -78,10 +79,7 @@ pub fn aircraft_source(name_or_path: &str) -> Result<(String, String), DataError
             return Ok((file.to_string(), text.to_string()));
         }
     }
-    let text = std::fs::read_to_string(path).map_err(|source| DataError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::load::read_data_file(path)?;
     Ok((path.display().to_string(), text))
 }
 

@@ -19,6 +19,20 @@ pub enum DataError {
         source: std::io::Error,
     },
 
+    /// The file is larger than [`crate::load::MAX_DATA_FILE_BYTES`]; it was not read past
+    /// the limit (a device such as `/dev/zero` included).
+    #[error(
+        "cannot read {}: larger than the {} MiB limit of a data file (aircraft and scenario files are a few KiB)",
+        path.display(),
+        limit_bytes / (1024 * 1024)
+    )]
+    TooLarge {
+        /// The path as given.
+        path: PathBuf,
+        /// The limit, bytes.
+        limit_bytes: u64,
+    },
+
     /// The text is not valid TOML, or does not match the schema (wrong type, unknown or
     /// missing field). Displays as `file:line:column: field 'a.b': message`.
     #[error("{}", render_parse(file, *line, *column, field, message))]

@@ -6,7 +6,12 @@
 //! After parsing, [`Validate`] collects every physical problem into one
 //! [`ValidationReport`]; each problem is then located in the text when its path can be
 //! found there.
+//!
+//! Files are read through [`read_data_file`], which stops at [`MAX_DATA_FILE_BYTES`] (4 MiB):
+//! a data file is a few KiB (the 707 is 16 KiB), and an unbounded read of a huge file or of a
+//! device such as `/dev/zero` would grow without limit before any parsing.
 
+use std::io::Read;
 use std::path::Path;
 
 use serde::de::DeserializeOwned;
@@ -31,15 +36,41 @@ pub fn parse_toml<T: DeserializeOwned + Validate>(text: &str, file: &str) -> Res
     Ok(value)
 }
 
-/// Read the file at `path`, then [`parse_toml`] it (the path, as displayed, names the file
-/// in errors).
+/// Largest data file the loaders read, bytes (4 MiB: about 250 times the bundled 707).
+pub const MAX_DATA_FILE_BYTES: u64 = 4 * 1024 * 1024;
+
+/// The text of the data file at `path`, read with a cap of [`MAX_DATA_FILE_BYTES`] (never
+/// more than one byte past it is read, whatever the file is: regular, pipe or device).
 ///
-/// Errors: [`DataError::Io`] when the file cannot be read, else as [`parse_toml`].
-pub fn load_toml<T: DeserializeOwned + Validate>(path: &Path) -> Result<T, DataError> {
-    let text = std::fs::read_to_string(path).map_err(|source| DataError::Io {
+/// Errors: [`DataError::TooLarge`] above the cap; [`DataError::Io`] when the file cannot be
+/// opened or read, or is not UTF-8.
+pub fn read_data_file(path: &Path) -> Result<String, DataError> {
+    let io = |source| DataError::Io {
         path: path.to_path_buf(),
         source,
-    })?;
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_DATA_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_DATA_FILE_BYTES {
+        return Err(DataError::TooLarge {
+            path: path.to_path_buf(),
+            limit_bytes: MAX_DATA_FILE_BYTES,
+        });
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
+}
+
+/// Read the file at `path` ([`read_data_file`]), then [`parse_toml`] it (the path, as
+/// displayed, names the file in errors).
+///
+/// Errors: [`DataError::TooLarge`] or [`DataError::Io`] when the file cannot be read, else as
+/// [`parse_toml`].
+pub fn load_toml<T: DeserializeOwned + Validate>(path: &Path) -> Result<T, DataError> {
+    let text = read_data_file(path)?;
     parse_toml(&text, &path.display().to_string())
 }
 
@@ -304,5 +335,58 @@ mod tests {
         assert_eq!(locate(text, "zz"), None);
         assert_eq!(locate(text, ""), None);
         assert_eq!(locate("not toml [", "a"), None);
+    }
+
+    #[test]
+    fn files_above_the_cap_are_refused_without_reading_them_whole() {
+        let dir = std::env::temp_dir().join(format!("skyward-load-cap-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let at_cap = dir.join("at-cap.toml");
+        // Exactly the cap: accepted (a TOML comment line padded with spaces).
+        let mut text = "#".to_string();
+        text.push_str(&" ".repeat(MAX_DATA_FILE_BYTES as usize - 1));
+        std::fs::write(&at_cap, &text).unwrap();
+        assert_eq!(
+            read_data_file(&at_cap).unwrap().len() as u64,
+            MAX_DATA_FILE_BYTES
+        );
+        let over = dir.join("over.toml");
+        text.push(' ');
+        std::fs::write(&over, &text).unwrap();
+        match read_data_file(&over) {
+            Err(DataError::TooLarge { path, limit_bytes }) => {
+                assert_eq!(path, over);
+                assert_eq!(limit_bytes, 4 * 1024 * 1024);
+            }
+            other => panic!("expected TooLarge, got {other:?}"),
+        }
+        std::fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn an_endless_device_is_refused() {
+        let err = read_data_file(Path::new("/dev/zero")).unwrap_err();
+        assert!(matches!(err, DataError::TooLarge { .. }), "{err:?}");
+        assert_eq!(
+            err.to_string(),
+            "cannot read /dev/zero: larger than the 4 MiB limit of a data file \
+             (aircraft and scenario files are a few KiB)"
+        );
+    }
+
+    #[test]
+    fn non_utf8_is_an_io_error_naming_the_file() {
+        let path =
+            std::env::temp_dir().join(format!("skyward-load-utf8-{}.toml", std::process::id()));
+        std::fs::write(&path, [b'a', 0xff, b'\n']).unwrap();
+        match read_data_file(&path) {
+            Err(DataError::Io { path: p, source }) => {
+                assert_eq!(p, path);
+                assert_eq!(source.kind(), std::io::ErrorKind::InvalidData);
+            }
+            other => panic!("expected Io, got {other:?}"),
+        }
+        std::fs::remove_file(path).unwrap();
     }
 }
