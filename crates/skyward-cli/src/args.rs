@@ -2,6 +2,7 @@
 //! in each command, which reports the offending flag.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use skyward_core::integrator::IntegratorKind;
 
 /// Skyward: aircraft flight simulation and analysis.
 ///
@@ -21,13 +22,17 @@ pub enum Command {
     /// Standard atmosphere at one altitude, or a CSV table over a range of altitudes.
     ///
     /// US Standard Atmosphere 1976 (= ICAO 1993) from -5,000 m to 86,000 m geometric
-    /// altitude, exact equations; optionally an ISA+ΔT day (pressure altitude convention), or
-    /// the 707 thesis' fast approximations (`--model seed000-fast`).
+    /// altitude, exact equations; optionally an ISA+ΔT day (pressure altitude convention,
+    /// -100…+100 K), or the 707 thesis' fast approximations (`--model seed000-fast`,
+    /// -1,000 m…45,000 ft). Altitudes outside the model's range exit 2 (a --table is checked
+    /// whole before its first row).
     Atmos(AtmosArgs),
     /// Convert one airspeed (CAS, EAS, TAS or Mach) into all four at an altitude.
     ///
-    /// Subsonic and supersonic (Rayleigh pitot formula above Mach 1), any altitude in range and
-    /// ISA+ΔT day. Also prints dynamic pressure and impact pressure.
+    /// Subsonic and supersonic (Rayleigh pitot formula above Mach 1), any altitude in the US
+    /// 1976 range and ISA+ΔT day (-100…+100 K). Also prints dynamic pressure and impact
+    /// pressure. Ranges: Mach 0…5 (the perfect-gas pitot formulas' limit), CAS/EAS/TAS
+    /// 0…5,000 kt and at most Mach 5 at the given altitude; outside them, exit 2.
     Airspeed(AirspeedArgs),
     /// The Boeing 707-320B 6-DOF model (seed 000): trim, vmax, Table 5-1/5-2 runs, free flight.
     #[command(subcommand)]
@@ -56,23 +61,48 @@ pub enum AircraftCommand {
     },
 }
 
-/// Which atmosphere model a command uses.
+/// Which atmosphere model a command uses (`atmos --model`, `b707 … --atmosphere`; each flag
+/// has its own default).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ModelArg {
-    /// US Standard Atmosphere 1976, exact equations.
+pub enum AtmosphereArg {
+    /// US Standard Atmosphere 1976, exact equations (the 707 commands add standard gravity
+    /// and exact CAS).
     Us1976,
-    /// Seed 000 (707 thesis) fast approximations: density eq 3-2, speed of sound eq 3-4.
+    /// Seed 000 (707 thesis) fast approximations: density eq 3-2, speed of sound eq 3-4 (the
+    /// 707 commands add g = 32.2 ft/s² and cockpit KIAS by eq 3-7).
     Seed000Fast,
+}
+
+/// Which integrator a 707 run uses (`b707 … --integrator`), mapped onto
+/// [`IntegratorKind`] (a foreign type cannot derive clap's `ValueEnum` here).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorArg {
+    /// Classical Runge–Kutta, 4th order.
+    Rk4,
+    /// Seed 000: AB2 on accelerations, rectangular on positions.
+    Ab2,
+    /// Forward Euler.
+    Euler,
+}
+
+impl From<IntegratorArg> for IntegratorKind {
+    fn from(arg: IntegratorArg) -> Self {
+        match arg {
+            IntegratorArg::Rk4 => IntegratorKind::Rk4,
+            IntegratorArg::Ab2 => IntegratorKind::Ab2,
+            IntegratorArg::Euler => IntegratorKind::Euler,
+        }
+    }
 }
 
 /// An altitude given in feet or metres (exactly one).
 #[derive(Debug, Clone, Args)]
 #[group(required = false, multiple = false)]
 pub struct AltitudeArg {
-    /// Geometric altitude, feet.
+    /// Geometric altitude, feet (within the atmosphere model's range).
     #[arg(long = "alt-ft", value_name = "FT", value_parser = finite_f64, allow_hyphen_values = true)]
     pub alt_ft: Option<f64>,
-    /// Geometric altitude, metres.
+    /// Geometric altitude, metres (within the atmosphere model's range).
     #[arg(long = "alt-m", value_name = "M", value_parser = finite_f64, allow_hyphen_values = true)]
     pub alt_m: Option<f64>,
 }
@@ -83,12 +113,12 @@ pub struct AtmosArgs {
     /// The altitude (one of --alt-ft / --alt-m) unless --table is given.
     #[command(flatten)]
     pub altitude: AltitudeArg,
-    /// Temperature deviation from the standard day, kelvin (ISA+ΔT).
+    /// Temperature deviation from the standard day, kelvin (ISA+ΔT), -100…+100 K.
     #[arg(long = "isa-dev-k", value_name = "K", default_value_t = 0.0, value_parser = finite_f64, allow_hyphen_values = true)]
     pub isa_dev_k: f64,
     /// Atmosphere model.
-    #[arg(long, value_enum, default_value_t = ModelArg::Us1976)]
-    pub model: ModelArg,
+    #[arg(long, value_enum, default_value_t = AtmosphereArg::Us1976)]
+    pub model: AtmosphereArg,
     /// Print one JSON object: altitude_m, temperature_k, pressure_pa, density_kg_m3,
     /// speed_of_sound_m_s, dynamic_viscosity_pa_s, model.
     #[arg(long)]
@@ -110,7 +140,7 @@ pub struct AirspeedArgs {
     /// The given speed (exactly one).
     #[command(flatten)]
     pub speed: SpeedArg,
-    /// Temperature deviation from the standard day, kelvin (ISA+ΔT).
+    /// Temperature deviation from the standard day, kelvin (ISA+ΔT), -100…+100 K.
     #[arg(long = "isa-dev-k", value_name = "K", default_value_t = 0.0, value_parser = finite_f64, allow_hyphen_values = true)]
     pub isa_dev_k: f64,
     /// Print one JSON object: tas_kt, eas_kt, cas_kt, mach, qbar_pa.
@@ -122,16 +152,16 @@ pub struct AirspeedArgs {
 #[derive(Debug, Clone, Args)]
 #[group(required = true, multiple = false)]
 pub struct SpeedArg {
-    /// Calibrated airspeed, knots.
+    /// Calibrated airspeed, knots (0…5,000 kt, at most Mach 5).
     #[arg(long = "cas-kt", value_name = "KT", value_parser = finite_f64, allow_hyphen_values = true)]
     pub cas_kt: Option<f64>,
-    /// Equivalent airspeed, knots.
+    /// Equivalent airspeed, knots (0…5,000 kt, at most Mach 5).
     #[arg(long = "eas-kt", value_name = "KT", value_parser = finite_f64, allow_hyphen_values = true)]
     pub eas_kt: Option<f64>,
-    /// True airspeed, knots.
+    /// True airspeed, knots (0…5,000 kt, at most Mach 5).
     #[arg(long = "tas-kt", value_name = "KT", value_parser = finite_f64, allow_hyphen_values = true)]
     pub tas_kt: Option<f64>,
-    /// Mach number.
+    /// Mach number, 0…5.
     #[arg(long, value_name = "M", value_parser = finite_f64, allow_hyphen_values = true)]
     pub mach: Option<f64>,
 }
@@ -139,19 +169,22 @@ pub struct SpeedArg {
 /// `skyward demo`.
 #[derive(Debug, Args)]
 pub struct DemoArgs {
-    /// Directory for the demo's plots, CSV and index.html.
+    /// Directory for the demo's plots, CSV and index.html (created, and checked before the
+    /// runs: a file in its place is a bad argument, exit 2).
     #[arg(long, value_name = "DIR", default_value = "skyward-demo")]
     pub out: std::path::PathBuf,
 }
 
-/// A float that must be finite (rejects `NaN`, `inf`), for every numeric flag.
+/// A float that must be finite (rejects `NaN`, `inf` and overflowing text such as `1e400`),
+/// for every numeric flag; `-0` becomes `0` so no message or figure shows `-0`. Ranges are
+/// checked later, per flag ([`crate::ranges`]).
 pub fn finite_f64(s: &str) -> Result<f64, String> {
     let v: f64 = s
         .trim()
         .parse()
         .map_err(|_| format!("expected a number, found '{s}'"))?;
     if v.is_finite() {
-        Ok(v)
+        Ok(v + 0.0)
     } else {
         Err(format!("expected a finite number, found '{s}'"))
     }

@@ -1,25 +1,39 @@
-//! The CLI's error type and its mapping to exit codes.
+//! The CLI's error type, the conversions from the libraries' errors, and the exit codes.
+//!
+//! Every library error converts with `From` (so commands write `?`): data-file problems
+//! become [`CliError::Data`] (exit 2), setting problems of a scenario [`CliError::BadArgument`]
+//! (exit 2), and everything else a typed [`CliError::RunFailed`] (exit 1) that keeps the
+//! library error as its `source`.
 
+use skyward_atmos::AtmosError;
+use skyward_nav4d::closed_loop::ClosedLoopError;
+use skyward_sim::SimError;
 use thiserror::Error;
 
 /// Everything a command can fail with. [`CliError::exit_code`] maps bad input to 2 and failed
-/// runs to 1.
+/// runs to 1; [`CliError::is_broken_pipe`] marks a closed stdout, which `main` ends quietly
+/// with exit 0 (as ripgrep does: `skyward atmos --table … | head -1`).
 #[derive(Debug, Error)]
 pub enum CliError {
     /// An argument value that parsed but is not acceptable (e.g. altitude out of range).
     #[error("invalid value for {argument}: {reason}")]
     BadArgument {
-        /// The flag, e.g. `--alt-ft`.
+        /// The flag, e.g. `--alt-ft` (or `scenario` for a setting inside a scenario file).
         argument: String,
-        /// Why it was rejected, including the allowed range.
+        /// Why it was rejected, including the allowed range, in the user's unit.
         reason: String,
     },
     /// A data file (aircraft, scenario) that cannot be read, parsed or validated.
     #[error("{0}")]
     Data(#[from] skyward_aircraft::DataError),
     /// A run that started from valid input but failed.
-    #[error("run failed: {0}")]
-    RunFailed(String),
+    #[error("run failed: {source}{}", kept_suffix(*kept))]
+    RunFailed {
+        /// What failed, from the library that failed.
+        source: RunError,
+        /// Output rows written before the failure (and kept), when the command writes any.
+        kept: Option<Kept>,
+    },
     /// Writing output (stdout, CSV, SVG) failed.
     #[error("cannot write {path}: {source}")]
     Output {
@@ -30,13 +44,51 @@ pub enum CliError {
     },
 }
 
+/// The library error behind a [`CliError::RunFailed`].
+#[derive(Debug, Error)]
+pub enum RunError {
+    /// The 6-DOF simulation, trim or a seed-000 run failed.
+    #[error(transparent)]
+    Sim(SimError),
+    /// A closed-loop navigation run, Table 5-3 or a batch failed.
+    #[error(transparent)]
+    ClosedLoop(ClosedLoopError),
+    /// The atmosphere model failed on an altitude the run reached.
+    #[error(transparent)]
+    Atmos(#[from] AtmosError),
+    /// A report could not be serialised as JSON.
+    #[error("JSON: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+/// How many output rows a failed run kept, and what they are (`"samples"`, `"history rows"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Kept {
+    /// Rows written before the failure.
+    pub rows: usize,
+    /// What a row is, plural, for the message.
+    pub what: &'static str,
+}
+
+fn kept_suffix(kept: Option<Kept>) -> String {
+    kept.map_or(String::new(), |k| {
+        format!(" (the {} {} before it were kept)", k.rows, k.what)
+    })
+}
+
 impl CliError {
     /// Process exit code: 2 for bad input, 1 for a failed run or failed output.
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::BadArgument { .. } | CliError::Data(_) => 2,
-            CliError::RunFailed(_) | CliError::Output { .. } => 1,
+            CliError::RunFailed { .. } | CliError::Output { .. } => 1,
         }
+    }
+
+    /// True when stdout (or another output) was closed by its reader: not a failure of ours.
+    pub fn is_broken_pipe(&self) -> bool {
+        matches!(self, CliError::Output { source, .. }
+            if source.kind() == std::io::ErrorKind::BrokenPipe)
     }
 
     /// Shorthand for a rejected argument.
@@ -45,5 +97,108 @@ impl CliError {
             argument: argument.to_string(),
             reason: reason.to_string(),
         }
+    }
+
+    /// A failed run that kept `rows` output rows of kind `what`.
+    pub fn run_failed_keeping(
+        source: impl Into<RunError>,
+        rows: usize,
+        what: &'static str,
+    ) -> Self {
+        CliError::RunFailed {
+            source: source.into(),
+            kept: Some(Kept { rows, what }),
+        }
+    }
+}
+
+impl From<SimError> for RunError {
+    fn from(e: SimError) -> Self {
+        RunError::Sim(e)
+    }
+}
+
+impl From<ClosedLoopError> for RunError {
+    fn from(e: ClosedLoopError) -> Self {
+        RunError::ClosedLoop(e)
+    }
+}
+
+impl From<RunError> for CliError {
+    fn from(source: RunError) -> Self {
+        CliError::RunFailed { source, kept: None }
+    }
+}
+
+/// Data-file problems are bad input (exit 2), the rest failed runs (exit 1).
+impl From<SimError> for CliError {
+    fn from(e: SimError) -> Self {
+        match e {
+            SimError::Data(d) => CliError::Data(d),
+            other => RunError::Sim(other).into(),
+        }
+    }
+}
+
+/// Data-file and scenario-setting problems are bad input (exit 2); the rest failed runs (1).
+impl From<ClosedLoopError> for CliError {
+    fn from(e: ClosedLoopError) -> Self {
+        match e {
+            ClosedLoopError::Data(d) => CliError::Data(d),
+            ClosedLoopError::Sim(SimError::Data(d)) => CliError::Data(d),
+            ClosedLoopError::InvalidSetting { .. } => CliError::BadArgument {
+                argument: "scenario".into(),
+                reason: e.to_string(),
+            },
+            other => RunError::ClosedLoop(other).into(),
+        }
+    }
+}
+
+impl From<serde_json::Error> for CliError {
+    fn from(e: serde_json::Error) -> Self {
+        RunError::Json(e).into()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn run_failures_keep_their_source_and_rows() {
+        let e = CliError::run_failed_keeping(
+            AtmosError::AltitudeOutOfRange {
+                altitude_m: 9e4,
+                min_m: -5e3,
+                max_m: 8.6e4,
+            },
+            12,
+            "samples",
+        );
+        assert_eq!(e.exit_code(), 1);
+        assert_eq!(
+            e.to_string(),
+            "run failed: altitude 90000 m is outside the model range -5000…86000 m \
+             (the 12 samples before it were kept)"
+        );
+        assert!(matches!(
+            e,
+            CliError::RunFailed {
+                source: RunError::Atmos(_),
+                ..
+            }
+        ));
+    }
+
+    #[test]
+    fn only_a_closed_pipe_is_a_broken_pipe() {
+        let out = |kind| CliError::Output {
+            path: "stdout".into(),
+            source: std::io::Error::from(kind),
+        };
+        assert!(out(std::io::ErrorKind::BrokenPipe).is_broken_pipe());
+        assert!(!out(std::io::ErrorKind::PermissionDenied).is_broken_pipe());
+        assert!(!CliError::bad_argument("--x", "y").is_broken_pipe());
     }
 }

@@ -1,12 +1,16 @@
 //! The `skyward` binary: parse arguments, run one command, map the outcome to an exit code.
 //!
-//! Exit codes: 0 success, 2 bad input (arguments, files), 1 a run that failed.
+//! Exit codes: 0 success, 2 bad input (arguments, files), 1 a run that failed, 130
+//! interrupted (the shell's code for SIGINT). A closed stdout (`skyward atmos --table … |
+//! head -1`) ends the command quietly with 0, as ripgrep does: the reader has what it wanted.
 //! `main` only calls [`run`]; every command returns `Result<(), CliError>`.
 
 mod args;
 mod commands;
 mod error;
+mod format;
 mod output;
+mod ranges;
 mod writers;
 
 use std::process::ExitCode;
@@ -28,6 +32,7 @@ fn main() -> ExitCode {
     };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(err) if err.is_broken_pipe() => ExitCode::SUCCESS,
         Err(err) => {
             eprintln!("error: {err}");
             ExitCode::from(err.exit_code())

@@ -1,7 +1,9 @@
-//! Writers shared by the commands: buffered stdout that reports (not panics on) broken pipes,
-//! and JSON printing.
+//! Standard output for the commands: buffered lines whose write errors are reported (a closed
+//! pipe included, which `main` ends quietly), and JSON printing of typed reports.
 
 use std::io::{BufWriter, StdoutLock, Write};
+
+use serde::Serialize;
 
 use crate::error::CliError;
 
@@ -36,11 +38,16 @@ fn stdout_error(source: std::io::Error) -> CliError {
     }
 }
 
-/// Print a JSON value, pretty, on stdout.
-pub fn print_json(value: &serde_json::Value) -> Result<(), CliError> {
+/// Print a report as one pretty JSON object on stdout.
+///
+/// The report struct is the JSON contract (its field names are the keys). It goes through a
+/// `serde_json::Value`, whose map is ordered by key, so the keys are printed in sorted order
+/// whatever the field order: the text is stable and identical to what the commands printed
+/// before they had typed reports.
+pub fn print_json<T: Serialize>(report: &T) -> Result<(), CliError> {
+    let value = serde_json::to_value(report)?;
+    let text = serde_json::to_string_pretty(&value)?;
     let mut out = Stdout::new();
-    let text =
-        serde_json::to_string_pretty(value).map_err(|e| CliError::RunFailed(e.to_string()))?;
     out.line(&text)?;
     out.finish()
 }

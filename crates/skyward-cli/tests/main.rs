@@ -124,6 +124,113 @@ mod atmos {
             assert!(stderr.contains(needle), "{args:?}: {stderr}");
         }
     }
+
+    #[test]
+    fn a_table_out_of_range_prints_nothing_and_exits_2() {
+        let (stdout, stderr) = run(&["atmos", "--table", "0:300000:1000"], 2);
+        assert!(
+            stdout.is_empty(),
+            "partial table: {} lines",
+            stdout.lines().count()
+        );
+        // Reported in the table's unit (ft), with the model's range in ft.
+        assert!(stderr.contains("--table"), "{stderr}");
+        assert!(stderr.contains("300000 ft"), "{stderr}");
+        assert!(stderr.contains("282152.230971 ft"), "{stderr}");
+        let (stdout, _) = run(&["atmos", "--table", "-5000:86000:1000", "--table-in-m"], 0);
+        assert_eq!(stdout.lines().count(), 1 + 92);
+        let (stdout, _) = run(&["atmos", "--table", "0:86001:1000", "--table-in-m"], 0);
+        assert_eq!(
+            stdout.lines().count(),
+            1 + 87,
+            "86001 is not a row: 0…86000"
+        );
+        let (stdout, _) = run(&["atmos", "--table", "0:86001:86001", "--table-in-m"], 2);
+        assert!(stdout.is_empty());
+    }
+
+    #[test]
+    fn altitude_and_isa_deviation_end_points_are_accepted() {
+        let top = json(&["atmos", "--alt-m", "86000", "--isa-dev-k", "-100", "--json"]);
+        // US 1976 at 86 km: 186.8673 K (standard) − 100 K.
+        assert!(
+            (top["temperature_k"].as_f64().unwrap() - 86.8673).abs() < 1e-3,
+            "{top}"
+        );
+        let bottom = json(&["atmos", "--alt-m", "-5000", "--isa-dev-k", "100", "--json"]);
+        // −5 km is −4,996.07 km' geopotential: 288.15 + 6.5·4.99607 + 100 K.
+        let t = 288.15 + 0.0065 * 6_356_766.0 * 5_000.0 / (6_356_766.0 - 5_000.0) + 100.0;
+        assert!(
+            (bottom["temperature_k"].as_f64().unwrap() - t).abs() < 1e-9,
+            "{bottom}"
+        );
+        let fast = json(&[
+            "atmos",
+            "--alt-ft",
+            "45000",
+            "--model",
+            "seed000-fast",
+            "--json",
+        ]);
+        assert!((fast["altitude_m"].as_f64().unwrap() - 13_716.0).abs() < 1e-9);
+        for (args, needle) in [
+            (vec!["atmos", "--alt-m", "86000.001"], "86000.001 m"),
+            (vec!["atmos", "--alt-m", "-5000.001"], "-5000.001 m"),
+            (
+                vec!["atmos", "--alt-ft", "45000.01", "--model", "seed000-fast"],
+                "45000.01 ft",
+            ),
+            (
+                vec!["atmos", "--alt-ft", "0", "--isa-dev-k", "100.001"],
+                "100.001 K",
+            ),
+            (
+                vec!["atmos", "--alt-ft", "0", "--isa-dev-k", "-286"],
+                "-286 K",
+            ),
+            (vec!["atmos", "--alt-ft", "-inf"], "--alt-ft"),
+            (vec!["atmos", "--alt-ft", "1e400"], "--alt-ft"),
+            (
+                vec!["atmos", "--alt-ft", "0", "--isa-dev-k", "nan"],
+                "--isa-dev-k",
+            ),
+        ] {
+            let (_, stderr) = run(&args, 2);
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
+    }
+
+    #[test]
+    fn minus_zero_is_never_printed() {
+        let (stdout, _) = run(&["atmos", "--alt-ft", "1000", "--isa-dev-k", "-0"], 0);
+        assert!(
+            stdout.starts_with("atmosphere: us1976 (ISA+0 K)"),
+            "{stdout}"
+        );
+    }
+
+    #[test]
+    fn a_closed_pipe_ends_quietly_with_exit_0() {
+        use std::io::{BufRead, BufReader};
+        use std::process::Stdio;
+        // 65,001 rows (several MB): far more than a pipe buffers, so the writer meets the
+        // closed pipe (`skyward atmos --table 0:65000:1 | head -1`).
+        let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("skyward"))
+            .args(["atmos", "--table", "0:65000:1"])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = String::new();
+        BufReader::new(child.stdout.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        assert!(first.starts_with("altitude_ft,"), "{first}");
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        assert!(stderr.is_empty(), "{stderr}");
+    }
 }
 
 mod airspeed {
@@ -183,6 +290,78 @@ mod airspeed {
             assert!(stderr.contains(needle), "{args:?}: {stderr}");
         }
     }
+
+    #[test]
+    fn mach_5_is_accepted_and_gives_q_of_0_7_p_m2() {
+        let air = json(&["atmos", "--alt-ft", "40000", "--json"]);
+        let v = json(&["airspeed", "--alt-ft", "40000", "--mach", "5", "--json"]);
+        // q̄ = ½ρV² = (γ/2)·p·M², γ = 1.4 (independent of the pitot formulas).
+        let q = 0.7 * air["pressure_pa"].as_f64().unwrap() * 25.0;
+        assert!(rel(v["qbar_pa"].as_f64().unwrap(), q) < 1e-12, "{v}");
+        let zero = json(&["airspeed", "--alt-ft", "40000", "--cas-kt", "0", "--json"]);
+        for key in ["tas_kt", "eas_kt", "cas_kt", "mach", "qbar_pa"] {
+            assert_eq!(zero[key].as_f64(), Some(0.0), "{key}: {zero}");
+        }
+    }
+
+    #[test]
+    fn speeds_outside_their_range_exit_2_in_the_unit_given() {
+        for (args, needles) in [
+            (
+                vec!["--mach", "5.0001"],
+                vec!["--mach", "expected 0…5, found 5.0001"],
+            ),
+            (vec!["--mach", "1e100"], vec!["--mach", "found 1e100"]),
+            (vec!["--mach", "-1"], vec!["--mach", "found -1"]),
+            (vec!["--cas-kt", "-100"], vec!["--cas-kt", "found -100 kt"]),
+            (vec!["--cas-kt", "1e50"], vec!["--cas-kt", "found 1e50 kt"]),
+            (
+                vec!["--cas-kt", "1e100"],
+                vec!["--cas-kt", "found 1e100 kt"],
+            ),
+            (vec!["--eas-kt", "5000.1"], vec!["--eas-kt", "0…5000 kt"]),
+            (vec!["--tas-kt", "-0.5"], vec!["--tas-kt", "found -0.5 kt"]),
+            // In the flag's range, faster than Mach 5 once converted.
+            (
+                vec!["--cas-kt", "4000"],
+                vec!["--cas-kt", "4000 kt is Mach", "above Mach 5"],
+            ),
+            (vec!["--tas-kt", "5000"], vec!["--tas-kt", "above Mach 5"]),
+            (vec!["--cas-kt", "NaN"], vec!["--cas-kt", "finite"]),
+            (vec!["--eas-kt", "inf"], vec!["--eas-kt", "finite"]),
+            (vec!["--tas-kt", "-inf"], vec!["--tas-kt", "finite"]),
+        ] {
+            let mut full = vec!["airspeed", "--alt-ft", "30000"];
+            full.extend(&args);
+            let (stdout, stderr) = run(&full, 2);
+            assert!(stdout.is_empty(), "{args:?}: {stdout}");
+            for n in needles {
+                assert!(stderr.contains(n), "{args:?}: {n}: {stderr}");
+            }
+            // Never SI where the user gave knots, never the unit "1" of Mach, never 300 digits.
+            assert!(
+                !stderr.contains("m/s") && !stderr.contains(" 1 "),
+                "{stderr}"
+            );
+            assert!(stderr.len() < 300, "{stderr}");
+        }
+        let (_, stderr) = run(
+            &[
+                "airspeed",
+                "--alt-ft",
+                "0",
+                "--isa-dev-k",
+                "-286",
+                "--mach",
+                "0.5",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("--isa-dev-k") && stderr.contains("-100…100 K"),
+            "{stderr}"
+        );
+    }
 }
 
 mod demo {
@@ -199,9 +378,29 @@ mod demo {
     #[test]
     fn help_explains_each_command() {
         let (stdout, _) = run(&["--help"], 0);
-        for cmd in ["atmos", "airspeed", "demo"] {
-            assert!(stdout.contains(cmd), "{stdout}");
+        // Each subcommand opens a line of the command list, followed by its explanation
+        // (a word inside another command's text does not count).
+        for cmd in ["atmos", "airspeed", "b707", "nav", "aircraft", "demo"] {
+            let line = stdout
+                .lines()
+                .find(|l| l.split_whitespace().next() == Some(cmd))
+                .unwrap_or_else(|| panic!("no line starts with {cmd}:\n{stdout}"));
+            assert!(
+                line.split_whitespace().count() > 2,
+                "{cmd} has no explanation: {line}"
+            );
         }
+    }
+
+    #[test]
+    fn out_that_is_a_file_exits_2_before_the_runs() {
+        let file = std::env::temp_dir().join(format!("skyward-demo-file-{}", std::process::id()));
+        std::fs::write(&file, "not a directory").unwrap();
+        let (stdout, stderr) = run(&["demo", "--out", file.to_str().unwrap()], 2);
+        assert!(stderr.contains("--out"), "{stderr}");
+        assert!(stderr.contains(file.to_str().unwrap()), "{stderr}");
+        assert!(stdout.is_empty(), "ran before the check: {stdout}");
+        std::fs::remove_file(file).unwrap();
     }
 }
 
@@ -273,6 +472,24 @@ mod aircraft_files {
             let (_, stderr) = run(&["aircraft", "check", path.to_str().unwrap()], 2);
             assert!(stderr.contains(needle), "{name}: {stderr}");
         }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn an_endless_or_huge_file_is_refused_with_exit_2() {
+        let (_, stderr) = run(&["aircraft", "check", "/dev/zero"], 2);
+        assert!(
+            stderr.contains("/dev/zero") && stderr.contains("4 MiB"),
+            "{stderr}"
+        );
+        let big = temp_file("big.toml", &" ".repeat(4 * 1024 * 1024 + 1));
+        let (_, stderr) = run(&["aircraft", "check", big.to_str().unwrap()], 2);
+        assert!(
+            stderr.contains("big.toml") && stderr.contains("4 MiB"),
+            "{stderr}"
+        );
+        let (_, stderr) = run(&["nav", "run", "/dev/zero"], 2);
+        assert!(stderr.contains("4 MiB"), "{stderr}");
     }
 
     #[test]
@@ -506,6 +723,115 @@ mod b707 {
     }
 
     #[test]
+    fn messages_quote_values_shortly_in_the_unit_given() {
+        for (args, needles) in [
+            (
+                vec![
+                    "trim",
+                    "--alt-ft",
+                    "35000",
+                    "--mach",
+                    "0.8",
+                    "--weight-lb",
+                    "1e300",
+                ],
+                vec!["--weight-lb", "found 1e300 lb", "1000…2000000 lb"],
+            ),
+            (
+                vec!["trim", "--alt-ft", "35000", "--mach", "-1"],
+                vec!["--mach", "0.05…0.98, found -1"],
+            ),
+            (
+                vec!["trim", "--alt-ft", "35000", "--cas-kt", "-100"],
+                vec!["--cas-kt", "found -100 kt"],
+            ),
+            (
+                vec![
+                    "trim",
+                    "--alt-ft",
+                    "35000",
+                    "--mach",
+                    "0.8",
+                    "--gamma-deg",
+                    "15.5",
+                ],
+                vec!["--gamma-deg", "-15…15 deg, found 15.5 deg"],
+            ),
+            (
+                vec![
+                    "trim",
+                    "--alt-ft",
+                    "20000",
+                    "--cas-kt",
+                    "300",
+                    "--bank-deg",
+                    "-61",
+                ],
+                vec!["--bank-deg", "found -61 deg"],
+            ),
+            (
+                vec!["vmax", "--alt-ft", "45000.5"],
+                vec!["--alt-ft", "0…45000 ft, found 45000.5 ft"],
+            ),
+            (
+                vec!["vmax", "--alt-ft", "25000", "--dt-s", "0.5"],
+                vec!["--dt-s", "0.0001…0.2 s, found 0.5 s"],
+            ),
+            (
+                vec![
+                    "decel",
+                    "--alt-ft",
+                    "10000",
+                    "--from-kt",
+                    "300",
+                    "--to-kt",
+                    "-0",
+                ],
+                vec!["--to-kt", "0 < v ≤ 700 kt, found 0 kt"],
+            ),
+            (
+                vec![
+                    "decel",
+                    "--alt-ft",
+                    "10000",
+                    "--from-kt",
+                    "701",
+                    "--to-kt",
+                    "300",
+                ],
+                vec!["--from-kt", "found 701 kt"],
+            ),
+        ] {
+            let mut full = vec!["b707"];
+            full.extend(&args);
+            let (_, stderr) = run(&full, 2);
+            for n in needles {
+                assert!(stderr.contains(n), "{args:?}: {n}: {stderr}");
+            }
+            assert!(!stderr.contains("-0 ") && stderr.len() < 300, "{stderr}");
+        }
+    }
+
+    #[test]
+    fn fly_csv_path_is_checked_before_the_run() {
+        let (stdout, stderr) = run(
+            &[
+                "b707",
+                "fly",
+                "../../examples/b707/cruise-descent.toml",
+                "--csv",
+                "/nonexistent-dir/fly.csv",
+            ],
+            2,
+        );
+        assert!(stdout.is_empty());
+        assert!(
+            stderr.contains("--csv") && stderr.contains("/nonexistent-dir/fly.csv"),
+            "{stderr}"
+        );
+    }
+
+    #[test]
     fn an_impossible_trim_fails_with_exit_1_and_says_why() {
         let (_, stderr) = run(&["b707", "trim", "--alt-ft", "35000", "--mach", "0.95"], 1);
         assert!(stderr.contains("cannot trim"), "{stderr}");
@@ -735,6 +1061,41 @@ mod nav {
         assert!(stderr.contains("--csv"), "{stderr}");
         let (_, stderr) = run(&["nav", "batch", TEST_1A], 2);
         assert!(stderr.contains("[random]"), "{stderr}");
+        let (_, stderr) = run(
+            &[
+                "nav",
+                "batch",
+                "../../examples/nav/monte-carlo.toml",
+                "--runs",
+                "0",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("--runs") && stderr.contains("1…1000000"),
+            "{stderr}"
+        );
+    }
+
+    #[test]
+    fn svg_path_that_is_a_file_exits_2_before_the_run() {
+        let file = tmp("plots-file");
+        std::fs::write(&file, "not a directory").unwrap();
+        let (stdout, stderr) = run(
+            &[
+                "nav",
+                "run",
+                TEST_1A,
+                "--json",
+                "--svg",
+                file.to_str().unwrap(),
+            ],
+            2,
+        );
+        assert!(stdout.is_empty(), "ran before the check: {stdout}");
+        assert!(stderr.contains("--svg"), "{stderr}");
+        assert!(stderr.contains(file.to_str().unwrap()), "{stderr}");
+        assert!(stderr.contains("not a directory"), "{stderr}");
     }
 
     #[test]

@@ -1,123 +1,144 @@
 //! `skyward atmos`: the standard atmosphere at one altitude, or a CSV table.
+//!
+//! Every input is checked before the first line is printed: the altitude (or the whole
+//! `--table` range) against the model's range, in the unit given, and `--isa-dev-k` against
+//! −100…+100 K ([`crate::ranges`]).
 
-use skyward_atmos::{AirData, AtmosError, AtmosphereModel};
-use skyward_core::units::{ft_to_m, m_to_ft};
+use serde::Serialize;
+use skyward_atmos::{AirData, AtmosphereModel};
+use skyward_core::units::m_to_ft;
 
-use crate::args::{AltitudeArg, AtmosArgs, ModelArg};
+use crate::args::AtmosArgs;
+use crate::commands::common::atmosphere::{
+    air_at, altitude_m_from_args, checked_altitude_m, model_from_args, AltitudeUnit,
+};
 use crate::error::CliError;
 use crate::output::{print_json, Stdout};
 
 /// Largest number of rows `--table` will print (guards against `0:1e9:1e-3`).
 const MAX_TABLE_ROWS: usize = 100_000;
 
-/// Build the atmosphere model from the flags.
-pub fn model_from_args(model: ModelArg, isa_dev_k: f64) -> Result<AtmosphereModel, CliError> {
-    match model {
-        ModelArg::Us1976 => Ok(AtmosphereModel::Us1976 { isa_dev_k }),
-        ModelArg::Seed000Fast if isa_dev_k != 0.0 => Err(CliError::bad_argument(
-            "--isa-dev-k",
-            "the seed000-fast model is a standard-day fit; use --model us1976 for ISA+ΔT days",
-        )),
-        ModelArg::Seed000Fast => Ok(AtmosphereModel::Seed000Fast),
-    }
+/// `atmos --json`: the air at one altitude, SI units.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct AtmosReport {
+    /// Geometric altitude, m.
+    altitude_m: f64,
+    temperature_k: f64,
+    pressure_pa: f64,
+    density_kg_m3: f64,
+    speed_of_sound_m_s: f64,
+    dynamic_viscosity_pa_s: f64,
+    /// `us1976` or `seed000-fast`.
+    model: &'static str,
 }
 
-/// The altitude in metres from `--alt-ft` / `--alt-m`, with the flag that gave it.
-pub fn altitude_m_from_args(alt: &AltitudeArg) -> Result<(f64, &'static str), CliError> {
-    match (alt.alt_ft, alt.alt_m) {
-        (Some(ft), None) => Ok((ft_to_m(ft), "--alt-ft")),
-        (None, Some(m)) => Ok((m, "--alt-m")),
-        _ => Err(CliError::bad_argument(
-            "--alt-ft/--alt-m",
-            "give the altitude with exactly one of --alt-ft or --alt-m",
-        )),
+impl AtmosReport {
+    fn new(air: &AirData, model: &AtmosphereModel) -> Self {
+        AtmosReport {
+            altitude_m: air.altitude_m,
+            temperature_k: air.temperature_k,
+            pressure_pa: air.pressure_pa,
+            density_kg_m3: air.density_kg_m3,
+            speed_of_sound_m_s: air.speed_of_sound_m_s,
+            dynamic_viscosity_pa_s: air.dynamic_viscosity_pa_s(),
+            model: model.name(),
+        }
     }
-}
-
-/// Evaluate the model, naming `flag` when the altitude is out of range (and `--isa-dev-k`
-/// when the temperature deviation is impossible).
-pub fn air_at(model: &AtmosphereModel, altitude_m: f64, flag: &str) -> Result<AirData, CliError> {
-    model.at(altitude_m).map_err(|e| match e {
-        AtmosError::InvalidIsaDeviation { .. } => CliError::bad_argument("--isa-dev-k", e),
-        _ => CliError::bad_argument(flag, e),
-    })
 }
 
 /// Run `skyward atmos`.
 pub fn run(args: &AtmosArgs) -> Result<(), CliError> {
     let model = model_from_args(args.model, args.isa_dev_k)?;
-    let mut out = Stdout::new();
     if let Some(spec) = &args.table {
-        let (start, end, step) = parse_range(spec)?;
-        let to_m = |v: f64| if args.table_in_m { v } else { ft_to_m(v) };
-        out.line("altitude_ft,altitude_m,temperature_k,pressure_pa,density_kg_m3,speed_of_sound_m_s,dynamic_viscosity_pa_s")?;
-        for i in 0..=((end - start) / step + 1e-9).floor() as usize {
-            let v = start + i as f64 * step;
-            let air = air_at(&model, to_m(v), "--table")?;
-            out.line(&format!(
-                "{:.3},{:.3},{:.6},{:.9e},{:.9e},{:.6},{:.9e}",
-                m_to_ft(air.altitude_m),
-                air.altitude_m,
-                air.temperature_k,
-                air.pressure_pa,
-                air.density_kg_m3,
-                air.speed_of_sound_m_s,
-                air.dynamic_viscosity_pa_s()
-            ))?;
-        }
-        return out.finish();
+        return table(&model, spec, args.table_in_m);
     }
-    let (altitude_m, flag) = altitude_m_from_args(&args.altitude)?;
-    let air = air_at(&model, altitude_m, flag)?;
+    let altitude_m = altitude_m_from_args(&model, &args.altitude)?;
+    let air = air_at(&model, altitude_m)?;
+    let r = AtmosReport::new(&air, &model);
     if args.json {
-        return print_json(&serde_json::json!({
-            "altitude_m": air.altitude_m,
-            "temperature_k": air.temperature_k,
-            "pressure_pa": air.pressure_pa,
-            "density_kg_m3": air.density_kg_m3,
-            "speed_of_sound_m_s": air.speed_of_sound_m_s,
-            "dynamic_viscosity_pa_s": air.dynamic_viscosity_pa_s(),
-            "model": model.name(),
-        }));
+        return print_json(&r);
     }
+    let mut out = Stdout::new();
     out.line(&format!(
         "atmosphere: {} (ISA{:+} K)",
-        model.name(),
-        args.isa_dev_k
+        r.model, args.isa_dev_k
     ))?;
     out.line(&format!(
         "altitude          {:>14.3} m    {:>12.1} ft",
-        air.altitude_m,
-        m_to_ft(air.altitude_m)
+        r.altitude_m,
+        m_to_ft(r.altitude_m)
     ))?;
     out.line(&format!(
         "temperature       {:>14.4} K    {:>12.3} °C",
-        air.temperature_k,
-        air.temperature_k - skyward_core::units::K_AT_0_C
+        r.temperature_k,
+        r.temperature_k - skyward_core::units::K_AT_0_C
     ))?;
     out.line(&format!(
         "pressure          {:>14.4} Pa   {:>12.4} hPa",
-        air.pressure_pa,
-        air.pressure_pa / 100.0
+        r.pressure_pa,
+        r.pressure_pa / 100.0
     ))?;
     out.line(&format!(
         "density           {:>14.7} kg/m³",
-        air.density_kg_m3
+        r.density_kg_m3
     ))?;
     out.line(&format!(
         "speed of sound    {:>14.4} m/s  {:>12.3} kt",
-        air.speed_of_sound_m_s,
-        skyward_core::units::m_s_to_kt(air.speed_of_sound_m_s)
+        r.speed_of_sound_m_s,
+        skyward_core::units::m_s_to_kt(r.speed_of_sound_m_s)
     ))?;
     out.line(&format!(
         "dynamic viscosity {:>14.5e} Pa·s",
-        air.dynamic_viscosity_pa_s()
+        r.dynamic_viscosity_pa_s
     ))?;
     out.finish()
 }
 
-/// Parse `START:END:STEP` (STEP > 0, END ≥ START).
-pub fn parse_range(spec: &str) -> Result<(f64, f64, f64), CliError> {
+/// The altitudes of a `--table` (in the table's unit), each one checked against the model's
+/// range before any row is printed.
+fn table_altitudes(
+    model: &AtmosphereModel,
+    spec: &str,
+    unit: AltitudeUnit,
+) -> Result<Vec<f64>, CliError> {
+    let (start, end, step) = parse_range(spec)?;
+    let rows = ((end - start) / step + 1e-9).floor() as usize + 1;
+    let values: Vec<f64> = (0..rows).map(|i| start + i as f64 * step).collect();
+    // The rows increase, so the first and the last bound them all; checking those two
+    // values (as computed) is checking every row.
+    for &v in [values[0], values[rows - 1]].iter() {
+        checked_altitude_m(model, v, unit, "--table")?;
+    }
+    Ok(values)
+}
+
+fn table(model: &AtmosphereModel, spec: &str, in_m: bool) -> Result<(), CliError> {
+    let unit = if in_m {
+        AltitudeUnit::M
+    } else {
+        AltitudeUnit::Ft
+    };
+    let altitudes = table_altitudes(model, spec, unit)?;
+    let mut out = Stdout::new();
+    out.line("altitude_ft,altitude_m,temperature_k,pressure_pa,density_kg_m3,speed_of_sound_m_s,dynamic_viscosity_pa_s")?;
+    for v in altitudes {
+        let air = air_at(model, unit.to_m(v))?;
+        out.line(&format!(
+            "{:.3},{:.3},{:.6},{:.9e},{:.9e},{:.6},{:.9e}",
+            m_to_ft(air.altitude_m),
+            air.altitude_m,
+            air.temperature_k,
+            air.pressure_pa,
+            air.density_kg_m3,
+            air.speed_of_sound_m_s,
+            air.dynamic_viscosity_pa_s()
+        ))?;
+    }
+    out.finish()
+}
+
+/// Parse `START:END:STEP` (STEP > 0, END ≥ START, at most [`MAX_TABLE_ROWS`] rows).
+fn parse_range(spec: &str) -> Result<(f64, f64, f64), CliError> {
     let bad = |why: &str| {
         CliError::bad_argument(
             "--table",

@@ -4,27 +4,31 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::{Args, Subcommand, ValueEnum};
-use serde_json::{json, Value};
+use clap::{Args, Subcommand};
+use serde::Serialize;
 use skyward_atmos::AtmosphereModel;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{
     deg_to_rad, ft_to_m, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, n_to_lbf,
     rad_to_deg,
 };
-use skyward_sim::runs::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule};
+use skyward_sim::runs::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule, ClimbTableRow};
 use skyward_sim::runs::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
-use skyward_sim::runs::fly::{fly, Scenario};
+use skyward_sim::runs::fly::{fly, Sample, Scenario};
 use skyward_sim::runs::vmax::level_max_speed;
 use skyward_sim::{
-    trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
-    TrimSpeed, TrimTurn,
+    trim, AircraftModel, Environment, JetTransportSim, SimSettings, TrimRequest, TrimSpeed,
+    TrimTurn,
 };
 
-use crate::args::finite_f64;
-use crate::error::CliError;
+use crate::args::{finite_f64, AtmosphereArg, IntegratorArg};
+use crate::error::{CliError, RunError};
+use crate::format::num;
 use crate::output::{print_json, Stdout};
-use crate::writers::CsvWriter;
+use crate::ranges::{
+    B707_ALT_FT, B707_DT_S, B707_FROM_KT, B707_TO_KT, B707_WEIGHT_LB, TRIM_BANK_DEG, TRIM_CAS_KT,
+    TRIM_GAMMA_DEG, TRIM_MACH, TRIM_TAS_KT,
+};
+use crate::writers::{Columns, RecordCsv};
 
 /// `skyward b707 …` subcommands.
 #[derive(Debug, Subcommand)]
@@ -54,38 +58,19 @@ pub struct ModelArgs {
     /// Aircraft file (jet_transport_seed000 model form) or bundled name.
     #[arg(long, value_name = "FILE|NAME", default_value = "b707-320b")]
     pub aircraft: String,
-    /// Gross weight, lb (default: the command's thesis weight, else the file's).
+    /// Gross weight, lb, 1,000…2,000,000 (default: the command's thesis weight, else the
+    /// file's).
     #[arg(long = "weight-lb", value_name = "LB", value_parser = finite_f64, allow_hyphen_values = true)]
     pub weight_lb: Option<f64>,
     /// Atmosphere: the thesis' fast fits (default, as in the validation) or US 1976.
-    #[arg(long, value_enum, default_value_t = AtmosArg::Seed000Fast)]
-    pub atmosphere: AtmosArg,
+    #[arg(long, value_enum, default_value_t = AtmosphereArg::Seed000Fast)]
+    pub atmosphere: AtmosphereArg,
     /// Integrator: RK4 (default) or the seed's AB2/rectangular scheme.
     #[arg(long, value_enum, default_value_t = IntegratorArg::Rk4)]
     pub integrator: IntegratorArg,
-    /// Step size, s.
+    /// Step size, s, 0.0001…0.2.
     #[arg(long = "dt-s", value_name = "S", default_value_t = 0.02, value_parser = finite_f64, allow_hyphen_values = true)]
     pub dt_s: f64,
-}
-
-/// Atmosphere choice for the 707 commands.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum AtmosArg {
-    /// Seed 000 fits (eqs 3-2, 3-4), g = 32.2 ft/s², cockpit KIAS by eq 3-7.
-    Seed000Fast,
-    /// US Standard Atmosphere 1976, standard gravity, exact CAS.
-    Us1976,
-}
-
-/// Integrator choice.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum IntegratorArg {
-    /// Classical Runge–Kutta, 4th order.
-    Rk4,
-    /// Seed 000: AB2 on accelerations, rectangular on positions.
-    Ab2,
-    /// Forward Euler.
-    Euler,
 }
 
 /// `skyward b707 decel`.
@@ -93,13 +78,13 @@ pub enum IntegratorArg {
 pub struct DecelArgs {
     #[command(flatten)]
     model: ModelArgs,
-    /// Altitude, ft (a Table 5-1 altitude adds the thesis' times).
+    /// Altitude, ft, 0…45,000 (a Table 5-1 altitude adds the thesis' times).
     #[arg(long = "alt-ft", value_parser = finite_f64, allow_hyphen_values = true, required_unless_present = "table_5_1")]
     alt_ft: Option<f64>,
-    /// Starting TAS, kt.
+    /// Starting TAS, kt, 0 < v ≤ 700.
     #[arg(long = "from-kt", value_parser = finite_f64, allow_hyphen_values = true, required_unless_present = "table_5_1")]
     from_kt: Option<f64>,
-    /// Final TAS, kt.
+    /// Final TAS, kt, 0 < v < --from-kt.
     #[arg(long = "to-kt", value_parser = finite_f64, allow_hyphen_values = true, required_unless_present = "table_5_1")]
     to_kt: Option<f64>,
     /// Run all six rows of Table 5-1.
@@ -128,13 +113,13 @@ pub struct ClimbArgs {
 #[derive(Debug, Clone, Args)]
 #[group(required = true, multiple = false)]
 pub struct TrimSpeedArg {
-    /// Mach number.
+    /// Mach number, 0.05…0.98.
     #[arg(long, value_parser = finite_f64, allow_hyphen_values = true)]
     mach: Option<f64>,
-    /// Calibrated airspeed, kt.
+    /// Calibrated airspeed, kt, 30…600.
     #[arg(long = "cas-kt", value_parser = finite_f64, allow_hyphen_values = true)]
     cas_kt: Option<f64>,
-    /// True airspeed, kt.
+    /// True airspeed, kt, 30…700.
     #[arg(long = "tas-kt", value_parser = finite_f64, allow_hyphen_values = true)]
     tas_kt: Option<f64>,
 }
@@ -144,15 +129,15 @@ pub struct TrimSpeedArg {
 pub struct TrimArgs {
     #[command(flatten)]
     model: ModelArgs,
-    /// Altitude, ft.
+    /// Altitude, ft, 0…45,000.
     #[arg(long = "alt-ft", value_parser = finite_f64, allow_hyphen_values = true)]
     alt_ft: f64,
     #[command(flatten)]
     speed: TrimSpeedArg,
-    /// Flight-path angle, deg (positive climbing).
+    /// Flight-path angle, deg (positive climbing), -15…15.
     #[arg(long = "gamma-deg", default_value_t = 0.0, value_parser = finite_f64, allow_hyphen_values = true)]
     gamma_deg: f64,
-    /// Steady level turn at this bank angle, deg (positive right).
+    /// Steady level turn at this bank angle, deg (positive right), -60…60.
     #[arg(long = "bank-deg", value_parser = finite_f64, allow_hyphen_values = true, conflicts_with = "gamma_deg")]
     bank_deg: Option<f64>,
     /// JSON output.
@@ -165,7 +150,7 @@ pub struct TrimArgs {
 pub struct VmaxArgs {
     #[command(flatten)]
     model: ModelArgs,
-    /// Altitude, ft.
+    /// Altitude, ft, 0…45,000.
     #[arg(long = "alt-ft", value_parser = finite_f64, allow_hyphen_values = true)]
     alt_ft: f64,
     /// JSON output.
@@ -178,7 +163,8 @@ pub struct VmaxArgs {
 pub struct FlyArgs {
     /// Scenario TOML file.
     scenario: PathBuf,
-    /// Write the time history here (CSV, unit-suffixed columns, one row per output interval).
+    /// Write the time history here (CSV, unit-suffixed columns, one row per output interval);
+    /// created before the run (exit 2 when it cannot be).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
     /// JSON summary on stdout.
@@ -197,40 +183,23 @@ pub fn run(cmd: &B707Command) -> Result<(), CliError> {
     }
 }
 
-/// Map a simulation error: data-file problems are bad input (2), the rest failed runs (1).
-pub fn sim_error(e: SimError) -> CliError {
-    match e {
-        SimError::Data(d) => CliError::Data(d),
-        other => CliError::RunFailed(other.to_string()),
-    }
-}
-
 /// The model, environment and settings from the shared flags, at `default_weight_lb` unless
 /// `--weight-lb` is given.
 fn setup(
     m: &ModelArgs,
     default_weight_lb: Option<f64>,
 ) -> Result<(JetTransportSim, Environment, SimSettings), CliError> {
+    // Flags first (cheap, exit 2), then the file.
+    let weight_lb = m.weight_lb.map(|w| B707_WEIGHT_LB.check(w)).transpose()?;
+    let dt_s = B707_DT_S.check(m.dt_s)?;
     let aircraft = skyward_aircraft::load_jet_transport(&m.aircraft)?;
     let mut model = JetTransportSim::new(aircraft);
-    if let Some(w) = m.weight_lb.or(default_weight_lb) {
-        if !(1_000.0..=2_000_000.0).contains(&w) {
-            return Err(CliError::bad_argument(
-                "--weight-lb",
-                format!("expected 1,000…2,000,000 lb, found {w}"),
-            ));
-        }
+    if let Some(w) = weight_lb.or(default_weight_lb) {
         model = model.with_weight_lb(w);
     }
-    if !(1e-4..=0.2).contains(&m.dt_s) {
-        return Err(CliError::bad_argument(
-            "--dt-s",
-            format!("expected 0.0001…0.2 s, found {}", m.dt_s),
-        ));
-    }
     let (env, mut settings) = match m.atmosphere {
-        AtmosArg::Seed000Fast => (Environment::seed000(), SimSettings::seed000()),
-        AtmosArg::Us1976 => (
+        AtmosphereArg::Seed000Fast => (Environment::seed000(), SimSettings::seed000()),
+        AtmosphereArg::Us1976 => (
             Environment {
                 atmosphere: AtmosphereModel::default(),
                 ..Environment::default()
@@ -238,24 +207,9 @@ fn setup(
             SimSettings::default(),
         ),
     };
-    settings.dt_s = m.dt_s;
-    settings.integrator = match m.integrator {
-        IntegratorArg::Rk4 => IntegratorKind::Rk4,
-        IntegratorArg::Ab2 => IntegratorKind::Ab2,
-        IntegratorArg::Euler => IntegratorKind::Euler,
-    };
+    settings.dt_s = dt_s;
+    settings.integrator = m.integrator.into();
     Ok((model, env, settings))
-}
-
-fn check_altitude_ft(flag: &str, alt_ft: f64) -> Result<(), CliError> {
-    if (0.0..=45_000.0).contains(&alt_ft) {
-        Ok(())
-    } else {
-        Err(CliError::bad_argument(
-            flag,
-            format!("expected 0…45,000 ft (the 707 model's range), found {alt_ft}"),
-        ))
-    }
 }
 
 /// Table 5-1 thesis times at the chosen breakpoints, relative to the first one; `None` where a
@@ -278,6 +232,34 @@ fn thesis_times(case: Option<&DecelCase>, tas_kt: &[f64]) -> Vec<(Option<f64>, O
         .collect()
 }
 
+/// One idle deceleration (`b707 decel --json`, or one row of `--table-5-1`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct DecelReport {
+    /// Altitude held, ft.
+    altitude_ft: f64,
+    /// Largest altitude deviation during the run, ft.
+    max_altitude_error_ft: f64,
+    /// Cumulative time at each TAS breakpoint.
+    breakpoints: Vec<DecelBreakpoint>,
+}
+
+/// One TAS breakpoint of a deceleration: ours and the thesis' cumulative times, s.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct DecelBreakpoint {
+    tas_kt: f64,
+    time_s: f64,
+    /// Thesis Table 5-1 column B (MIT simulator); none off the table's breakpoints.
+    thesis_mit_s: Option<f64>,
+    /// Thesis Table 5-1 column A (airline simulator).
+    thesis_airline_s: Option<f64>,
+}
+
+/// `b707 decel --table-5-1 --json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct Table51Report {
+    rows: Vec<DecelReport>,
+}
+
 fn decel_row(
     model: &JetTransportSim,
     env: &Environment,
@@ -285,7 +267,7 @@ fn decel_row(
     alt_ft: f64,
     tas_kt: &[f64],
     case: Option<&DecelCase>,
-) -> Result<Value, CliError> {
+) -> Result<DecelReport, CliError> {
     let tas: Vec<f64> = tas_kt.iter().map(|&k| kt_to_m_s(k)).collect();
     let r = level_idle_deceleration(
         model,
@@ -294,61 +276,54 @@ fn decel_row(
         &model.autopilot_gains(),
         ft_to_m(alt_ft),
         &tas,
-    )
-    .map_err(sim_error)?;
+    )?;
     let thesis = thesis_times(case, tas_kt);
-    let breakpoints: Vec<Value> = tas_kt
+    let breakpoints = tas_kt
         .iter()
         .zip(&r.times_s)
         .zip(&thesis)
-        .map(|((kt, t), (mit, aa))| {
-            json!({"tas_kt": kt, "time_s": t, "thesis_mit_s": mit, "thesis_airline_s": aa})
+        .map(|((&tas_kt, &time_s), &(mit, aa))| DecelBreakpoint {
+            tas_kt,
+            time_s,
+            thesis_mit_s: mit,
+            thesis_airline_s: aa,
         })
         .collect();
-    Ok(json!({
-        "altitude_ft": alt_ft,
-        "max_altitude_error_ft": m_to_ft(r.max_altitude_error_m),
-        "breakpoints": breakpoints,
-    }))
+    Ok(DecelReport {
+        altitude_ft: alt_ft,
+        max_altitude_error_ft: m_to_ft(r.max_altitude_error_m),
+        breakpoints,
+    })
 }
 
-fn print_decel(out: &mut Stdout, row: &Value) -> Result<(), CliError> {
+fn print_decel(out: &mut Stdout, row: &DecelReport) -> Result<(), CliError> {
     out.line(&format!(
         "{:.0} ft (altitude held within {:.1} ft)",
-        row["altitude_ft"].as_f64().unwrap_or(f64::NAN),
-        row["max_altitude_error_ft"].as_f64().unwrap_or(f64::NAN)
+        row.altitude_ft, row.max_altitude_error_ft
     ))?;
     out.line("  tas_kt   ours_s   thesis_mit_s   error_%   thesis_airline_s")?;
-    for b in row["breakpoints"].as_array().into_iter().flatten() {
-        let ours = b["time_s"].as_f64().unwrap_or(f64::NAN);
-        let mit = b["thesis_mit_s"].as_f64();
-        let aa = b["thesis_airline_s"].as_f64();
-        let err = match mit {
-            Some(m) if m > 0.0 => format!("{:+7.1}", 100.0 * (ours - m) / m),
+    for b in &row.breakpoints {
+        let err = match b.thesis_mit_s {
+            Some(m) if m > 0.0 => format!("{:+7.1}", 100.0 * (b.time_s - m) / m),
             _ => "      -".into(),
         };
         let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.0}"));
         out.line(&format!(
             "  {:>6.0}   {:>6.1}   {:>12}   {}   {:>16}",
-            b["tas_kt"].as_f64().unwrap_or(f64::NAN),
-            ours,
-            show(mit),
+            b.tas_kt,
+            b.time_s,
+            show(b.thesis_mit_s),
             err,
-            show(aa)
+            show(b.thesis_airline_s)
         ))?;
     }
     Ok(())
 }
 
 fn decel(a: &DecelArgs) -> Result<(), CliError> {
-    // The MIT simulator flew every Table 5-1 row at 225,000 lb (spec §10.5).
-    let (model, env, settings) = setup(&a.model, None)?;
-    let cases = table_5_1_cases();
-    let rows: Vec<Value> = if a.table_5_1 {
-        cases
-            .iter()
-            .map(|c| decel_row(&model, &env, &settings, c.altitude_ft, &c.tas_kt, Some(c)))
-            .collect::<Result<_, _>>()?
+    // Flags first: the breakpoints are checked before the model file is read.
+    let single = if a.table_5_1 {
+        None
     } else {
         let (Some(alt_ft), Some(from), Some(to)) = (a.alt_ft, a.from_kt, a.to_kt) else {
             return Err(CliError::bad_argument(
@@ -356,27 +331,45 @@ fn decel(a: &DecelArgs) -> Result<(), CliError> {
                 "give all three, or --table-5-1",
             ));
         };
-        check_altitude_ft("--alt-ft", alt_ft)?;
-        if !(to > 0.0 && from > to && from <= 700.0) {
+        B707_ALT_FT.check(alt_ft)?;
+        B707_FROM_KT.check(from)?;
+        B707_TO_KT.check(to)?;
+        if to >= from {
             return Err(CliError::bad_argument(
                 "--from-kt/--to-kt",
-                format!("expected 700 ≥ from > to > 0 kt, found from {from}, to {to}"),
+                format!(
+                    "expected 700 kt ≥ from > to > 0 kt, found from {} kt, to {} kt",
+                    num(from),
+                    num(to)
+                ),
             ));
         }
-        let case = cases.iter().find(|c| (c.altitude_ft - alt_ft).abs() < 1e-6);
-        let mut tas_kt = vec![from];
-        if let Some(c) = case {
-            tas_kt.extend(c.tas_kt.iter().filter(|&&k| k < from && k > to));
+        Some((alt_ft, from, to))
+    };
+    // The MIT simulator flew every Table 5-1 row at 225,000 lb (spec §10.5).
+    let (model, env, settings) = setup(&a.model, None)?;
+    let cases = table_5_1_cases();
+    let rows: Vec<DecelReport> = match single {
+        None => cases
+            .iter()
+            .map(|c| decel_row(&model, &env, &settings, c.altitude_ft, &c.tas_kt, Some(c)))
+            .collect::<Result<_, _>>()?,
+        Some((alt_ft, from, to)) => {
+            let case = cases.iter().find(|c| (c.altitude_ft - alt_ft).abs() < 1e-6);
+            let mut tas_kt = vec![from];
+            if let Some(c) = case {
+                tas_kt.extend(c.tas_kt.iter().filter(|&&k| k < from && k > to));
+            }
+            tas_kt.push(to);
+            vec![decel_row(&model, &env, &settings, alt_ft, &tas_kt, case)?]
         }
-        tas_kt.push(to);
-        vec![decel_row(&model, &env, &settings, alt_ft, &tas_kt, case)?]
     };
     if a.json {
-        return print_json(&if a.table_5_1 {
-            json!({ "rows": rows })
+        return if a.table_5_1 {
+            print_json(&Table51Report { rows })
         } else {
-            rows.into_iter().next().unwrap_or(Value::Null)
-        });
+            print_json(&rows[0])
+        };
     }
     let mut out = Stdout::new();
     out.line("Level idle deceleration, 707-320B at 225,000 lb, cumulative time from the first breakpoint")?;
@@ -387,120 +380,128 @@ fn decel(a: &DecelArgs) -> Result<(), CliError> {
     out.finish()
 }
 
+/// One altitude mark of the Table 5-2 climb: ours, and with `--table-5-2` the thesis'
+/// simulator and the operating manual as increments from 11,000 ft.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct ClimbRow {
+    altitude_ft: f64,
+    time_min: f64,
+    distance_nmi: f64,
+    mach: f64,
+    thesis_sim_min: Option<f64>,
+    thesis_sim_nmi: Option<f64>,
+    manual_min: Option<f64>,
+    manual_nmi: Option<f64>,
+}
+
+/// `b707 climb --json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct ClimbReport {
+    rows: Vec<ClimbRow>,
+}
+
 fn climb(a: &ClimbArgs) -> Result<(), CliError> {
     let (model, env, settings) = setup(&a.model, Some(230_000.0))?;
     let schedule = ClimbSchedule::table_5_2();
-    let marks = max_thrust_climb(&model, &env, &settings, &model.autopilot_gains(), &schedule)
-        .map_err(sim_error)?;
+    let marks = max_thrust_climb(&model, &env, &settings, &model.autopilot_gains(), &schedule)?;
     let table = table_5_2_rows();
     let base = table.first().copied();
-    let rows: Vec<Value> = marks
+    let rows: Vec<ClimbRow> = marks
         .iter()
         .map(|m| {
             let kft = m_to_ft(m.altitude_m) / 1000.0;
             let t = table.iter().find(|r| (r.altitude_kft - kft).abs() < 0.01);
-            let inc = |f: fn(&skyward_sim::runs::climb::ClimbTableRow) -> f64| match (t, base) {
+            let inc = |f: fn(&ClimbTableRow) -> f64| match (t, base) {
                 (Some(t), Some(b)) if a.table_5_2 => Some(f(t) - f(&b)),
                 _ => None,
             };
-            json!({
-                "altitude_ft": m_to_ft(m.altitude_m).round(),
-                "time_min": m.time_s / 60.0,
-                "distance_nmi": m_to_nmi(m.distance_m),
-                "mach": m.mach,
-                "thesis_sim_min": inc(|r| r.simulator_time_min),
-                "thesis_sim_nmi": inc(|r| r.simulator_distance_nmi),
-                "manual_min": inc(|r| r.aircraft_time_min),
-                "manual_nmi": inc(|r| r.aircraft_distance_nmi),
-            })
+            ClimbRow {
+                altitude_ft: m_to_ft(m.altitude_m).round(),
+                time_min: m.time_s / 60.0,
+                distance_nmi: m_to_nmi(m.distance_m),
+                mach: m.mach,
+                thesis_sim_min: inc(|r| r.simulator_time_min),
+                thesis_sim_nmi: inc(|r| r.simulator_distance_nmi),
+                manual_min: inc(|r| r.aircraft_time_min),
+                manual_nmi: inc(|r| r.aircraft_distance_nmi),
+            }
         })
         .collect();
     if a.json {
-        return print_json(&json!({ "rows": rows }));
+        return print_json(&ClimbReport { rows });
     }
     let mut out = Stdout::new();
     out.line("Maximum-thrust climb, 320 KIAS then Mach 0.78, from 11,000 ft (thesis Table 5-2, increments from 11,000 ft)")?;
     out.line("  altitude_ft   mach   time_min  thesis_sim_min  manual_min   distance_nmi  thesis_sim_nmi  manual_nmi")?;
-    let show = |v: &Value| v.as_f64().map_or("-".to_string(), |v| format!("{v:.0}"));
+    let show = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.0}"));
     for r in &rows {
         out.line(&format!(
             "  {:>11.0}  {:>5.3}  {:>9.2}  {:>14}  {:>10}   {:>12.1}  {:>14}  {:>10}",
-            r["altitude_ft"].as_f64().unwrap_or(f64::NAN),
-            r["mach"].as_f64().unwrap_or(f64::NAN),
-            r["time_min"].as_f64().unwrap_or(f64::NAN),
-            show(&r["thesis_sim_min"]),
-            show(&r["manual_min"]),
-            r["distance_nmi"].as_f64().unwrap_or(f64::NAN),
-            show(&r["thesis_sim_nmi"]),
-            show(&r["manual_nmi"]),
+            r.altitude_ft,
+            r.mach,
+            r.time_min,
+            show(r.thesis_sim_min),
+            show(r.manual_min),
+            r.distance_nmi,
+            show(r.thesis_sim_nmi),
+            show(r.manual_nmi),
         ))?;
     }
     out.finish()
 }
 
-fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
-    check_altitude_ft("--alt-ft", a.alt_ft)?;
-    let (model, env, settings) = setup(&a.model, None)?;
-    let speed = match (a.speed.mach, a.speed.cas_kt, a.speed.tas_kt) {
-        (Some(m), None, None) if m > 0.05 && m < 0.98 => TrimSpeed::Mach(m),
-        (None, Some(c), None) if c > 30.0 && c < 600.0 => TrimSpeed::Cas(kt_to_m_s(c)),
-        (None, None, Some(t)) if t > 30.0 && t < 700.0 => TrimSpeed::Tas(kt_to_m_s(t)),
-        (Some(m), ..) => {
-            return Err(CliError::bad_argument(
-                "--mach",
-                format!("expected 0.05…0.98, found {m}"),
-            ))
-        }
-        (_, Some(c), _) => {
-            return Err(CliError::bad_argument(
-                "--cas-kt",
-                format!("expected 30…600 kt, found {c}"),
-            ))
-        }
-        (.., Some(t)) => {
-            return Err(CliError::bad_argument(
-                "--tas-kt",
-                format!("expected 30…700 kt, found {t}"),
-            ))
-        }
-        _ => {
-            return Err(CliError::bad_argument(
-                "--mach/--cas-kt/--tas-kt",
-                "give exactly one",
-            ))
-        }
-    };
-    if a.gamma_deg.abs() > 15.0 {
-        return Err(CliError::bad_argument(
-            "--gamma-deg",
-            format!("expected −15…15°, found {}", a.gamma_deg),
-        ));
+/// `b707 trim --json`: the trimmed state. Angles deg, forces lbf, throttle 0…1.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct TrimReport {
+    alpha_deg: f64,
+    theta_deg: f64,
+    elevator_deg: f64,
+    throttle: f64,
+    spoiler_deg: f64,
+    thrust_lbf: f64,
+    drag_lbf: f64,
+    /// Largest residual acceleration of any axis, g.
+    residual_g: f64,
+    converged: bool,
+}
+
+/// The trim speed from exactly one of `--mach`/`--cas-kt`/`--tas-kt`, checked.
+fn trim_speed(s: &TrimSpeedArg) -> Result<TrimSpeed, CliError> {
+    match (s.mach, s.cas_kt, s.tas_kt) {
+        (Some(m), None, None) => Ok(TrimSpeed::Mach(TRIM_MACH.check(m)?)),
+        (None, Some(c), None) => Ok(TrimSpeed::Cas(kt_to_m_s(TRIM_CAS_KT.check(c)?))),
+        (None, None, Some(t)) => Ok(TrimSpeed::Tas(kt_to_m_s(TRIM_TAS_KT.check(t)?))),
+        _ => Err(CliError::bad_argument(
+            "--mach/--cas-kt/--tas-kt",
+            "give exactly one",
+        )),
     }
+}
+
+fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
+    B707_ALT_FT.check(a.alt_ft)?;
+    let speed = trim_speed(&a.speed)?;
+    TRIM_GAMMA_DEG.check(a.gamma_deg)?;
+    let bank_deg = a.bank_deg.map(|b| TRIM_BANK_DEG.check(b)).transpose()?;
+    let (model, env, settings) = setup(&a.model, None)?;
     let mut req = TrimRequest::wings_level(ft_to_m(a.alt_ft), speed, deg_to_rad(a.gamma_deg));
-    if let Some(bank) = a.bank_deg {
-        if bank.abs() > 60.0 {
-            return Err(CliError::bad_argument(
-                "--bank-deg",
-                format!("expected −60…60°, found {bank}"),
-            ));
-        }
+    if let Some(bank) = bank_deg {
         req.turn = TrimTurn::Bank(deg_to_rad(bank));
     }
-    let t = trim(&model, &env, &settings, &req).map_err(sim_error)?;
-    let residual_g = t.residual_g.iter().fold(0.0f64, |m, r| m.max(r.abs()));
-    let v = json!({
-        "alpha_deg": rad_to_deg(t.alpha_rad),
-        "theta_deg": rad_to_deg(t.theta_rad),
-        "elevator_deg": rad_to_deg(t.elevator_rad),
-        "throttle": t.throttle_norm,
-        "spoiler_deg": rad_to_deg(t.spoiler_rad),
-        "thrust_lbf": n_to_lbf(t.thrust_n),
-        "drag_lbf": n_to_lbf(t.drag_n),
-        "residual_g": residual_g,
-        "converged": t.converged,
-    });
+    let t = trim(&model, &env, &settings, &req)?;
+    let report = TrimReport {
+        alpha_deg: rad_to_deg(t.alpha_rad),
+        theta_deg: rad_to_deg(t.theta_rad),
+        elevator_deg: rad_to_deg(t.elevator_rad),
+        throttle: t.throttle_norm,
+        spoiler_deg: rad_to_deg(t.spoiler_rad),
+        thrust_lbf: n_to_lbf(t.thrust_n),
+        drag_lbf: n_to_lbf(t.drag_n),
+        residual_g: t.residual_g.iter().fold(0.0f64, |m, r| m.max(r.abs())),
+        converged: t.converged,
+    };
     if a.json {
-        return print_json(&v);
+        return print_json(&report);
     }
     let mut out = Stdout::new();
     out.line(&format!(
@@ -512,133 +513,130 @@ fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
         rad_to_deg(t.roll_rad),
         t.iterations
     ))?;
-    for (name, key, unit) in [
-        ("angle of attack", "alpha_deg", "deg"),
-        ("pitch attitude", "theta_deg", "deg"),
-        ("elevator", "elevator_deg", "deg (TE down +)"),
-        ("throttle", "throttle", "(0 idle … 1 max)"),
-        ("spoilers", "spoiler_deg", "deg"),
-        ("thrust", "thrust_lbf", "lbf (4 engines)"),
-        ("drag", "drag_lbf", "lbf"),
-        ("residual", "residual_g", "g (largest axis)"),
+    let r = &report;
+    for (name, value, unit) in [
+        ("angle of attack", r.alpha_deg, "deg"),
+        ("pitch attitude", r.theta_deg, "deg"),
+        ("elevator", r.elevator_deg, "deg (TE down +)"),
+        ("throttle", r.throttle, "(0 idle … 1 max)"),
+        ("spoilers", r.spoiler_deg, "deg"),
+        ("thrust", r.thrust_lbf, "lbf (4 engines)"),
+        ("drag", r.drag_lbf, "lbf"),
+        ("residual", r.residual_g, "g (largest axis)"),
     ] {
-        out.line(&format!(
-            "  {name:<16} {:>12.6} {unit}",
-            v[key].as_f64().unwrap_or(f64::NAN)
-        ))?;
+        out.line(&format!("  {name:<16} {value:>12.6} {unit}"))?;
     }
     out.finish()
 }
 
+/// `b707 vmax --json`: the level-flight maximum speed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct VmaxReport {
+    mach: f64,
+    tas_kt: f64,
+    cas_kt: f64,
+}
+
 fn vmax(a: &VmaxArgs) -> Result<(), CliError> {
-    check_altitude_ft("--alt-ft", a.alt_ft)?;
+    B707_ALT_FT.check(a.alt_ft)?;
     let (model, env, settings) = setup(&a.model, None)?;
-    let v = level_max_speed(&model, &env, &settings, ft_to_m(a.alt_ft)).map_err(sim_error)?;
-    let air = env
-        .atmosphere
-        .at(v.altitude_m)
-        .map_err(|e| CliError::RunFailed(e.to_string()))?;
+    let v = level_max_speed(&model, &env, &settings, ft_to_m(a.alt_ft))?;
+    let air = env.atmosphere.at(v.altitude_m).map_err(RunError::from)?;
     let cas_m_s = settings.airspeed_law.cas_from_mach_m_s(v.mach, &air);
-    let j = json!({"mach": v.mach, "tas_kt": m_s_to_kt(v.tas_m_s), "cas_kt": m_s_to_kt(cas_m_s)});
+    let report = VmaxReport {
+        mach: v.mach,
+        tas_kt: m_s_to_kt(v.tas_m_s),
+        cas_kt: m_s_to_kt(cas_m_s),
+    };
     if a.json {
-        return print_json(&j);
+        return print_json(&report);
     }
     let mut out = Stdout::new();
     out.line(&format!(
         "Level-flight maximum speed at {:.0} ft: Mach {:.4}, TAS {:.1} kt, CAS {:.1} kt (spec nav4d-707 §7.2 expects about Mach 0.86)",
-        a.alt_ft,
-        v.mach,
-        m_s_to_kt(v.tas_m_s),
-        m_s_to_kt(cas_m_s)
+        a.alt_ft, report.mach, report.tas_kt, report.cas_kt
     ))?;
     out.finish()
 }
 
-/// CSV columns of `b707 fly`, unit-suffixed.
-const FLY_COLUMNS: [&str; 18] = [
-    "time_s",
-    "north_m",
-    "east_m",
-    "altitude_ft",
-    "tas_kt",
-    "cas_kt",
-    "mach",
-    "climb_rate_ft_min",
-    "alpha_deg",
-    "beta_deg",
-    "roll_deg",
-    "pitch_deg",
-    "heading_deg",
-    "throttle_norm",
-    "elevator_deg",
-    "aileron_deg",
-    "rudder_deg",
-    "spoiler_deg",
+/// CSV columns of `b707 fly --csv`: name and value together, unit-suffixed; the heading in
+/// 0…360°.
+const FLY_COLUMNS: Columns<Sample> = &[
+    ("time_s", |s| s.t_s),
+    ("north_m", |s| s.north_m),
+    ("east_m", |s| s.east_m),
+    ("altitude_ft", |s| m_to_ft(s.altitude_m)),
+    ("tas_kt", |s| m_s_to_kt(s.tas_m_s)),
+    ("cas_kt", |s| m_s_to_kt(s.cas_m_s)),
+    ("mach", |s| s.mach),
+    ("climb_rate_ft_min", |s| m_s_to_ft_min(s.climb_rate_m_s)),
+    ("alpha_deg", |s| rad_to_deg(s.alpha_rad)),
+    ("beta_deg", |s| rad_to_deg(s.beta_rad)),
+    ("roll_deg", |s| rad_to_deg(s.roll_rad)),
+    ("pitch_deg", |s| rad_to_deg(s.pitch_rad)),
+    ("heading_deg", |s| {
+        rad_to_deg(s.heading_rad).rem_euclid(360.0)
+    }),
+    ("throttle_norm", |s| s.throttle_norm),
+    ("elevator_deg", |s| rad_to_deg(s.elevator_rad)),
+    ("aileron_deg", |s| rad_to_deg(s.aileron_rad)),
+    ("rudder_deg", |s| rad_to_deg(s.rudder_rad)),
+    ("spoiler_deg", |s| rad_to_deg(s.spoiler_rad)),
 ];
 
+/// `b707 fly --json`: the run's end state. Time s, altitude ft, CAS kt, climb rate ft/min.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct FlyReport {
+    samples: usize,
+    final_time_s: Option<f64>,
+    final_altitude_ft: Option<f64>,
+    final_cas_kt: Option<f64>,
+    final_mach: Option<f64>,
+    final_climb_rate_ft_min: Option<f64>,
+    completed: bool,
+    error: Option<String>,
+}
+
 fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
-    let scenario = Scenario::load(&a.scenario).map_err(sim_error)?;
+    let scenario = Scenario::load(&a.scenario)?;
     let dir = a.scenario.parent().unwrap_or(Path::new("."));
-    let model = scenario.load_aircraft(dir).map_err(sim_error)?;
-    let mut csv = match &a.csv {
+    let model = scenario.load_aircraft(dir)?;
+    let csv = match &a.csv {
         // A path that cannot be created is a bad argument (exit 2), found before the run.
-        Some(p) => {
-            Some(CsvWriter::new(p, &FLY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?)
-        }
+        Some(p) => Some(
+            RecordCsv::create(p, FLY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?,
+        ),
         None => None,
     };
-    let run = fly(&model, &scenario).map_err(sim_error)?;
-    if let Some(w) = csv.as_mut() {
-        for s in &run.samples {
-            w.row(&[
-                s.t_s,
-                s.north_m,
-                s.east_m,
-                m_to_ft(s.altitude_m),
-                m_s_to_kt(s.tas_m_s),
-                m_s_to_kt(s.cas_m_s),
-                s.mach,
-                m_s_to_ft_min(s.climb_rate_m_s),
-                rad_to_deg(s.alpha_rad),
-                rad_to_deg(s.beta_rad),
-                rad_to_deg(s.roll_rad),
-                rad_to_deg(s.pitch_rad),
-                rad_to_deg(s.heading_rad).rem_euclid(360.0),
-                s.throttle_norm,
-                rad_to_deg(s.elevator_rad),
-                rad_to_deg(s.aileron_rad),
-                rad_to_deg(s.rudder_rad),
-                rad_to_deg(s.spoiler_rad),
-            ])?;
-        }
-    }
+    let run = fly(&model, &scenario)?;
     if let Some(w) = csv {
-        w.finish()?;
+        w.write_all_and_finish(&run.samples)?;
     }
     let last = run.samples.last();
-    let summary = json!({
-        "samples": run.samples.len(),
-        "final_time_s": last.map(|s| s.t_s),
-        "final_altitude_ft": last.map(|s| m_to_ft(s.altitude_m)),
-        "final_cas_kt": last.map(|s| m_s_to_kt(s.cas_m_s)),
-        "final_mach": last.map(|s| s.mach),
-        "final_climb_rate_ft_min": last.map(|s| m_s_to_ft_min(s.climb_rate_m_s)),
-        "completed": run.outcome.is_ok(),
-        "error": run.outcome.as_ref().err().map(|e| e.to_string()),
-    });
+    let report = FlyReport {
+        samples: run.samples.len(),
+        final_time_s: last.map(|s| s.t_s),
+        final_altitude_ft: last.map(|s| m_to_ft(s.altitude_m)),
+        final_cas_kt: last.map(|s| m_s_to_kt(s.cas_m_s)),
+        final_mach: last.map(|s| s.mach),
+        final_climb_rate_ft_min: last.map(|s| m_s_to_ft_min(s.climb_rate_m_s)),
+        completed: run.outcome.is_ok(),
+        error: run.outcome.as_ref().err().map(|e| e.to_string()),
+    };
     if a.json {
-        print_json(&summary)?;
+        print_json(&report)?;
     } else {
+        let nan = f64::NAN;
         let mut out = Stdout::new();
         out.line(&format!(
             "{}: {} samples to t = {:.1} s; final altitude {:.0} ft, CAS {:.1} kt, Mach {:.3}, vertical speed {:.0} ft/min",
             a.scenario.display(),
-            run.samples.len(),
-            summary["final_time_s"].as_f64().unwrap_or(f64::NAN),
-            summary["final_altitude_ft"].as_f64().unwrap_or(f64::NAN),
-            summary["final_cas_kt"].as_f64().unwrap_or(f64::NAN),
-            summary["final_mach"].as_f64().unwrap_or(f64::NAN),
-            summary["final_climb_rate_ft_min"].as_f64().unwrap_or(f64::NAN),
+            report.samples,
+            report.final_time_s.unwrap_or(nan),
+            report.final_altitude_ft.unwrap_or(nan),
+            report.final_cas_kt.unwrap_or(nan),
+            report.final_mach.unwrap_or(nan),
+            report.final_climb_rate_ft_min.unwrap_or(nan),
         ))?;
         if let Some(p) = &a.csv {
             out.line(&format!("time history written to {}", p.display()))?;
@@ -647,9 +645,10 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
     }
     match run.outcome {
         Ok(()) => Ok(()),
-        Err(e) => Err(CliError::RunFailed(format!(
-            "{e} (the {} samples before it were kept)",
-            run.samples.len()
-        ))),
+        Err(e) => Err(CliError::run_failed_keeping(
+            e,
+            run.samples.len(),
+            "samples",
+        )),
     }
 }

@@ -13,16 +13,18 @@ use skyward_sim::{
 };
 
 use crate::args::DemoArgs;
-use crate::commands::atmos::air_at;
-use crate::commands::b707::sim_error;
-use crate::commands::nav::{fly_parsed, summary, write_history, write_plots};
-use crate::error::CliError;
+use crate::commands::common::atmosphere::air_at;
+use crate::commands::common::nav_run::{fly_scenario, open_history, write_plots, NavRunReport};
+use crate::commands::common::paths::prepare_output_dir;
+use crate::error::{CliError, RunError};
 use crate::output::Stdout;
 use crate::writers::{write_index, write_svg, Figure, LegendCorner, LineChart, SeriesStyle};
 
 /// Run `skyward demo`: the atmosphere and airspeed tour, the 707 against the thesis' Table
 /// 5-1, and thesis test 1A in closed loop; plots and an `index.html` go to `--out`.
 pub fn run(args: &DemoArgs) -> Result<(), CliError> {
+    // The output directory is checked before the runs (exit 2 naming --out).
+    prepare_output_dir("--out", &args.out)?;
     let mut out = Stdout::new();
     tour(&mut out)?;
     let mut figures = b707_section(&mut out, &args.out)?;
@@ -44,12 +46,12 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
 
 /// The 707 part: a cruise trim and Table 5-1 beside the thesis, with its chart.
 fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
-    let model = JetTransportSim::b707_320b().map_err(CliError::Data)?;
+    let model = JetTransportSim::b707_320b()?;
     let (env, settings) = (Environment::seed000(), SimSettings::seed000());
     out.line("")?;
     out.line("3. Boeing 707-320B 6-DOF model (seed 000)")?;
     let req = TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0);
-    let t = trim(&model, &env, &settings, &req).map_err(sim_error)?;
+    let t = trim(&model, &env, &settings, &req)?;
     out.line(&format!(
         "   trim at FL350, M 0.78: α {:.2}°, elevator {:.2}°, throttle {:.3}, thrust {:.0} lbf",
         t.alpha_rad.to_degrees(),
@@ -57,7 +59,7 @@ fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
         t.throttle_norm,
         skyward_core::units::n_to_lbf(t.thrust_n)
     ))?;
-    let rows = table_5_1(&model, &env, &settings, &model.autopilot_gains()).map_err(sim_error)?;
+    let rows = table_5_1(&model, &env, &settings, &model.autopilot_gains())?;
     out.line("   Table 5-1 idle deceleration, total time ours / thesis MIT simulator:")?;
     let mut chart = LineChart::new(
         "707-320B level idle deceleration: ours (lines) vs thesis MIT simulator (dots), Table 5-1",
@@ -98,10 +100,6 @@ fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
                 SeriesStyle::Points { color: i },
             );
     }
-    std::fs::create_dir_all(dir).map_err(|source| CliError::Output {
-        path: dir.display().to_string(),
-        source,
-    })?;
     write_svg(&chart, &dir.join("table_5_1.svg"))?;
     Ok(vec![Figure {
         file: "table_5_1.svg".into(),
@@ -118,30 +116,32 @@ fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
 
 /// The 4-D navigation part: thesis test 1A in closed loop, with its plots and history.
 fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
-    let scenario = NavScenario::parse(TEST_1A_TOML, "examples/nav/test-1a.toml")
-        .map_err(super::nav::nav_error)?;
-    let run = fly_parsed(&scenario, Path::new("."))?;
+    let scenario = NavScenario::parse(TEST_1A_TOML, "examples/nav/test-1a.toml")?;
+    let history = open_history(&dir.join("test-1a.csv"))?;
+    let mut run = fly_scenario(&scenario, Path::new("."))?;
     let ata_s = scenario.waypoint.assigned_time_s;
-    let v = summary(&run, ata_s);
+    let v = NavRunReport::new(&run, ata_s);
     out.line("")?;
     out.line("4. Time-controlled 4-D descent, thesis test 1A (examples/nav/test-1a.toml)")?;
-    let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+    let nan = f64::NAN;
     out.line(&format!(
         "   EPTA {:.0} s, LPTA {:.0} s (thesis 1030 / 1570); ATA {:.0} s",
-        f("epta_s"),
-        f("lpta_s"),
-        ata_s
+        v.epta_s, v.lpta_s, ata_s
     ))?;
     out.line(&format!(
         "   arrival error {:+.2} s (thesis pilot +26 s), arrival {:.1} KCAS, {:.0} ft",
-        f("arrival_error_s"),
-        f("arrival_cas_kt"),
-        f("arrival_altitude_ft")
+        v.arrival_error_s.unwrap_or(nan),
+        v.arrival_cas_kt.unwrap_or(nan),
+        v.arrival_altitude_ft.unwrap_or(nan)
     ))?;
-    if let Err(e) = &run.outcome {
-        return Err(CliError::RunFailed(e.to_string()));
+    history.write_all_and_finish(&run.history)?;
+    if let Err(e) = std::mem::replace(&mut run.outcome, Ok(())) {
+        return Err(CliError::run_failed_keeping(
+            e,
+            run.history.len(),
+            "history rows",
+        ));
     }
-    write_history(&dir.join("test-1a.csv"), &run.history)?;
     write_plots(dir, &run, ata_s)
 }
 
@@ -155,8 +155,8 @@ fn tour(out: &mut Stdout) -> Result<(), CliError> {
     out.line("   altitude_ft  temperature_k  pressure_pa  density_kg_m3  seed000_density  error_%  speed_of_sound_m_s  seed000_sound  error_%")?;
     for alt_ft in (0..=45_000).step_by(5_000) {
         let h = ft_to_m(alt_ft as f64);
-        let a = air_at(&std_day, h, "demo")?;
-        let f = air_at(&fast, h, "demo")?;
+        let a = air_at(&std_day, h)?;
+        let f = air_at(&fast, h)?;
         out.line(&format!(
             "   {:>11}  {:>13.3}  {:>11.1}  {:>13.6}  {:>15.6}  {:>7.2}  {:>18.3}  {:>13.3}  {:>7.2}",
             alt_ft,
@@ -181,13 +181,13 @@ fn tour(out: &mut Stdout) -> Result<(), CliError> {
         (10_000.0, false, 250.0),
         (0.0, false, 250.0),
     ] {
-        let air = air_at(&std_day, ft_to_m(alt_ft), "demo")?;
+        let air = air_at(&std_day, ft_to_m(alt_ft))?;
         let v = if is_mach {
             Airspeeds::from_mach(value, &air)
         } else {
             Airspeeds::from_cas(kt_to_m_s(value), &air)
         }
-        .map_err(|e| CliError::RunFailed(e.to_string()))?;
+        .map_err(RunError::from)?;
         out.line(&format!(
             "   {:>11.0}  {:>6.1}  {:>7.1}  {:>7.1}  {:>6.4}  {:>9.1}",
             alt_ft,

@@ -4,17 +4,21 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
-use serde_json::{json, Value};
-use skyward_core::units::{m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, nmi_to_m, rad_to_deg};
+use serde::Serialize;
+use skyward_batch::Summary;
+use skyward_core::units::m_to_nmi;
 use skyward_nav4d::closed_loop::{
-    run_closed_loop, run_monte_carlo, table_5_3_closed_loop, ClosedLoopError, ClosedLoopRun,
-    HistorySample, NavScenario, Table53Options,
+    run_monte_carlo, table_5_3_closed_loop, NavScenario, Table53ClosedLoopRow, Table53Options,
 };
-use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
 
+use crate::commands::common::nav_run::{
+    first_infeasible, fly_scenario, open_history, write_plots, NavRunReport,
+};
+use crate::commands::common::paths::prepare_output_dir;
 use crate::error::CliError;
 use crate::output::{print_json, Stdout};
-use crate::writers::{write_svg, CsvWriter, Figure, LineChart, Progress, SeriesStyle};
+use crate::ranges::NAV_RUNS;
+use crate::writers::Progress;
 
 /// `skyward nav …` subcommands.
 #[derive(Debug, Subcommand)]
@@ -37,10 +41,12 @@ pub struct RunArgs {
     /// JSON summary on stdout.
     #[arg(long)]
     json: bool,
-    /// Write the time history (CSV, one row per output interval).
+    /// Write the time history (CSV, one row per output interval); created before the run
+    /// (exit 2 when it cannot be).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
-    /// Write SVG plots into this directory (window, vertical profile, speed).
+    /// Write SVG plots into this directory (window, vertical profile, speed); created and
+    /// checked before the run (exit 2 when it cannot be written).
     #[arg(long, value_name = "DIR")]
     svg: Option<PathBuf>,
 }
@@ -58,7 +64,7 @@ pub struct Table53Args {
 pub struct BatchArgs {
     /// Scenario TOML file with a `[random]` table.
     scenario: PathBuf,
-    /// Number of runs (default: the scenario's `[random] runs`, else 100).
+    /// Number of runs, 1…1,000,000 (default: the scenario's `[random] runs`, else 100).
     #[arg(long)]
     runs: Option<usize>,
     /// Batch seed (default: the scenario's `[random] seed`, else 0). Same seed ⇒ same result
@@ -82,308 +88,73 @@ pub fn run(cmd: &NavCommand) -> Result<(), CliError> {
     }
 }
 
-/// Data-file and setting problems are bad input (exit 2); the rest are failed runs (exit 1).
-pub fn nav_error(e: ClosedLoopError) -> CliError {
-    match e {
-        ClosedLoopError::Data(d) => CliError::Data(d),
-        ClosedLoopError::Sim(skyward_sim::SimError::Data(d)) => CliError::Data(d),
-        ClosedLoopError::InvalidSetting { .. } => CliError::BadArgument {
-            argument: "scenario".into(),
-            reason: e.to_string(),
-        },
-        other => CliError::RunFailed(other.to_string()),
-    }
-}
-
-/// Fly an already parsed scenario (aircraft paths relative to `dir`).
-pub fn fly_parsed(scenario: &NavScenario, dir: &Path) -> Result<ClosedLoopRun, CliError> {
-    let setup = scenario.setup(dir).map_err(nav_error)?;
-    run_closed_loop(&setup).map_err(nav_error)
-}
-
-/// The JSON summary of a run (keys of the contract first).
-pub fn summary(run: &ClosedLoopRun, ata_s: f64) -> Value {
-    let a = run.arrival;
-    json!({
-        "epta_s": run.start.epta_s,
-        "lpta_s": run.start.lpta_s,
-        "ata_s": ata_s,
-        "arrival_time_s": a.map(|a| a.arrival_time_s),
-        "arrival_error_s": a.map(|a| a.arrival_error_s),
-        "arrival_cas_kt": a.map(|a| m_s_to_kt(a.arrival_cas_m_s)),
-        "airspeed_error_kt": a.map(|a| m_s_to_kt(a.airspeed_error_m_s)),
-        "arrival_altitude_ft": a.map(|a| m_to_ft(a.arrival_altitude_m)),
-        "feasible": run.start.feasible,
-        "predicted_miss_s": run.start.predicted_miss_s,
-        "cross_track_ft": a.map(|a| m_to_ft(a.cross_track_m)),
-        "completed": run.outcome.is_ok(),
-        "error": run.outcome.as_ref().err().map(|e| e.to_string()),
-    })
-}
-
 /// Crossing the fix further than this from the waypoint altitude gets a warning, ft.
 const ALTITUDE_MISS_WARN_FT: f64 = 300.0;
 
-/// CSV columns of `nav run --csv`.
-pub const HISTORY_COLUMNS: [&str; 22] = [
-    "time_s",
-    "distance_to_go_nmi",
-    "altitude_ft",
-    "profile_altitude_ft",
-    "tas_kt",
-    "cas_kt",
-    "mach",
-    "ground_speed_kt",
-    "commanded_tas_kt",
-    "commanded_cockpit",
-    "cockpit_is_mach",
-    "commanded_descent_rate_ft_min",
-    "descent_rate_ft_min",
-    "epta_s",
-    "lpta_s",
-    "epta_stage",
-    "lpta_stage",
-    "segment",
-    "throttle_norm",
-    "spoiler_deg",
-    "feasible",
-    "predicted_miss_s",
-];
-
-fn stage_number(s: WindowStage) -> f64 {
-    match s {
-        WindowStage::Full => 1.0,
-        WindowStage::PartialPeak => 2.0,
-        WindowStage::FinalChange => 3.0,
-    }
-}
-
-fn segment_number(s: Segment) -> f64 {
-    match s {
-        Segment::Cruise => 0.0,
-        Segment::Descent => 1.0,
-        Segment::Deceleration => 2.0,
-    }
-}
-
-fn history_row(h: &HistorySample) -> [f64; 22] {
-    let (cockpit, is_mach) = match h.commanded_cockpit {
-        CockpitSpeed::Mach(m) => (m, 1.0),
-        CockpitSpeed::CasMS(c) => (m_s_to_kt(c), 0.0),
-    };
-    [
-        h.t_s,
-        m_to_nmi(h.distance_to_go_m),
-        m_to_ft(h.altitude_m),
-        m_to_ft(h.profile_altitude_m),
-        m_s_to_kt(h.tas_m_s),
-        m_s_to_kt(h.cas_m_s),
-        h.mach,
-        m_s_to_kt(h.ground_speed_m_s),
-        m_s_to_kt(h.commanded_tas_m_s),
-        cockpit,
-        is_mach,
-        m_s_to_ft_min(h.commanded_descent_rate_m_s),
-        m_s_to_ft_min(h.descent_rate_m_s),
-        h.epta_s,
-        h.lpta_s,
-        stage_number(h.epta_stage),
-        stage_number(h.lpta_stage),
-        segment_number(h.segment),
-        h.throttle_norm,
-        rad_to_deg(h.spoiler_rad),
-        if h.feasible { 1.0 } else { 0.0 },
-        h.predicted_miss_s,
-    ]
-}
-
-/// The first history row at which a run that started feasible became infeasible.
-pub fn first_infeasible(history: &[HistorySample]) -> Option<&HistorySample> {
-    if history.first().is_some_and(|h| !h.feasible) {
-        return None;
-    }
-    history.iter().find(|h| !h.feasible)
-}
-
-/// Write the history CSV.
-pub fn write_history(path: &Path, history: &[HistorySample]) -> Result<(), CliError> {
-    write_history_to(CsvWriter::new(path, &HISTORY_COLUMNS)?, history)
-}
-
-/// Write the history into an already opened CSV writer (opened before the run, so a bad
-/// path fails before minutes of simulation).
-fn write_history_to(mut w: CsvWriter, history: &[HistorySample]) -> Result<(), CliError> {
-    for h in history {
-        w.row(&history_row(h))?;
-    }
-    w.finish().map(|_| ())
-}
-
-/// The three plots of a run, written into `dir`; returns their figures for an index page.
-pub fn write_plots(dir: &Path, run: &ClosedLoopRun, ata_s: f64) -> Result<Vec<Figure>, CliError> {
-    std::fs::create_dir_all(dir).map_err(|source| CliError::Output {
-        path: dir.display().to_string(),
-        source,
-    })?;
-    let h = &run.history;
-    let d = |s: &HistorySample| m_to_nmi(s.distance_to_go_m);
-    let mut arrival_pts = Vec::new();
-    if let Some(a) = run.arrival {
-        arrival_pts.push((0.0, a.arrival_time_s / 60.0));
-    }
-    let d0 = h.first().map(d).unwrap_or(m_to_nmi(nmi_to_m(100.0)));
-    let window = LineChart::new(
-        "Arrival window: EPTA and LPTA against distance to go (thesis Figs 1-3, 1-4)",
-        "distance to go, nmi",
-        "time of arrival on the simulation clock, min",
-    )
-    .with_series(
-        "EPTA (earliest possible)",
-        h.iter().map(|s| (d(s), s.epta_s / 60.0)).collect(),
-        SeriesStyle::Solid { color: 0 },
-    )
-    .with_series(
-        "LPTA (latest possible)",
-        h.iter().map(|s| (d(s), s.lpta_s / 60.0)).collect(),
-        SeriesStyle::Solid { color: 1 },
-    )
-    .with_series(
-        "ATA (assigned)",
-        vec![(d0, ata_s / 60.0), (0.0, ata_s / 60.0)],
-        SeriesStyle::Dashed { color: 2 },
-    )
-    .with_series(
-        "actual arrival",
-        arrival_pts,
-        SeriesStyle::Points { color: 3 },
-    );
-    let mut window = window;
-    window.x_reversed = true;
-    let mut vertical = LineChart::new(
-        "Vertical profile: altitude against distance to go",
-        "distance to go, nmi",
-        "altitude, ft",
-    )
-    .with_series(
-        "planned profile (3° descent, level deceleration)",
-        h.iter()
-            .map(|s| (d(s), m_to_ft(s.profile_altitude_m)))
-            .collect(),
-        SeriesStyle::Dashed { color: 2 },
-    )
-    .with_series(
-        "flown",
-        h.iter().map(|s| (d(s), m_to_ft(s.altitude_m))).collect(),
-        SeriesStyle::Solid { color: 0 },
-    );
-    vertical.x_reversed = true;
-    let speed = LineChart::new("Speed against command", "time, min", "airspeed, kt")
-        .with_series(
-            "commanded TAS (speed bug)",
-            h.iter()
-                .map(|s| (s.t_s / 60.0, m_s_to_kt(s.commanded_tas_m_s)))
-                .collect(),
-            SeriesStyle::Dashed { color: 1 },
-        )
-        .with_series(
-            "flown TAS",
-            h.iter()
-                .map(|s| (s.t_s / 60.0, m_s_to_kt(s.tas_m_s)))
-                .collect(),
-            SeriesStyle::Solid { color: 0 },
-        )
-        .with_series(
-            "flown CAS",
-            h.iter()
-                .map(|s| (s.t_s / 60.0, m_s_to_kt(s.cas_m_s)))
-                .collect(),
-            SeriesStyle::Solid { color: 4 },
-        );
-    let files = [
-        ("window.svg", &window, "The arrival window. At every navigation cycle the controller computes the earliest (EPTA) and latest (LPTA) times it could still reach the waypoint at, flying the fastest and slowest allowed speed schedules; the assigned time (ATA, dashed) must stay between them. As the distance shrinks the window closes onto the ATA, and the dot marks the actual arrival."),
-        ("vertical.svg", &vertical, "The vertical profile. The dashed line is the planned descent: cruise, the 3° linear descent that ends at the waypoint altitude one deceleration segment early, then level flight while slowing to 250 KIAS. The solid line is the altitude the 6-DOF 707 flew on the descent-rate bug."),
-        ("speed.svg", &speed, "Speed against command. The dashed line is the commanded true airspeed (the speed bug is shown to the pilot as Mach above 25,000 ft and as CAS below); the solid lines are the flown TAS and CAS. The command rises or falls as the controller trades the remaining time against the remaining distance."),
-    ];
-    let mut figures = Vec::new();
-    for (file, chart, explanation) in files {
-        write_svg(chart, &dir.join(file))?;
-        figures.push(Figure {
-            file: file.to_string(),
-            caption: chart.title.clone(),
-            explanation: explanation.to_string(),
-        });
-    }
-    Ok(figures)
-}
-
-fn print_run_summary(out: &mut Stdout, v: &Value) -> Result<(), CliError> {
-    let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+fn print_run_summary(out: &mut Stdout, v: &NavRunReport) -> Result<(), CliError> {
     let mmss = |t: f64| {
         let s = t.round();
         format!("{}+{:02}", (s / 60.0).floor(), s.rem_euclid(60.0) as u32)
     };
+    let nan = f64::NAN;
     out.line(&format!(
         "window at the start: EPTA {} ({:.1} s), LPTA {} ({:.1} s); ATA {} ({:.0} s) — {}",
-        mmss(f("epta_s")),
-        f("epta_s"),
-        mmss(f("lpta_s")),
-        f("lpta_s"),
-        mmss(f("ata_s")),
-        f("ata_s"),
-        if v["feasible"] == true {
+        mmss(v.epta_s),
+        v.epta_s,
+        mmss(v.lpta_s),
+        v.lpta_s,
+        mmss(v.ata_s),
+        v.ata_s,
+        if v.feasible {
             "feasible".to_string()
         } else {
             format!(
                 "NOT achievable: predicted miss {:+.1} s (+ late)",
-                f("predicted_miss_s")
+                v.predicted_miss_s
             )
         }
     ))?;
-    if v["arrival_time_s"].is_null() {
-        out.line("did not reach the waypoint")?;
-    } else {
-        out.line(&format!(
+    match v.arrival_time_s {
+        None => out.line("did not reach the waypoint")?,
+        Some(arrival_time_s) => out.line(&format!(
             "arrival {:.2} s, error {:+.3} s; {:.1} KCAS (error {:+.2} kt), altitude {:.0} ft, cross-track {:.0} ft",
-            f("arrival_time_s"),
-            f("arrival_error_s"),
-            f("arrival_cas_kt"),
-            f("airspeed_error_kt"),
-            f("arrival_altitude_ft"),
-            f("cross_track_ft"),
-        ))?;
+            arrival_time_s,
+            v.arrival_error_s.unwrap_or(nan),
+            v.arrival_cas_kt.unwrap_or(nan),
+            v.airspeed_error_kt.unwrap_or(nan),
+            v.arrival_altitude_ft.unwrap_or(nan),
+            v.cross_track_ft.unwrap_or(nan),
+        ))?,
     }
     Ok(())
 }
 
 fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
-    let scenario = NavScenario::load(&a.scenario).map_err(nav_error)?;
+    let scenario = NavScenario::load(&a.scenario)?;
+    // Every output path is checked before the run (exit 2, naming the flag).
     let csv = match &a.csv {
-        // A path that cannot be created is a bad argument (exit 2), found before the run.
-        Some(p) => Some(
-            CsvWriter::new(p, &HISTORY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?,
-        ),
+        Some(p) => Some(open_history(p).map_err(|e| CliError::bad_argument("--csv", e))?),
         None => None,
     };
-    let run = fly_parsed(&scenario, a.scenario.parent().unwrap_or(Path::new(".")))?;
+    if let Some(dir) = &a.svg {
+        prepare_output_dir("--svg", dir)?;
+    }
+    let ata_s = scenario.waypoint.assigned_time_s;
+    let run = fly_scenario(&scenario, a.scenario.parent().unwrap_or(Path::new(".")))?;
     if let Some(w) = csv {
-        write_history_to(w, &run.history)?;
+        w.write_all_and_finish(&run.history)?;
     }
     if let Some(dir) = &a.svg {
-        write_plots(dir, &run, scenario.waypoint.assigned_time_s)?;
+        write_plots(dir, &run, ata_s)?;
     }
-    let mut v = summary(&run, scenario.waypoint.assigned_time_s);
-    let lost = first_infeasible(&run.history);
-    v["became_infeasible_at_s"] = json!(lost.map(|h| h.t_s));
-    v["became_infeasible_miss_s"] = json!(lost.map(|h| h.predicted_miss_s));
-    let last_miss = run.history.last().map(|h| h.predicted_miss_s);
-    v["last_predicted_miss_s"] = json!(last_miss);
+    let report = NavRunReport::new(&run, ata_s);
     if a.json {
-        print_json(&v)?;
+        print_json(&report)?;
     } else {
         let mut out = Stdout::new();
         out.line(&format!("{}", a.scenario.display()))?;
-        print_run_summary(&mut out, &v)?;
-        if let Some(h_ft) = v["arrival_altitude_ft"].as_f64() {
+        print_run_summary(&mut out, &report)?;
+        if let Some(h_ft) = report.arrival_altitude_ft {
             let miss_ft = h_ft - scenario.waypoint.altitude_ft;
             if miss_ft.abs() > ALTITUDE_MISS_WARN_FT {
                 out.line(&format!(
@@ -392,13 +163,13 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
                 ))?;
             }
         }
-        if let Some(h) = lost {
+        if let Some(h) = first_infeasible(&run.history) {
             out.line(&format!(
                 "the ATA became NOT achievable at t = {:.0} s ({:.1} nmi to go): predicted miss {:+.1} s then, {:+.1} s at the last recorded cycle (+ late)",
                 h.t_s,
                 m_to_nmi(h.distance_to_go_m),
                 h.predicted_miss_s,
-                last_miss.unwrap_or(f64::NAN)
+                report.last_predicted_miss_s.unwrap_or(f64::NAN)
             ))?;
         }
         if let Some(p) = &a.csv {
@@ -414,37 +185,60 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
     }
     match run.outcome {
         Ok(()) => Ok(()),
-        Err(e) => Err(CliError::RunFailed(format!(
-            "{e} (the {} history rows before it were kept)",
-            run.history.len()
-        ))),
+        Err(e) => Err(CliError::run_failed_keeping(
+            e,
+            run.history.len(),
+            "history rows",
+        )),
+    }
+}
+
+/// One row of `nav table-5-3 --json`: ours beside the thesis. Times s, speeds kt.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct Table53Report {
+    test: String,
+    distance_nmi: f64,
+    epta_s: f64,
+    lpta_s: f64,
+    thesis_epta_s: f64,
+    thesis_lpta_s: f64,
+    ata_s: f64,
+    arrival_error_s: f64,
+    thesis_arrival_error_s: f64,
+    airspeed_error_kt: f64,
+    thesis_airspeed_error_kt: f64,
+    /// The thesis marks some tests invalid (its pilots flew them wrongly).
+    valid_in_thesis: bool,
+    initial_altitude_ft: f64,
+}
+
+impl From<&Table53ClosedLoopRow> for Table53Report {
+    fn from(r: &Table53ClosedLoopRow) -> Self {
+        Table53Report {
+            test: r.test.clone(),
+            distance_nmi: r.distance_nmi,
+            epta_s: r.epta_s,
+            lpta_s: r.lpta_s,
+            thesis_epta_s: r.thesis_epta_s,
+            thesis_lpta_s: r.thesis_lpta_s,
+            ata_s: r.ata_s,
+            arrival_error_s: r.arrival_error_s,
+            thesis_arrival_error_s: r.thesis_arrival_error_s,
+            airspeed_error_kt: r.airspeed_error_kt,
+            thesis_airspeed_error_kt: r.thesis_airspeed_error_kt,
+            valid_in_thesis: r.valid,
+            initial_altitude_ft: r.initial_altitude_ft,
+        }
     }
 }
 
 fn table_cmd(a: &Table53Args) -> Result<(), CliError> {
-    let rows = table_5_3_closed_loop(&Table53Options::default()).map_err(nav_error)?;
+    let rows: Vec<Table53Report> = table_5_3_closed_loop(&Table53Options::default())?
+        .iter()
+        .map(Table53Report::from)
+        .collect();
     if a.json {
-        let v: Vec<Value> = rows
-            .iter()
-            .map(|r| {
-                json!({
-                    "test": r.test,
-                    "distance_nmi": r.distance_nmi,
-                    "epta_s": r.epta_s,
-                    "lpta_s": r.lpta_s,
-                    "thesis_epta_s": r.thesis_epta_s,
-                    "thesis_lpta_s": r.thesis_lpta_s,
-                    "ata_s": r.ata_s,
-                    "arrival_error_s": r.arrival_error_s,
-                    "thesis_arrival_error_s": r.thesis_arrival_error_s,
-                    "airspeed_error_kt": r.airspeed_error_kt,
-                    "thesis_airspeed_error_kt": r.thesis_airspeed_error_kt,
-                    "valid_in_thesis": r.valid,
-                    "initial_altitude_ft": r.initial_altitude_ft,
-                })
-            })
-            .collect();
-        return print_json(&Value::Array(v));
+        return print_json(&rows);
     }
     let mut out = Stdout::new();
     out.line(
@@ -452,16 +246,6 @@ fn table_cmd(a: &Table53Args) -> Result<(), CliError> {
     )?;
     out.line("(35,000-ft tests use the table-calibrated profile, 25,000-ft tests the listing profile; spec nav4d-707 §11 item 1)")?;
     out.line("test  h0_ft   D_nmi |  EPTA ours/thesis |  LPTA ours/thesis |   ATA | arrival err ours/thesis s | IAS err ours/thesis kt")?;
-    let valid: Vec<f64> = rows
-        .iter()
-        .filter(|r| r.valid)
-        .map(|r| r.arrival_error_s)
-        .collect();
-    let thesis: Vec<f64> = rows
-        .iter()
-        .filter(|r| r.valid)
-        .map(|r| r.thesis_arrival_error_s)
-        .collect();
     for r in &rows {
         out.line(&format!(
             "{:<4} {:>6.0} {:>7.1} | {:>7.1} / {:>6.0} | {:>7.1} / {:>6.0} | {:>5.0} | {:>+12.3} / {:>+5.0}{} | {:>+7.2} / {:>+4.0}",
@@ -475,37 +259,48 @@ fn table_cmd(a: &Table53Args) -> Result<(), CliError> {
             r.ata_s,
             r.arrival_error_s,
             r.thesis_arrival_error_s,
-            if r.valid { "" } else { " (invalid)" },
+            if r.valid_in_thesis { "" } else { " (invalid)" },
             r.airspeed_error_kt,
             r.thesis_airspeed_error_kt,
         ))?;
     }
-    let (m, sd) = mean_sd(&valid);
-    let (tm, tsd) = mean_sd(&thesis);
-    out.line(&format!(
-        "{} valid tests: arrival error ours {m:+.3} s ± {sd:.3} s; thesis pilots {tm:+.1} s ± {tsd:.1} s",
-        valid.len()
-    ))?;
+    let valid: Vec<&Table53Report> = rows.iter().filter(|r| r.valid_in_thesis).collect();
+    let ours: Vec<f64> = valid.iter().map(|r| r.arrival_error_s).collect();
+    let thesis: Vec<f64> = valid.iter().map(|r| r.thesis_arrival_error_s).collect();
+    match (Summary::from_values(&ours), Summary::from_values(&thesis)) {
+        (Ok(o), Ok(t)) => out.line(&format!(
+            "{} valid tests: arrival error ours {:+.3} s ± {:.3} s; thesis pilots {:+.1} s ± {:.1} s",
+            valid.len(),
+            o.mean,
+            o.sd,
+            t.mean,
+            t.sd
+        ))?,
+        _ => out.line(&format!(
+            "{} valid tests: no finite arrival errors to summarise",
+            valid.len()
+        ))?,
+    }
     out.finish()
 }
 
-/// Mean and sample standard deviation.
-fn mean_sd(v: &[f64]) -> (f64, f64) {
-    let n = v.len() as f64;
-    if v.is_empty() {
-        return (f64::NAN, f64::NAN);
-    }
-    let m = v.iter().sum::<f64>() / n;
-    let var = if v.len() > 1 {
-        v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)
-    } else {
-        0.0
-    };
-    (m, var.sqrt())
+/// `nav batch --json`: the Monte Carlo summary. Errors s.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct BatchReport {
+    /// Runs that reached the waypoint (summarised).
+    runs: usize,
+    /// Runs that failed (not summarised).
+    failed_runs: usize,
+    /// The batch seed.
+    seed: u64,
+    mean_error_s: f64,
+    sd_error_s: f64,
+    worst_error_s: f64,
+    within_10s_fraction: f64,
 }
 
 fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
-    let scenario = NavScenario::load(&a.scenario).map_err(nav_error)?;
+    let scenario = NavScenario::load(&a.scenario)?;
     if scenario.random.is_empty() {
         return Err(CliError::BadArgument {
             argument: a.scenario.display().to_string(),
@@ -513,45 +308,38 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
         });
     }
     let runs = a.runs.or(scenario.random.runs).unwrap_or(100);
-    if runs == 0 || runs > 1_000_000 {
-        return Err(CliError::bad_argument(
-            "--runs",
-            format!("expected 1…1,000,000, found {runs}"),
-        ));
-    }
+    NAV_RUNS.check(runs as f64)?;
     let seed = a.seed.or(scenario.random.seed).unwrap_or(0);
-    let setup = scenario
-        .setup(a.scenario.parent().unwrap_or(Path::new(".")))
-        .map_err(nav_error)?;
+    let setup = scenario.setup(a.scenario.parent().unwrap_or(Path::new(".")))?;
     let progress = Progress::new(runs as u64, a.quiet || a.json);
     let callback = progress.callback();
-    let s = run_monte_carlo(&setup, &scenario.random, runs, seed, Some(&callback))
-        .map_err(nav_error)?;
+    let s = run_monte_carlo(&setup, &scenario.random, runs, seed, Some(&callback))?;
     progress.finish();
+    let report = BatchReport {
+        runs: s.runs,
+        failed_runs: s.failed_runs,
+        seed,
+        mean_error_s: s.mean_error_s,
+        sd_error_s: s.sd_error_s,
+        worst_error_s: s.worst_error_s,
+        within_10s_fraction: s.within_10s_fraction,
+    };
     if a.json {
-        return print_json(&json!({
-            "runs": s.runs,
-            "failed_runs": s.failed_runs,
-            "seed": seed,
-            "mean_error_s": s.mean_error_s,
-            "sd_error_s": s.sd_error_s,
-            "worst_error_s": s.worst_error_s,
-            "within_10s_fraction": s.within_10s_fraction,
-        }));
+        return print_json(&report);
     }
     let mut out = Stdout::new();
     out.line(&format!(
         "{}: {} runs (seed {seed}), {} failed",
         a.scenario.display(),
-        s.runs + s.failed_runs,
-        s.failed_runs
+        report.runs + report.failed_runs,
+        report.failed_runs
     ))?;
     out.line(&format!(
         "arrival error: mean {:+.2} s, sd {:.2} s, worst {:.2} s; within ±10 s: {:.1} %",
-        s.mean_error_s,
-        s.sd_error_s,
-        s.worst_error_s,
-        100.0 * s.within_10s_fraction
+        report.mean_error_s,
+        report.sd_error_s,
+        report.worst_error_s,
+        100.0 * report.within_10s_fraction
     ))?;
     out.finish()
 }

@@ -10,6 +10,10 @@
 //! gives the identical `f64` and no precision is chosen per column (`0.0001`, `1500`, `-3.25`);
 //! magnitudes below 1e-4 or from 1e15 up use exponent form (`9.94e-17`). Non-finite values are refused (style §2: no NaN reaches
 //! output), as are rows whose length differs from the header.
+//!
+//! An output of typed records is described by one [`Columns`] list: each column's name and
+//! the conversion that produces its value, side by side, so a name and its value cannot drift
+//! apart; [`RecordCsv`] writes records through such a list.
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -17,6 +21,45 @@ use std::path::{Path, PathBuf};
 
 use super::{invalid_output, output_error};
 use crate::error::CliError;
+
+/// The columns of a CSV output of records `T`: `(unit-suffixed name, value of a record)`, in
+/// header order. Names and conversions are written together, one line per column.
+pub type Columns<T> = &'static [(&'static str, fn(&T) -> f64)];
+
+/// A CSV file of records `T`, one row per record, its header and values from one [`Columns`].
+pub struct RecordCsv<T: 'static> {
+    csv: CsvWriter,
+    columns: Columns<T>,
+    values: Vec<f64>,
+}
+
+impl<T: 'static> RecordCsv<T> {
+    /// Create (truncate) `path` and write the header of `columns`.
+    pub fn create(path: &Path, columns: Columns<T>) -> Result<Self, CliError> {
+        let names: Vec<&str> = columns.iter().map(|(name, _)| *name).collect();
+        Ok(RecordCsv {
+            csv: CsvWriter::new(path, &names)?,
+            columns,
+            values: Vec::with_capacity(columns.len()),
+        })
+    }
+
+    /// Write one record as a row.
+    pub fn record(&mut self, record: &T) -> Result<(), CliError> {
+        self.values.clear();
+        self.values
+            .extend(self.columns.iter().map(|(_, value)| value(record)));
+        self.csv.row(&self.values)
+    }
+
+    /// Write every record of `records`, flush, and report any error.
+    pub fn write_all_and_finish(mut self, records: &[T]) -> Result<(), CliError> {
+        for r in records {
+            self.record(r)?;
+        }
+        self.csv.finish().map(drop)
+    }
+}
 
 /// A CSV file being written row by row. See the module docs for flushing and formatting.
 pub struct CsvWriter<W: Write = BufWriter<File>> {
@@ -103,13 +146,9 @@ impl<W: Write> CsvWriter<W> {
     }
 
     /// Number of data rows written so far (the header not counted).
-    pub fn rows_written(&self) -> usize {
+    #[cfg(test)]
+    fn rows_written(&self) -> usize {
         self.rows
-    }
-
-    /// The column names, as written in the header.
-    pub fn columns(&self) -> &[String] {
-        &self.columns
     }
 
     /// Flush buffered rows to the file, reporting any error.
@@ -197,6 +236,34 @@ mod tests {
             }
             _ => panic!("expected Output error"),
         }
+    }
+
+    struct Point {
+        t_s: f64,
+        h_m: f64,
+    }
+
+    const POINT_COLUMNS: Columns<Point> =
+        &[("time_s", |p| p.t_s), ("altitude_ft", |p| p.h_m / 0.3048)];
+
+    #[test]
+    fn records_are_written_through_their_column_list() {
+        let dir = test_dir("csv-records");
+        let path = dir.join("points.csv");
+        let w = RecordCsv::create(&path, POINT_COLUMNS).unwrap();
+        w.write_all_and_finish(&[
+            Point {
+                t_s: 0.0,
+                h_m: 3048.0,
+            },
+            Point { t_s: 0.5, h_m: 0.0 },
+        ])
+        .unwrap();
+        assert_eq!(
+            std::fs::read_to_string(&path).unwrap(),
+            "time_s,altitude_ft\n0,10000\n0.5,0\n"
+        );
+        std::fs::remove_dir_all(dir).unwrap();
     }
 
     #[test]

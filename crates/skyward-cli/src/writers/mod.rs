@@ -1,24 +1,16 @@
 //! File writers for command output: CSV tables, SVG line charts, an HTML index of figures,
 //! and a progress bar for long batches. They live in the CLI, not in the physics crates
 //! (style §1); every error is a [`crate::error::CliError::Output`] naming the file.
-//!
-//! `dead_code` is allowed here while commands adopt the writers one by one; remove the
-//! allow once every writer has a caller.
-#![allow(dead_code)]
 
 pub mod csv;
 pub mod html;
 pub mod progress;
 pub mod svg;
 
-#[allow(unused_imports)] // re-exports for the commands that use the writers
-pub use self::csv::CsvWriter;
-#[allow(unused_imports)]
+pub use self::csv::{Columns, RecordCsv};
 pub use self::html::{write_index, Figure};
-#[allow(unused_imports)]
 pub use self::progress::Progress;
-#[allow(unused_imports)]
-pub use self::svg::{write_svg, LegendCorner, LineChart, Series, SeriesStyle};
+pub use self::svg::{write_svg, LegendCorner, LineChart, SeriesStyle};
 
 use crate::error::CliError;
 

@@ -43,14 +43,9 @@ impl Progress {
     }
 
     /// `true` when the bar is drawn.
-    pub fn is_visible(&self) -> bool {
+    #[cfg(test)]
+    fn is_visible(&self) -> bool {
         !self.bar.is_hidden()
-    }
-
-    /// Advance by `n` units.
-    pub fn inc(&self, n: u64) {
-        let now = self.done.fetch_add(n, Ordering::Relaxed) + n;
-        self.bar.set_position(now);
     }
 
     /// Set the completed count (keeps the maximum seen, so out-of-order reports from
@@ -63,7 +58,8 @@ impl Progress {
     }
 
     /// Completed count so far.
-    pub fn done(&self) -> u64 {
+    #[cfg(test)]
+    fn done(&self) -> u64 {
         self.done.load(Ordering::Relaxed)
     }
 
@@ -100,8 +96,6 @@ mod tests {
         assert_sync(&p);
         takes_progress(Some(&p.callback()));
         assert_eq!(p.done(), 4);
-        p.inc(2);
-        assert_eq!(p.done(), 6);
         p.finish();
     }
 

@@ -1,0 +1,7 @@
+//! Helpers shared by several commands (so no command imports another command's internals):
+//! the atmosphere from the flags, output directories checked before a run, and the closed-loop
+//! navigation run with its report, history CSV and plots (used by `nav run` and `demo`).
+
+pub mod atmosphere;
+pub mod nav_run;
+pub mod paths;
