@@ -152,9 +152,10 @@ mod atmos {
     #[test]
     fn altitude_and_isa_deviation_end_points_are_accepted() {
         let top = json(&["atmos", "--alt-m", "86000", "--isa-dev-k", "-100", "--json"]);
-        // US 1976 at 86 km: 186.8673 K (standard) − 100 K.
+        // US 1976 at 86 km (= 84.852 km' geopotential, the top layer base): molecular-scale
+        // temperature 186.946 K (NOAA-S/T 76-1562 Table 4), minus 100 K.
         assert!(
-            (top["temperature_k"].as_f64().unwrap() - 86.8673).abs() < 1e-3,
+            (top["temperature_k"].as_f64().unwrap() - 86.946).abs() < 1e-3,
             "{top}"
         );
         let bottom = json(&["atmos", "--alt-m", "-5000", "--isa-dev-k", "100", "--json"]);
