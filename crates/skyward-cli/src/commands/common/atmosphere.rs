@@ -49,7 +49,7 @@ impl AltitudeUnit {
         }
     }
 
-    fn from_m(self, altitude_m: f64) -> f64 {
+    fn of_m(self, altitude_m: f64) -> f64 {
         match self {
             AltitudeUnit::Ft => m_to_ft(altitude_m),
             AltitudeUnit::M => altitude_m,
@@ -85,8 +85,8 @@ pub fn checked_altitude_m(
                 "altitude {} {u} is outside the {} model range {}…{} {u}",
                 num(value),
                 model.name(),
-                num(unit.from_m(min_m)),
-                num(unit.from_m(max_m)),
+                num(unit.of_m(min_m)),
+                num(unit.of_m(max_m)),
             ),
         ))
     }
