@@ -19,6 +19,15 @@
 //! [`asin`] is fdlibm `e_asin.c` for |x| < 0.5 (its rational approximation, error < 1 ulp;
 //! sideslip and flight-path angles in normal flight) and [`f64::asin`] otherwise: inline, so
 //! the 6-DOF stage does not spill its registers around a libm call.
+//!
+//! The polynomials and constants come from fdlibm, whose notice is preserved as it asks:
+//!
+//! > Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+//! >
+//! > Developed at SunPro, a Sun Microsystems, Inc. business.
+//! > Permission to use, copy, modify, and distribute this
+//! > software is freely granted, provided that this notice
+//! > is preserved.
 
 // fdlibm's constants (shortest decimal forms of its hexadecimal words; checked in the tests).
 const ATAN_HI: [f64; 4] = [

@@ -14,7 +14,7 @@
 //! | [`quaternion`] | attitude quaternion, kinematics, exact constant-rate step | §3.6 (alternative to §3.7) |
 //! | [`integrator`] | `FixedStep` trait: Euler, AB2 (seed eq A-1-1), RK4 | §3.9 |
 //! | [`table`] | 1-D/2-D/3-D linear tables with explicit out-of-range policy | §4.7 |
-//! | [`fastmath`] | `atan2` without a libm call (fdlibm polynomial, ≤ 2 ulp vs std) | — |
+//! | [`fastmath`] | `atan`/`atan2`, `sin_cos` and `asin` kernels without a libm call on the hot path (fdlibm polynomials, ≤ 1–2 ulp vs std) | — |
 //! | [`error`] | `TableError`, `CoreError` | — |
 //!
 //! ```
