@@ -978,43 +978,36 @@ mod figures_unchanged {
         );
     }
 
+    /// `skyward COMMAND SUBCOMMAND SCENARIO --json --csv TMP`: both outputs against their fixtures.
+    fn check_scenario_run(command: [&str; 2], scenario: &str, fixture_stem: &str) {
+        let dir =
+            std::env::temp_dir().join(format!("skyward-fig-{fixture_stem}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("history.csv");
+        let scenario = example(scenario);
+        let args = [
+            command[0],
+            command[1],
+            &scenario,
+            "--json",
+            "--csv",
+            csv.to_str().unwrap(),
+        ];
+        check_json(&format!("{fixture_stem}.json"), &args);
+        check_csv(&format!("{fixture_stem}.csv"), &csv);
+    }
+
     #[test]
     fn nav_run_test_1a_json_and_csv() {
-        let dir = std::env::temp_dir().join(format!("skyward-fig-nav-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let csv = dir.join("nav.csv");
-        let scenario = example("examples/nav/test-1a.toml");
-        check_json(
-            "nav_test_1a.json",
-            &[
-                "nav",
-                "run",
-                &scenario,
-                "--json",
-                "--csv",
-                csv.to_str().unwrap(),
-            ],
-        );
-        check_csv("nav_test_1a.csv", &csv);
+        check_scenario_run(["nav", "run"], "examples/nav/test-1a.toml", "nav_test_1a");
     }
 
     #[test]
     fn fly_cruise_descent_json_and_csv() {
-        let dir = std::env::temp_dir().join(format!("skyward-fig-fly-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let csv = dir.join("fly.csv");
-        let scenario = example("examples/b707/cruise-descent.toml");
-        check_json(
-            "fly_cruise.json",
-            &[
-                "b707",
-                "fly",
-                &scenario,
-                "--json",
-                "--csv",
-                csv.to_str().unwrap(),
-            ],
+        check_scenario_run(
+            ["b707", "fly"],
+            "examples/b707/cruise-descent.toml",
+            "fly_cruise",
         );
-        check_csv("fly_cruise.csv", &csv);
     }
 }
