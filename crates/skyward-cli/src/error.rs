@@ -6,8 +6,8 @@
 //! library error as its `source`.
 
 use skyward_atmos::AtmosError;
-use skyward_nav4d::closed_loop::ClosedLoopError;
 use skyward_sim::SimError;
+use skyward_studies::seed000::closed_loop::ClosedLoopError;
 use thiserror::Error;
 
 /// Everything a command can fail with. [`CliError::exit_code`] maps bad input to 2 and failed

@@ -11,14 +11,16 @@ use skyward_core::units::{
     deg_to_rad, ft_to_m, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, n_to_lbf,
     rad_to_deg,
 };
-use skyward_sim::runs::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule, ClimbTableRow};
-use skyward_sim::runs::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
-use skyward_sim::runs::fly::{fly, Sample, Scenario};
-use skyward_sim::runs::vmax::level_max_speed;
 use skyward_sim::{
     trim, AircraftModel, Environment, JetTransportSim, SimSettings, TrimRequest, TrimSpeed,
     TrimTurn,
 };
+use skyward_studies::seed000::climb::{
+    max_thrust_climb, table_5_2_rows, ClimbSchedule, ClimbTableRow,
+};
+use skyward_studies::seed000::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
+use skyward_studies::seed000::fly::{fly, Sample, Scenario};
+use skyward_studies::seed000::vmax::level_max_speed;
 
 use crate::args::{finite_f64, AtmosphereArg, IntegratorArg};
 use crate::error::{CliError, RunError};

@@ -7,7 +7,7 @@ use clap::{Args, Subcommand};
 use serde::Serialize;
 use skyward_batch::Summary;
 use skyward_core::units::m_to_nmi;
-use skyward_nav4d::closed_loop::{
+use skyward_studies::seed000::closed_loop::{
     run_monte_carlo, table_5_3_closed_loop, NavScenario, Table53ClosedLoopRow, Table53Options,
 };
 

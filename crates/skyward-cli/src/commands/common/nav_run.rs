@@ -5,8 +5,10 @@ use std::path::Path;
 
 use serde::Serialize;
 use skyward_core::units::{m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, nmi_to_m, rad_to_deg};
-use skyward_nav4d::closed_loop::{run_closed_loop, ClosedLoopRun, HistorySample, NavScenario};
 use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
+use skyward_studies::seed000::closed_loop::{
+    run_closed_loop, ClosedLoopRun, HistorySample, NavScenario,
+};
 
 use crate::error::CliError;
 use crate::writers::{write_svg, Columns, Figure, LineChart, RecordCsv, SeriesStyle};
