@@ -7,7 +7,7 @@ use skyward_core::integrator::IntegratorKind;
 /// Skyward: aircraft flight simulation and analysis.
 ///
 /// Every quantity on the command line carries its unit in the flag name (`--alt-ft`,
-/// `--cas-kt`). Exit codes: 0 success, 2 bad input, 1 failed run.
+/// `--cas-kt`). Exit codes: 0 success, 2 bad input, 1 failed run, 130 interrupted.
 #[derive(Debug, Parser)]
 #[command(name = "skyward", version, about, long_about = None, propagate_version = true)]
 pub struct Cli {
@@ -123,7 +123,9 @@ pub struct AtmosArgs {
     /// speed_of_sound_m_s, dynamic_viscosity_pa_s, model.
     #[arg(long)]
     pub json: bool,
-    /// Print a CSV table over START:END:STEP feet (e.g. 0:65000:1000), unit-suffixed columns.
+    /// Print a CSV table over START:END:STEP feet (e.g. 0:65000:1000), unit-suffixed columns;
+    /// at most 100,000 rows, every altitude inside the model's range (checked before the first
+    /// row is printed).
     #[arg(long, value_name = "START:END:STEP", conflicts_with_all = ["alt_ft", "alt_m", "json"], allow_hyphen_values = true)]
     pub table: Option<String>,
     /// With --table, the range is in metres instead of feet.
