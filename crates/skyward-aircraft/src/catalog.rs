@@ -10,10 +10,10 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use crate::error::DataError;
 use crate::jet_transport::{self, JetTransport};
-use crate::load::{parse_toml, parse_toml_unvalidated};
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
+use skyward_data::error::DataError;
+use skyward_data::load::{parse_toml, parse_toml_unvalidated};
 
 /// The aircraft bundled with Skyward: (name, file shown in messages, TOML text).
 pub const BUNDLED: &[(&str, &str, &str)] = &[
@@ -70,7 +70,8 @@ struct HeaderId {
 /// [`BUNDLED`]) or a file path. An existing file wins over a bundled name.
 ///
 /// # Errors
-/// [`DataError::Io`] if it is neither a readable file nor a bundled name.
+/// [`DataError::Io`] if it is neither a readable file nor a bundled name;
+/// [`DataError::TooLarge`] for a file above [`skyward_data::load::MAX_DATA_FILE_BYTES`].
 pub fn aircraft_source(name_or_path: &str) -> Result<(String, String), DataError> {
     let path = Path::new(name_or_path);
     if !path.exists() {
@@ -78,10 +79,7 @@ pub fn aircraft_source(name_or_path: &str) -> Result<(String, String), DataError
             return Ok((file.to_string(), text.to_string()));
         }
     }
-    let text = std::fs::read_to_string(path).map_err(|source| DataError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = skyward_data::load::read_data_file(path)?;
     Ok((path.display().to_string(), text))
 }
 
@@ -98,7 +96,8 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
             text, file,
         )?))),
         other => {
-            let (line, column) = crate::load::locate(text, "aircraft.model").unwrap_or((0, 0));
+            let (line, column) =
+                skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
             Err(DataError::Parse {
                 file: file.to_string(),
                 line,

@@ -4,8 +4,8 @@
 //! step engine [`Simulation<D>`](Simulation); the rigid-body 6-DOF on a flat, non-rotating
 //! earth ([`SixDof`]) as the first dynamics; trim; and a bug-following autopilot and pilot
 //! model behind one [`Pilot`] trait. The seed 000 (Corley, MIT 1974, Boeing 707-320B)
-//! validation runs are library functions in [`runs`]. Everything inside is SI; frames are NED
-//! (earth), body (x fwd, y right, z down) and wind axes (skyward-core).
+//! validation runs built on it are studies (skyward-studies). Everything inside is SI; frames
+//! are NED (earth), body (x fwd, y right, z down) and wind axes (skyward-core).
 //!
 //! ```
 //! use skyward_sim::{trim, Environment, JetTransportSim, SimSettings, Simulation, TrimRequest, TrimSpeed};
@@ -48,10 +48,11 @@
 //! | eqs 2-15…2-26 (aero, engines), Table 2-3 limits, eq 2-18 blow-down | skyward-aircraft, via [`models::jet_transport`] |
 //! | eq 3-7 (cockpit KIAS) | [`AirspeedLaw::Seed000Linear`] (skyward-atmos) |
 //! | §9 pilot stand-in | [`control::autopilot`], [`control::pilot_model`] |
-//! | Table 5-1, Table 5-2, §7.2 V_max | [`runs::decel`], [`runs::climb`], [`runs::vmax`] |
+//! | Table 5-1, Table 5-2, §7.2 V_max | `skyward_studies::seed000::{decel, climb, vmax}` |
 #![warn(missing_docs)]
 
 pub mod airflow;
+pub mod auto_flight;
 pub mod control;
 pub mod dynamics;
 pub mod environment;
@@ -61,13 +62,13 @@ pub mod measurements;
 pub mod model;
 pub mod models;
 pub mod rigid_body;
-pub mod runs;
 pub mod six_dof;
 pub mod state;
 pub mod step;
 pub mod trim;
 
 pub use airflow::Airflow;
+pub use auto_flight::AutoFlight;
 pub use control::autopilot::{
     Autopilot, AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget,
 };

@@ -137,7 +137,7 @@ impl Pilot for PilotModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::runs::AutoFlight;
+    use crate::auto_flight::AutoFlight;
     use crate::trim::{trim, TrimRequest, TrimSpeed};
     use crate::{Environment, JetTransportSim, SimSettings};
     use skyward_core::units::{ft_to_m, kt_to_m_s};

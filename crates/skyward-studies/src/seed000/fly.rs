@@ -7,14 +7,16 @@ use skyward_aircraft::{Validate, ValidationReport};
 use skyward_atmos::AtmosphereModel;
 use skyward_core::units::{deg_to_rad, ft_min_to_m_s, ft_to_m, kt_to_m_s};
 
-use crate::control::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
-use crate::environment::Environment;
-use crate::error::SimError;
-use crate::models::jet_transport::JetTransportSim;
-use crate::models::jet_transport::TransportModel;
-use crate::runs::AutoFlight;
-use crate::step::{SimSettings, StepScheme};
-use crate::trim::{trim, TrimRequest, TrimSpeed};
+use skyward_sim::auto_flight::AutoFlight;
+use skyward_sim::control::autopilot::{
+    AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget,
+};
+use skyward_sim::environment::Environment;
+use skyward_sim::error::SimError;
+use skyward_sim::models::jet_transport::JetTransportSim;
+use skyward_sim::models::jet_transport::TransportModel;
+use skyward_sim::step::{SimSettings, StepScheme};
+use skyward_sim::trim::{trim, TrimRequest, TrimSpeed};
 
 /// A scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
