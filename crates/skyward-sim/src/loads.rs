@@ -95,3 +95,43 @@ impl BodyLoads {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thrust_vector_adds_to_the_body_force_and_moment() {
+        let mut flow = Airflow::default();
+        flow.set_angles(0.1, 0.02);
+        let aero_moment = Vector3::new(1.0e3, -2.0e4, 5.0e2);
+        let along_x = BodyLoads::from_wind_forces(
+            &flow,
+            6.0e5,
+            3.0e4,
+            1.0e3,
+            aero_moment,
+            &Thrust::along_body_x(8.0e4),
+        );
+        // Thrust along x is the scalar form exactly: the x force changes by T, nothing else.
+        let none =
+            BodyLoads::from_wind_forces(&flow, 6.0e5, 3.0e4, 1.0e3, aero_moment, &Thrust::NONE);
+        assert!((along_x.force_body_n.x - none.force_body_n.x - 8.0e4).abs() < 1e-9);
+        assert_eq!(along_x.force_body_n.y, none.force_body_n.y);
+        assert_eq!(along_x.force_body_n.z, none.force_body_n.z);
+        assert_eq!(along_x.moment_body_n_m, aero_moment);
+        // A nozzle deflected 10° nose-down 4 m behind the CG: force (T cos δ, 0, T sin δ) and
+        // the pitch moment −x·F_z = 4 m · T sin δ (nose up), added to the aero loads.
+        let (t, d, arm_m) = (8.0e4, 10f64.to_radians(), -4.0);
+        let force = Vector3::new(t * d.cos(), 0.0, t * d.sin());
+        let r = Vector3::new(arm_m, 0.0, 0.0);
+        let vectored = Thrust {
+            force_body_n: force,
+            moment_body_n_m: r.cross(&force),
+        };
+        let v = BodyLoads::from_wind_forces(&flow, 6.0e5, 3.0e4, 1.0e3, aero_moment, &vectored);
+        assert!((v.force_body_n - none.force_body_n - force).norm() < 1e-9);
+        assert!((v.moment_body_n_m.y - aero_moment.y - 4.0 * t * d.sin()).abs() < 1e-9);
+        assert_eq!(v.thrust_force_body_n, force);
+    }
+}

@@ -222,3 +222,50 @@ impl FlightEnvelope for JetTransport {
         self.spoiler_limit_rad(cas_m_s)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skyward_core::units::M_S_PER_KT;
+
+    fn deg(x: f64) -> f64 {
+        x.to_radians()
+    }
+
+    /// Stage 1 with the bundled data (seed Table 2-3, eq 2-18, flap 50° in 30 s).
+    #[test]
+    fn process_controls_clamps_to_table_2_3_blows_down_spoilers_and_rate_limits_the_flap() {
+        let ac = JetTransportSim::b707_320b().unwrap();
+        let wild = Controls {
+            elevator_rad: deg(40.0),
+            aileron_rad: deg(-30.0),
+            rudder_rad: deg(30.0),
+            throttle_norm: 1.7,
+            spoiler_rad: deg(90.0),
+            flap_rad: deg(50.0),
+            gear_down: true,
+        };
+        let applied = Controls::default();
+        // 250 KCAS: 62 kt above the 188-kt onset, 0.283°/kt lost → 60 − 17.546 = 42.454°.
+        let u = ac.process_controls(&wild, &applied, 250.0 * M_S_PER_KT, 0.02);
+        let l = &ac.aircraft.controls;
+        assert_eq!(u.elevator_rad, l.elevator_max_rad);
+        assert!((u.elevator_rad - deg(25.0)).abs() < 1e-12);
+        assert!((u.aileron_rad - deg(-20.0)).abs() < 1e-12);
+        assert!((u.rudder_rad - deg(26.5)).abs() < 1e-12);
+        assert_eq!(u.throttle_norm, 1.0);
+        assert!((u.spoiler_rad - deg(60.0 - 0.283 * 62.0)).abs() < 1e-9);
+        // 50° in 30 s → 1.6667°/s; one 0.02-s step moves 0.03333°.
+        assert!((u.flap_rad - deg(50.0 / 30.0 * 0.02)).abs() < 1e-12);
+        assert!(u.gear_down);
+        // Below the onset the full 60° is allowed; an in-range command passes unchanged.
+        let slow = ac.process_controls(&wild, &applied, 150.0 * M_S_PER_KT, 0.02);
+        assert!((slow.spoiler_rad - deg(60.0)).abs() < 1e-12);
+        let mild = Controls {
+            elevator_rad: deg(-2.0),
+            throttle_norm: 0.6,
+            ..Controls::default()
+        };
+        assert_eq!(ac.process_controls(&mild, &applied, 130.0, 0.02), mild);
+    }
+}
