@@ -330,6 +330,81 @@ fn bundled_cruise_descent_scenario_runs() {
     assert!((last.climb_rate_m_s / 0.00508 + 2000.0).abs() < 200.0);
 }
 
+/// The bundled one-hour cruise (FL350, M 0.78, 120 Hz, US 1976): the autopilot holds Mach and
+/// altitude, and the ground track is TAS × 1 h with TAS = M·sqrt(γ·R·T) at the US 1976
+/// temperature of 35,000 ft (geopotential 10,650 m: T = 288.15 − 6.5·10.650 = 218.93 K,
+/// a = 296.62 m/s, TAS = 231.36 m/s, 832.9 km east).
+#[test]
+fn bundled_cruise_1h_scenario_holds_mach_and_altitude() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/b707");
+    let scenario = fly::Scenario::load(&dir.join("cruise-1h.toml")).unwrap();
+    assert_eq!(scenario.dt_s, 1.0 / 120.0);
+    let ac = scenario.load_aircraft(&dir).unwrap();
+    let run = fly::fly(&ac, &scenario).unwrap();
+    run.outcome.as_ref().unwrap();
+    assert_eq!(run.samples.len(), 3601);
+    let h = ft_to_m(35_000.0);
+    for s in &run.samples {
+        assert!(
+            (s.altitude_m - h).abs() < ft_to_m(1.0),
+            "h {} m at {} s",
+            s.altitude_m,
+            s.t_s
+        );
+        assert!((s.mach - 0.78).abs() < 1e-4, "M {} at {} s", s.mach, s.t_s);
+    }
+    let last = run.samples.last().unwrap();
+    let tas_m_s = 0.78 * (1.4 * 287.052_87 * (288.15 - 6.5 * 10.650_2_f64)).sqrt();
+    assert!(
+        (last.east_m / (tas_m_s * 3600.0) - 1.0).abs() < 1e-3,
+        "east {} m, TAS {tas_m_s} m/s",
+        last.east_m
+    );
+    assert!(last.north_m.abs() < 1.0, "north {} m", last.north_m);
+}
+
+/// `fly` takes one (lean) measurement per step and hands it to the autopilot
+/// ([`runs::AutoFlight::step_measured`]); its samples are bit for bit those of the plain loop
+/// of full measurements and [`runs::AutoFlight::step`].
+#[test]
+fn fly_samples_equal_the_plain_autopilot_loop() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/b707");
+    let scenario = fly::Scenario {
+        duration_s: 120.0,
+        output_interval_s: 0.25,
+        ..fly::Scenario::load(&dir.join("cruise-1h.toml")).unwrap()
+    };
+    let ac = scenario.load_aircraft(&dir).unwrap();
+    let run = fly::fly(&ac, &scenario).unwrap();
+    run.outcome.as_ref().unwrap();
+    let settings = scenario.settings();
+    let env = scenario.environment();
+    let t = trim(&ac, &env, &settings, &scenario.trim_request()).unwrap();
+    let mut flight =
+        runs::AutoFlight::from_trim(ac.clone(), env, settings, ac.autopilot_gains(), &t).unwrap();
+    let targets = scenario.targets();
+    let every = 30;
+    assert_eq!(run.samples.len(), 120 * 120 / every + 1);
+    for (i, sample) in run.samples.iter().enumerate() {
+        let m = flight.sim.measurements().unwrap();
+        assert_eq!(sample.t_s.to_bits(), m.t_s.to_bits());
+        assert_eq!(sample.altitude_m.to_bits(), m.altitude_m.to_bits());
+        assert_eq!(sample.mach.to_bits(), m.mach.to_bits());
+        assert_eq!(sample.beta_rad.to_bits(), m.beta_rad.to_bits());
+        assert_eq!(sample.heading_rad.to_bits(), m.heading_rad.to_bits());
+        if i > 0 {
+            let c = flight.sim.applied_controls;
+            assert_eq!(sample.elevator_rad.to_bits(), c.elevator_rad.to_bits());
+            assert_eq!(sample.throttle_norm.to_bits(), c.throttle_norm.to_bits());
+        }
+        if i + 1 < run.samples.len() {
+            for _ in 0..every {
+                flight.step(&targets).unwrap();
+            }
+        }
+    }
+}
+
 #[test]
 fn scenario_with_two_speeds_is_rejected() {
     let text = "duration_s = 10.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\nmach = 0.5\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";

@@ -344,14 +344,22 @@ pub fn fly<M: AircraftModel + Clone>(
     let mut samples = Vec::with_capacity(steps / every + 2);
     let mut outcome = Ok(());
     for i in 0..=steps {
-        let m = match flight.sim.measurements() {
+        // One measurement per step, feeding both the sample and the autopilot: the full set
+        // when a sample is taken, else the autopilot's lean set (the same control values).
+        let sampled = i % every == 0;
+        let measured = if sampled {
+            flight.sim.measurements()
+        } else {
+            flight.sim.control_measurements()
+        };
+        let m = match measured {
             Ok(m) => m,
             Err(e) => {
                 outcome = Err(e);
                 break;
             }
         };
-        if i % every == 0 {
+        if sampled {
             let c = flight.sim.applied_controls;
             samples.push(Sample {
                 t_s: m.t_s,
@@ -385,7 +393,7 @@ pub fn fly<M: AircraftModel + Clone>(
         if i == steps {
             break;
         }
-        if let Err(e) = flight.step(&targets) {
+        if let Err(e) = flight.step_measured(&m, &targets) {
             outcome = Err(e);
             break;
         }

@@ -50,11 +50,27 @@ impl<M: AircraftModel> AutoFlight<M> {
     #[inline]
     pub fn step(&mut self, targets: &AutopilotTargets) -> Result<Measurements, SimError> {
         let m = self.sim.measurements()?;
+        self.step_measured(&m, targets)?;
+        Ok(m)
+    }
+
+    /// [`AutoFlight::step`] on measurements `m` the caller has taken of the current state
+    /// (with [`Simulation::measurements`] or the lean [`Simulation::control_measurements`]:
+    /// the autopilot reads neither `beta_rad`, `ground_speed_m_s` nor `flight_path_rad`, so
+    /// both give the same step), so a caller that also records them takes them once.
+    ///
+    /// # Errors
+    /// Any [`SimError`] of the step (state left unchanged).
+    #[inline]
+    pub fn step_measured(
+        &mut self,
+        m: &Measurements,
+        targets: &AutopilotTargets,
+    ) -> Result<(), SimError> {
         let u = self
             .autopilot
-            .update(&m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
-        self.sim.step(&u, m.cas_m_s)?;
-        Ok(m)
+            .update(m, targets, self.sim.settings.dt_s, self.sim.flap_rad);
+        self.sim.step(&u, m.cas_m_s)
     }
 }
 
