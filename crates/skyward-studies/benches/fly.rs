@@ -6,7 +6,7 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode, Throughput};
-use skyward_sim::runs::fly::{fly, Scenario};
+use skyward_studies::seed000::fly::{fly, Scenario};
 use std::hint::black_box;
 
 fn cruise(c: &mut Criterion) {
