@@ -79,6 +79,9 @@ pub enum CoreError {
     /// A lookup-table error.
     #[error(transparent)]
     Table(#[from] TableError),
+    /// A solver error.
+    #[error(transparent)]
+    Solve(#[from] SolveError),
     /// A quantity that must be finite is NaN or infinite.
     #[error("{quantity} is not finite: {value}")]
     NonFinite {
@@ -86,5 +89,157 @@ pub enum CoreError {
         quantity: &'static str,
         /// The offending value.
         value: f64,
+    },
+}
+
+/// Which end of its interval an unknown sits at ([`crate::solve`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BoundSide {
+    /// At the lower bound.
+    Lower,
+    /// At the upper bound.
+    Upper,
+}
+
+impl core::fmt::Display for BoundSide {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            Self::Lower => "lower",
+            Self::Upper => "upper",
+        })
+    }
+}
+
+/// An unknown of a bounded solve that ended at one of its bounds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AtBound {
+    /// Position of the unknown in the solver's vector (0-based).
+    pub index: usize,
+    /// Name of the unknown (unit-suffixed, e.g. `"alpha_rad"`).
+    pub unknown: &'static str,
+    /// Which bound.
+    pub side: BoundSide,
+    /// The unknown's value (= the bound), in the unknown's unit.
+    pub value: f64,
+}
+
+/// Errors of the solvers in [`crate::solve`] (bounded Newton, bisection, Brent minimiser).
+///
+/// Values are in the units of the unknown or residual concerned (the name says which).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SolveError {
+    /// An interval that is not finite or has its lower bound above its upper bound.
+    #[error("bounds of {unknown} are {lower}…{upper}: expected finite bounds with lower ≤ upper")]
+    InvalidBounds {
+        /// Name of the unknown.
+        unknown: &'static str,
+        /// Lower bound given.
+        lower: f64,
+        /// Upper bound given.
+        upper: f64,
+    },
+    /// A starting value that is NaN or infinite.
+    #[error("start value of {unknown} is not finite: {value}")]
+    NonFiniteStart {
+        /// Name of the unknown.
+        unknown: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// A solver setting out of its range (tolerances > 0 and finite).
+    #[error("solver setting {setting} = {value}: expected {expected}")]
+    InvalidSetting {
+        /// Setting name.
+        setting: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The allowed range, in words.
+        expected: &'static str,
+    },
+    /// The function returned NaN or infinity.
+    #[error("the function is not finite at {at}: {value}")]
+    NonFiniteValue {
+        /// Argument, in the unknown's unit.
+        at: f64,
+        /// The value returned.
+        value: f64,
+    },
+    /// The function has the same sign (by `f > 0`) at both ends of the interval.
+    #[error("no sign change on {lower}…{upper}: f = {f_lower} and {f_upper}")]
+    NotBracketed {
+        /// Lower end.
+        lower: f64,
+        /// Upper end.
+        upper: f64,
+        /// Function value at the lower end.
+        f_lower: f64,
+        /// Function value at the upper end.
+        f_upper: f64,
+    },
+    /// Newton stopped (iteration limit, singular Jacobian or no descent) with a residual
+    /// above the tolerance.
+    #[error("no convergence after {iterations} iteration(s): residual {residual} = {residual_value} (tolerance {tolerance}){}", match .at_bound { Some(b) => format!(", {} at its {} bound {}", b.unknown, b.side, b.value), None => String::new() })]
+    NotConverged {
+        /// Iterations used.
+        iterations: usize,
+        /// Name of the largest remaining residual.
+        residual: &'static str,
+        /// Its value (scaled as the residual function returns it).
+        residual_value: f64,
+        /// The tolerance on every residual.
+        tolerance: f64,
+        /// The first unknown that sits at a bound, if any.
+        at_bound: Option<AtBound>,
+    },
+}
+
+/// Errors reading a published reference table ([`crate::reference`]).
+///
+/// Lines and columns are 1-based as an editor shows them (the header is line 1).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReferenceError {
+    /// The file has no header line.
+    #[error("{file}: empty file (expected a header line)")]
+    Empty {
+        /// File name.
+        file: &'static str,
+    },
+    /// A column the reader needs is not in the header.
+    #[error("{file}:1: no column {column} in the header ({header})")]
+    MissingColumn {
+        /// File name.
+        file: &'static str,
+        /// The column wanted.
+        column: &'static str,
+        /// The header as found.
+        header: String,
+    },
+    /// A row with more or fewer cells than the header.
+    #[error("{file}:{line}: {found} cell(s), the header has {expected}")]
+    RowLength {
+        /// File name.
+        file: &'static str,
+        /// Line number.
+        line: usize,
+        /// Number of header columns.
+        expected: usize,
+        /// Number of cells in the row.
+        found: usize,
+    },
+    /// A cell that does not hold what its column needs.
+    #[error("{file}:{line}:{column}: {field}: expected {expected}, found {found:?}")]
+    BadCell {
+        /// File name.
+        file: &'static str,
+        /// Line number.
+        line: usize,
+        /// Column number.
+        column: usize,
+        /// Column name.
+        field: &'static str,
+        /// What the column holds, in words.
+        expected: &'static str,
+        /// The cell as written.
+        found: String,
     },
 }

@@ -14,8 +14,10 @@
 //! | [`quaternion`] | attitude quaternion, kinematics, exact constant-rate step | §3.6 (alternative to §3.7) |
 //! | [`integrator`] | `FixedStep` trait: Euler, AB2 (seed eq A-1-1), RK4 | §3.9 |
 //! | [`table`] | 1-D/2-D/3-D linear tables with explicit out-of-range policy | §4.7 |
+//! | [`solve`] | bounded Newton (FD Jacobian, line search), bisection, Brent minimiser | — |
+//! | [`reference`] | published reference tables (`data/validation/*.csv`) read by header | — |
 //! | [`fastmath`] | `atan2` without a libm call (fdlibm polynomial, ≤ 2 ulp vs std) | — |
-//! | [`error`] | `TableError`, `CoreError` | — |
+//! | [`error`] | `TableError`, `SolveError`, `ReferenceError`, `CoreError` | — |
 //!
 //! ```
 //! use skyward_core::integrator::{FixedStep, Integrator, IntegratorKind};
@@ -58,8 +60,10 @@ pub mod fastmath;
 pub mod frames;
 pub mod integrator;
 pub mod quaternion;
+pub mod reference;
 pub mod rotation;
+pub mod solve;
 pub mod table;
 pub mod units;
 
-pub use error::{CoreError, TableError};
+pub use error::{CoreError, ReferenceError, SolveError, TableError};
