@@ -1,6 +1,7 @@
 //! The crate's single error type, [`SimError`], and the pipeline [`Stage`] names it reports.
 
 use skyward_atmos::AtmosError;
+use skyward_core::SolveError;
 
 use crate::trim::TrimFailure;
 
@@ -93,6 +94,10 @@ pub enum SimError {
     /// Trim could not zero the residuals.
     #[error(transparent)]
     Trim(#[from] Box<TrimFailure>),
+    /// A solver was given an unusable problem (bounds not finite or reversed, a bracket
+    /// without a sign change, a non-finite function value).
+    #[error("solver: {0}")]
+    Solve(#[from] SolveError),
     /// A run did not reach its end condition within its time budget.
     #[error("{run} did not finish within {limit_s} s of simulated time ({what})")]
     RunTimeout {

@@ -70,4 +70,7 @@ pub mod pilot;
 pub mod runs;
 pub use autopilot::{Autopilot, AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
 pub use pilot::{PilotImperfections, PilotModel};
-pub use trim::{trim, TrimFailure, TrimRequest, TrimResult, TrimSpeed, TrimThrust, TrimTurn};
+pub use trim::{
+    trim, LimitedControl, TrimControl, TrimFailure, TrimRequest, TrimResidual, TrimResult,
+    TrimSpeed, TrimThrust, TrimTurn,
+};

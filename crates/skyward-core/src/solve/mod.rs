@@ -65,12 +65,13 @@ impl Unknown {
         x.clamp(self.lower, self.upper)
     }
 
-    /// Which bound `x` sits at, within `eps` (absolute, in the unknown's unit); lower first.
+    /// Which bound `x` sits at, within `eps` (absolute, in the unknown's unit); the upper one
+    /// when both are that close (a closed interval such as a blown-down spoiler's 0…0).
     pub fn side_at(&self, x: f64, eps: f64) -> Option<BoundSide> {
-        if (x - self.lower).abs() < eps {
-            Some(BoundSide::Lower)
-        } else if (x - self.upper).abs() < eps {
+        if (x - self.upper).abs() < eps {
             Some(BoundSide::Upper)
+        } else if (x - self.lower).abs() < eps {
+            Some(BoundSide::Lower)
         } else {
             None
         }
@@ -128,5 +129,9 @@ mod tests {
         assert_eq!(u.side_at(0.0, 1e-9), Some(BoundSide::Lower));
         assert_eq!(u.side_at(1.0 - 1e-12, 1e-9), Some(BoundSide::Upper));
         assert_eq!(u.side_at(0.5, 1e-9), None);
+        assert_eq!(
+            Unknown::new("s", 0.0, 0.0).side_at(0.0, 1e-9),
+            Some(BoundSide::Upper)
+        );
     }
 }
