@@ -297,6 +297,67 @@ mod aircraft_files {
 mod b707 {
     use super::*;
 
+    /// Issue 9 item 12: a 1,000 lb 707 cannot be trimmed at max thrust (it would climb
+    /// steeper than the trim's γ range); the message names the weight, not the altitude.
+    #[test]
+    fn regress_issue_9_vmax_light_weight_blames_the_weight() {
+        let (_, stderr) = run(
+            &["b707", "vmax", "--alt-ft", "35000", "--weight-lb", "1000"],
+            1,
+        );
+        assert!(
+            stderr.contains("weight of 1000 lb") && stderr.contains("--weight-lb"),
+            "{stderr}"
+        );
+        assert!(
+            stderr.contains("flight path at its limit 0.500"),
+            "{stderr}"
+        );
+        assert!(!stderr.contains("altitude_m"), "{stderr}");
+    }
+
+    /// Issue 9 item 1: `incidence_deg = 30` (a typo for 3.0) reversed the trim's α range and
+    /// `f64::clamp` panicked (exit 101). The solver now refuses unchecked bounds: no panic,
+    /// and an error (1 from the solver, or 2 once the file's cross-field checks reject it).
+    #[test]
+    fn regress_issue_9_incidence_30_does_not_panic() {
+        let text = std::fs::read_to_string(
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join("../../data/aircraft/b707-320b.toml"),
+        )
+        .unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with("incidence_deg"))
+            .expect("incidence_deg in the bundled file");
+        let bad = text.replace(line, "incidence_deg = 30.0");
+        let dir = std::env::temp_dir().join(format!("skyward-issue9-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("b707-incidence-30.toml");
+        std::fs::write(&file, bad).unwrap();
+        let path = file.to_string_lossy().into_owned();
+        let out = skyward()
+            .args([
+                "b707",
+                "trim",
+                "--aircraft",
+                &path,
+                "--alt-ft",
+                "35000",
+                "--mach",
+                "0.78",
+            ])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert!(matches!(out.status.code(), Some(1 | 2)), "{out:?}");
+        if out.status.code() == Some(1) {
+            assert!(stderr.contains("bounds of alpha_rad"), "{stderr}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
     #[test]
     fn trim_json_contract_and_residual() {
         let v = json(&[

@@ -525,33 +525,49 @@ mod tests {
         assert!(e4.time_to_go_s < l4.time_to_go_s);
     }
 
+    /// A 20 m/s along-track tailwind shortens the EPTA and the LPTA (test 1B, 95.4 nmi): a
+    /// zero wind changes nothing, and each bound shrinks by about the time the wind carries
+    /// the aircraft, Δt ≈ T·w / (V̄ + w) with V̄ = D / T the bound's mean ground speed in calm
+    /// air (±20 %: the profile's speeds vary along it); the slower LPTA gains more.
     #[test]
     fn tailwind_shortens_both_bounds() {
         let cfg = ControllerConfig::default();
         let (inp, _) = setup(&cfg, 25_000.0, 835.0, 95.4);
-        let prm = params(&cfg, DescentAverage::BreakpointWeighted);
-        let calm = time_to_go(
-            Bound::Earliest,
-            &inp,
-            &prm,
-            &WindForecast::None,
-            &max_peaks(&cfg, 25_000.0),
-        );
-        let zero = time_to_go(
-            Bound::Earliest,
-            &inp,
-            &prm,
-            &WindForecast::AlongTrack { speed_m_s: 0.0 },
-            &max_peaks(&cfg, 25_000.0),
-        );
-        let tail = time_to_go(
-            Bound::Earliest,
-            &inp,
-            &prm,
-            &WindForecast::AlongTrack { speed_m_s: 20.0 },
-            &max_peaks(&cfg, 25_000.0),
-        );
-        assert_eq!(calm.time_to_go_s, zero.time_to_go_s);
-        assert!(tail.time_to_go_s < calm.time_to_go_s - 10.0);
+        let distance_m = 95.4 * M_PER_NMI;
+        let w_m_s = 20.0;
+        let mut shortening_s = Vec::new();
+        for (bound, average, peaks) in [
+            (
+                Bound::Earliest,
+                DescentAverage::BreakpointWeighted,
+                max_peaks(&cfg, 25_000.0),
+            ),
+            (
+                Bound::Latest,
+                DescentAverage::SimpleMean,
+                min_peaks(&cfg, 25_000.0),
+            ),
+        ] {
+            let prm = params(&cfg, average);
+            let at = |wind: &WindForecast| time_to_go(bound, &inp, &prm, wind, &peaks);
+            let calm = at(&WindForecast::None);
+            let zero = at(&WindForecast::AlongTrack { speed_m_s: 0.0 });
+            let tail = at(&WindForecast::AlongTrack { speed_m_s: w_m_s });
+            assert_eq!(calm.time_to_go_s, zero.time_to_go_s, "{bound:?}");
+            let mean_m_s = distance_m / calm.time_to_go_s;
+            let expected_s = calm.time_to_go_s * w_m_s / (mean_m_s + w_m_s);
+            let got_s = calm.time_to_go_s - tail.time_to_go_s;
+            println!(
+                "{bound:?}: calm {:.1} s, tailwind {:.1} s, shorter by {got_s:.1} s (≈ {expected_s:.1} s)",
+                calm.time_to_go_s, tail.time_to_go_s
+            );
+            assert!(got_s > 10.0, "{bound:?}: {got_s}");
+            assert!(
+                (got_s / expected_s - 1.0).abs() < 0.2,
+                "{bound:?}: {got_s} vs {expected_s}"
+            );
+            shortening_s.push(got_s);
+        }
+        assert!(shortening_s[1] > shortening_s[0], "{shortening_s:?}");
     }
 }

@@ -64,20 +64,7 @@ pub enum NavError {
         /// Expected range.
         expected: &'static str,
     },
-    /// A row of a bundled validation CSV could not be parsed.
-    #[error("{file}:{line}: column {column} ({field}): expected {expected}, found {found:?}")]
-    TableParse {
-        /// File name.
-        file: &'static str,
-        /// 1-based line number.
-        line: usize,
-        /// 1-based column number.
-        column: usize,
-        /// Column name.
-        field: &'static str,
-        /// What was expected.
-        expected: &'static str,
-        /// What was found.
-        found: String,
-    },
+    /// A bundled validation CSV could not be read (file, line, column, field).
+    #[error(transparent)]
+    Reference(#[from] skyward_core::ReferenceError),
 }

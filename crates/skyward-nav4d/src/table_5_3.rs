@@ -5,6 +5,8 @@
 //! (the "min+s" text is kept beside them). Initial speeds are the listing IC words (IC 1: 804 ft/s
 //! at 35,000 ft; IC 2: 835 ft/s at 25,000 ft); the distance is the table's initial distance.
 
+use skyward_core::reference::ReferenceTable;
+
 use crate::error::NavError;
 
 const FILE: &str = "seed000_table_5_3.csv";
@@ -37,116 +39,63 @@ pub struct Table53Row {
     pub valid: bool,
 }
 
-/// Parses the embedded Table 5-3 CSV.
+/// Parses the embedded Table 5-3 CSV by column name ([`skyward_core::reference`]).
+///
+/// # Errors
+/// [`NavError::Reference`] naming file, line and column of a missing column or bad cell.
 pub fn table_5_3() -> Result<Vec<Table53Row>, NavError> {
-    let mut lines = CSV.lines().enumerate();
-    let header: Vec<&str> = lines
-        .next()
-        .map(|(_, l)| l.split(',').collect())
-        .unwrap_or_default();
-    let col = |name: &'static str| -> Result<usize, NavError> {
-        header
-            .iter()
-            .position(|h| *h == name)
-            .ok_or(NavError::TableParse {
-                file: FILE,
-                line: 1,
-                column: 0,
-                field: name,
-                expected: "column present in header",
-                found: header.join(","),
+    parse(CSV)
+}
+
+/// Parses `text` as the Table 5-3 file.
+fn parse(text: &str) -> Result<Vec<Table53Row>, NavError> {
+    let table = ReferenceTable::parse(FILE, text)?;
+    table
+        .rows()
+        .map(|r| {
+            Ok(Table53Row {
+                test: r.str("test")?.to_string(),
+                initial_condition: r.u32("initial_condition")?,
+                initial_altitude_ft: r.f64("initial_altitude_ft")?,
+                initial_tas_ft_s: r.f64("initial_tas_ft_s")?,
+                distance_nmi: r.f64("distance_nmi")?,
+                thesis_epta_s: r.f64("thesis_epta_s")?,
+                thesis_lpta_s: r.f64("thesis_lpta_s")?,
+                ata_s: r.f64("ata_s")?,
+                thesis_arrival_error_s: r.f64("thesis_arrival_error_s")?,
+                thesis_airspeed_error_kt: r.f64("thesis_airspeed_error_kt")?,
+                valid: r.bool("valid")?,
             })
-    };
-    let c = [
-        col("test")?,
-        col("initial_condition")?,
-        col("initial_altitude_ft")?,
-        col("initial_tas_ft_s")?,
-        col("distance_nmi")?,
-        col("thesis_epta_s")?,
-        col("thesis_lpta_s")?,
-        col("ata_s")?,
-        col("thesis_arrival_error_s")?,
-        col("thesis_airspeed_error_kt")?,
-        col("valid")?,
-    ];
-    let names = [
-        "test",
-        "initial_condition",
-        "initial_altitude_ft",
-        "initial_tas_ft_s",
-        "distance_nmi",
-        "thesis_epta_s",
-        "thesis_lpta_s",
-        "ata_s",
-        "thesis_arrival_error_s",
-        "thesis_airspeed_error_kt",
-        "valid",
-    ];
-    let mut rows = Vec::new();
-    for (i, line) in lines {
-        if line.trim().is_empty() {
-            continue;
-        }
-        let cells: Vec<&str> = line.split(',').collect();
-        let cell = |k: usize| -> Result<&str, NavError> {
-            cells
-                .get(c[k])
-                .copied()
-                .ok_or_else(|| NavError::TableParse {
-                    file: FILE,
-                    line: i + 1,
-                    column: c[k] + 1,
-                    field: names[k],
-                    expected: "a value",
-                    found: String::new(),
-                })
-        };
-        let num = |k: usize| -> Result<f64, NavError> {
-            let s = cell(k)?;
-            s.trim().parse::<f64>().map_err(|_| NavError::TableParse {
-                file: FILE,
-                line: i + 1,
-                column: c[k] + 1,
-                field: names[k],
-                expected: "a number",
-                found: s.to_string(),
-            })
-        };
-        let valid = match cell(10)?.trim() {
-            "true" => true,
-            "false" => false,
-            other => {
-                return Err(NavError::TableParse {
-                    file: FILE,
-                    line: i + 1,
-                    column: c[10] + 1,
-                    field: "valid",
-                    expected: "true or false",
-                    found: other.to_string(),
-                })
-            }
-        };
-        rows.push(Table53Row {
-            test: cell(0)?.trim().to_string(),
-            initial_condition: num(1)? as u32,
-            initial_altitude_ft: num(2)?,
-            initial_tas_ft_s: num(3)?,
-            distance_nmi: num(4)?,
-            thesis_epta_s: num(5)?,
-            thesis_lpta_s: num(6)?,
-            ata_s: num(7)?,
-            thesis_arrival_error_s: num(8)?,
-            thesis_airspeed_error_kt: num(9)?,
-            valid,
-        });
-    }
-    Ok(rows)
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bad_cell_is_an_error_naming_file_line_and_column() {
+        // Test 1B (line 3) with its EPTA typed as "76l".
+        let bad = CSV.replacen(",761,", ",76l,", 1);
+        let e = parse(&bad).unwrap_err();
+        let NavError::Reference(skyward_core::ReferenceError::BadCell {
+            file,
+            line,
+            column,
+            field,
+            ..
+        }) = e
+        else {
+            panic!("{e}")
+        };
+        assert_eq!((file, line, column, field), (FILE, 3, 12, "thesis_epta_s"));
+        assert!(
+            e.to_string()
+                .starts_with("seed000_table_5_3.csv:3:12: thesis_epta_s"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn fifteen_tests_and_headline_mean() {

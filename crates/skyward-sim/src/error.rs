@@ -1,7 +1,7 @@
 //! The crate's single error type, [`SimError`], and the pipeline [`Stage`] names it reports.
 
 use skyward_atmos::AtmosError;
-use skyward_core::SolveError;
+use skyward_core::{ReferenceError, SolveError};
 
 use crate::trim::TrimFailure;
 
@@ -94,6 +94,20 @@ pub enum SimError {
     /// Trim could not zero the residuals.
     #[error(transparent)]
     Trim(#[from] Box<TrimFailure>),
+    /// The level-flight maximum-speed search met a max-thrust trim that failed for another
+    /// reason than a lack of thrust: the weight (or the altitude) is outside what the model can
+    /// trim.
+    #[error("no level-flight maximum speed at {altitude_m} m for a mass of {mass_kg} kg: the max-thrust trim at Mach {mach:.2} fails ({source}); check the weight")]
+    MaxSpeedTrim {
+        /// Altitude, m.
+        altitude_m: f64,
+        /// Aircraft mass, kg.
+        mass_kg: f64,
+        /// Mach of the failing trim.
+        mach: f64,
+        /// The trim failure.
+        source: Box<TrimFailure>,
+    },
     /// A solver was given an unusable problem (bounds not finite or reversed, a bracket
     /// without a sign change, a non-finite function value).
     #[error("solver: {0}")]
@@ -108,6 +122,9 @@ pub enum SimError {
         /// What was awaited.
         what: &'static str,
     },
+    /// A bundled reference table (`data/validation/*.csv`) could not be read.
+    #[error(transparent)]
+    Reference(#[from] ReferenceError),
     /// An aircraft or scenario file could not be loaded or failed validation.
     #[error(transparent)]
     Data(#[from] skyward_aircraft::DataError),

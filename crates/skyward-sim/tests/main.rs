@@ -4,8 +4,9 @@
 use nalgebra::Vector3;
 use skyward_atmos::AirData;
 use skyward_core::integrator::IntegratorKind;
+use skyward_core::reference::ReferenceTable;
 use skyward_core::rotation::EulerAngles;
-use skyward_core::units::{ft_to_m, m_s_to_kt, m_to_nmi};
+use skyward_core::units::{ft_to_m, m_s_to_kt, m_to_ft, m_to_nmi};
 use skyward_sim::runs::{climb, decel, fly, vmax};
 use skyward_sim::*;
 
@@ -56,16 +57,17 @@ fn val_seed000_table_5_1_deceleration() {
     // point-mass computation of the same seed model (§10.5), which is what shows the model is
     // implemented as the seed defines it (the spec's computation also gives 60 s for the cell
     // above).
-    let spec = include_str!("../../../data/validation/spec_nav4d_table_5_1_point_mass.csv");
+    let spec = ReferenceTable::parse(
+        "spec_nav4d_table_5_1_point_mass.csv",
+        include_str!("../../../data/validation/spec_nav4d_table_5_1_point_mass.csv"),
+    )
+    .unwrap();
     let mut worst_spec = 0.0f64;
     let mut cells = 0;
-    for line in spec.lines().skip(1) {
-        let f: Vec<f64> = line
-            .split(',')
-            .skip(3)
-            .map(|v| v.parse().unwrap())
-            .collect();
-        let (alt_ft, tas_kt, want_s) = (f[0], f[1], f[2]);
+    for row in spec.rows() {
+        let alt_ft = row.f64("altitude_ft").unwrap();
+        let tas_kt = row.f64("tas_kt").unwrap();
+        let want_s = row.f64("time_s").unwrap();
         let (case, r) = rows
             .iter()
             .find(|(c, _)| c.altitude_ft == alt_ft)
@@ -93,21 +95,46 @@ fn val_seed000_table_5_2_climb() {
         &climb::ClimbSchedule::table_5_2(),
     )
     .unwrap();
-    let rows = climb::table_5_2_rows();
-    println!("alt_kft  ours_min  ours_nmi  sim_min  sim_nmi  acft_min  acft_nmi  mach   (increments from 11 kft)");
+    let rows = climb::table_5_2_rows().unwrap();
+    assert_eq!(marks.len(), rows.len());
+    // Each altitude row against the thesis simulator column (increments from 11 kft). The
+    // thesis prints whole minutes and nmi, so an increment carries up to ±1 min / ±1 nmi of
+    // rounding; tolerance ±1.5 min and ±12 % of the distance + 2 nmi (its own columns differ
+    // from the manual's by up to 11 nmi).
+    println!("alt_kft  ours_min  sim_min  d_min  ours_nmi  sim_nmi  d_nmi  acft_min  acft_nmi  mach   (increments from 11 kft)");
+    let (mut worst_min, mut worst_nmi) = (0.0f64, 0.0f64);
     for (m, r) in marks.iter().zip(&rows) {
+        let (ours_min, ours_nmi) = (m.time_s / 60.0, m_to_nmi(m.distance_m));
+        let sim_min = r.simulator_time_min - rows[0].simulator_time_min;
+        let sim_nmi = r.simulator_distance_nmi - rows[0].simulator_distance_nmi;
+        assert!((m_to_ft(m.altitude_m) / 1000.0 - r.altitude_kft).abs() < 1e-9);
         println!(
-            "{:6.0}  {:8.2}  {:8.1}  {:7.0}  {:7.0}  {:8.0}  {:8.0}  {:.3}",
+            "{:6.0}  {:8.2}  {:7.0}  {:+5.2}  {:8.1}  {:7.0}  {:+5.1}  {:8.0}  {:8.0}  {:.3}",
             r.altitude_kft,
-            m.time_s / 60.0,
-            m_to_nmi(m.distance_m),
-            r.simulator_time_min - rows[0].simulator_time_min,
-            r.simulator_distance_nmi - rows[0].simulator_distance_nmi,
+            ours_min,
+            sim_min,
+            ours_min - sim_min,
+            ours_nmi,
+            sim_nmi,
+            ours_nmi - sim_nmi,
             r.aircraft_time_min - rows[0].aircraft_time_min,
             r.aircraft_distance_nmi - rows[0].aircraft_distance_nmi,
             m.mach
         );
+        worst_min = worst_min.max((ours_min - sim_min).abs());
+        worst_nmi = worst_nmi.max((ours_nmi - sim_nmi).abs() - 0.12 * sim_nmi);
+        assert!(
+            (ours_min - sim_min).abs() <= 1.5,
+            "{} kft: {ours_min:.2} vs {sim_min} min",
+            r.altitude_kft
+        );
+        assert!(
+            (ours_nmi - sim_nmi).abs() <= 0.12 * sim_nmi + 2.0,
+            "{} kft: {ours_nmi:.1} vs {sim_nmi} nmi",
+            r.altitude_kft
+        );
     }
+    println!("worst |Δt| {worst_min:.2} min (tolerance 1.5); worst |Δd| − 12 % {worst_nmi:.1} nmi (tolerance 2)");
     let last = marks.last().unwrap();
     let (min, nmi) = (last.time_s / 60.0, m_to_nmi(last.distance_m));
     println!("11→35 kft: {min:.2} min, {nmi:.1} nmi (bands 13–16 min, 95–110 nmi)");
@@ -334,10 +361,18 @@ fn bundled_cruise_descent_scenario_runs() {
 fn scenario_with_two_speeds_is_rejected() {
     let text = "duration_s = 10.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\nmach = 0.5\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
     let err = skyward_aircraft::parse_toml::<fly::Scenario>(text, "bad.toml").unwrap_err();
-    assert!(
-        err.to_string().contains("initial") || format!("{err:?}").contains("initial"),
-        "{err}"
-    );
+    println!("{err}");
+    let skyward_aircraft::DataError::Invalid { report, .. } = &err else {
+        panic!("expected a validation report: {err}")
+    };
+    let p = report
+        .problems()
+        .iter()
+        .find(|p| p.field == "initial")
+        .unwrap_or_else(|| panic!("no problem on the field `initial`: {err}"));
+    assert_eq!(p.expected, "exactly one of mach, cas_kt, tas_kt");
+    assert_eq!(p.found, "2 given");
+    assert_eq!(report.len(), 1, "only [initial] is wrong: {err}");
 }
 
 #[test]

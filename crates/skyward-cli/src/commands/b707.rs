@@ -9,8 +9,8 @@ use serde_json::{json, Value};
 use skyward_atmos::AtmosphereModel;
 use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{
-    deg_to_rad, ft_to_m, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, n_to_lbf,
-    rad_to_deg,
+    deg_to_rad, ft_to_m, kg_to_lb, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi,
+    n_to_lbf, rad_to_deg,
 };
 use skyward_sim::runs::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule};
 use skyward_sim::runs::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
@@ -343,7 +343,7 @@ fn print_decel(out: &mut Stdout, row: &Value) -> Result<(), CliError> {
 fn decel(a: &DecelArgs) -> Result<(), CliError> {
     // The MIT simulator flew every Table 5-1 row at 225,000 lb (spec §10.5).
     let (model, env, settings) = setup(&a.model, None)?;
-    let cases = table_5_1_cases();
+    let cases = table_5_1_cases().map_err(sim_error)?;
     let rows: Vec<Value> = if a.table_5_1 {
         cases
             .iter()
@@ -392,7 +392,7 @@ fn climb(a: &ClimbArgs) -> Result<(), CliError> {
     let schedule = ClimbSchedule::table_5_2();
     let marks = max_thrust_climb(&model, &env, &settings, &model.autopilot_gains(), &schedule)
         .map_err(sim_error)?;
-    let table = table_5_2_rows();
+    let table = table_5_2_rows().map_err(sim_error)?;
     let base = table.first().copied();
     let rows: Vec<Value> = marks
         .iter()
@@ -533,7 +533,20 @@ fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
 fn vmax(a: &VmaxArgs) -> Result<(), CliError> {
     check_altitude_ft("--alt-ft", a.alt_ft)?;
     let (model, env, settings) = setup(&a.model, None)?;
-    let v = level_max_speed(&model, &env, &settings, ft_to_m(a.alt_ft)).map_err(sim_error)?;
+    let v = level_max_speed(&model, &env, &settings, ft_to_m(a.alt_ft)).map_err(|e| match e {
+        // Name the user's flags and units (issue 9 item 12): the weight, not the altitude.
+        SimError::MaxSpeedTrim { mach, source, .. } => CliError::RunFailed(format!(
+            "no level-flight maximum speed at {} ft for a weight of {} lb: the max-thrust trim \
+             at Mach {mach:.2} fails ({source}); the weight (--weight-lb) is outside what the \
+             model can trim at this altitude",
+            a.alt_ft,
+            match a.model.weight_lb {
+                Some(w) => format!("{w}"),
+                None => format!("{:.0}", kg_to_lb(model.mass_kg)),
+            }
+        )),
+        other => sim_error(other),
+    })?;
     let air = env
         .atmosphere
         .at(v.altitude_m)

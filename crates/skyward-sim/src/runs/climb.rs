@@ -6,6 +6,7 @@
 //! the Mach number reaches the schedule Mach (with the run's [`crate::AirspeedLaw`]; the seed
 //! reproduction uses eq 3-7, so M 0.78 is reached near 27,000 ft), then that Mach.
 
+use skyward_core::reference::ReferenceTable;
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 
 use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
@@ -34,25 +35,22 @@ pub struct ClimbTableRow {
     pub simulator_distance_nmi: f64,
 }
 
-/// Parses [`TABLE_5_2_CSV`].
-pub fn table_5_2_rows() -> Vec<ClimbTableRow> {
-    TABLE_5_2_CSV
-        .lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-        .map(|line| {
-            let f: Vec<f64> = line
-                .split(',')
-                .skip(3)
-                .map(|s| s.trim().parse().unwrap_or(f64::NAN))
-                .collect();
-            ClimbTableRow {
-                altitude_kft: f[0],
-                aircraft_time_min: f[1],
-                simulator_time_min: f[2],
-                aircraft_distance_nmi: f[4],
-                simulator_distance_nmi: f[5],
-            }
+/// Parses [`TABLE_5_2_CSV`] by column name.
+///
+/// # Errors
+/// [`SimError::Reference`] naming file, line and column of a missing column or bad cell.
+pub fn table_5_2_rows() -> Result<Vec<ClimbTableRow>, SimError> {
+    let table = ReferenceTable::parse("seed000_table_5_2.csv", TABLE_5_2_CSV)?;
+    table
+        .rows()
+        .map(|row| {
+            Ok(ClimbTableRow {
+                altitude_kft: row.f64("altitude_kft")?,
+                aircraft_time_min: row.f64("aircraft_time_min")?,
+                simulator_time_min: row.f64("simulator_time_min")?,
+                aircraft_distance_nmi: row.f64("aircraft_distance_nmi")?,
+                simulator_distance_nmi: row.f64("simulator_distance_nmi")?,
+            })
         })
         .collect()
 }

@@ -1,5 +1,6 @@
 //! Level idle deceleration with altitude hold (seed 000 §5.1.1, Table 5-1; spec §10.5).
 
+use skyward_core::reference::ReferenceTable;
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 
 use crate::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
@@ -39,22 +40,23 @@ pub struct DecelResult {
 /// Table 5-1 of the seed (page 90), as bundled in `data/validation/seed000_table_5_1.csv`.
 pub const TABLE_5_1_CSV: &str = include_str!("../../../../data/validation/seed000_table_5_1.csv");
 
-/// Parses [`TABLE_5_1_CSV`] (columns: source,page,table,altitude_ft,aa_weight_lb,tas_kt,
-/// time_aa_s,time_mit_s; one row per breakpoint).
-pub fn table_5_1_cases() -> Vec<DecelCase> {
+/// Parses [`TABLE_5_1_CSV`] by column name (`altitude_ft`, `tas_kt`, `time_aa_s`,
+/// `time_mit_s`; one row per breakpoint, rows of one altitude together).
+///
+/// # Errors
+/// [`SimError::Reference`] naming file, line and column of a missing column or bad cell.
+pub fn table_5_1_cases() -> Result<Vec<DecelCase>, SimError> {
+    parse_table_5_1(TABLE_5_1_CSV)
+}
+
+fn parse_table_5_1(text: &str) -> Result<Vec<DecelCase>, SimError> {
+    let table = ReferenceTable::parse("seed000_table_5_1.csv", text)?;
     let mut cases: Vec<DecelCase> = Vec::new();
-    for line in TABLE_5_1_CSV
-        .lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-    {
-        let f: Vec<&str> = line.split(',').collect();
-        let num = |i: usize| {
-            f.get(i)
-                .and_then(|s| s.trim().parse::<f64>().ok())
-                .unwrap_or(f64::NAN)
-        };
-        let (alt, tas, aa, mit) = (num(3), num(5), num(6), num(7));
+    for row in table.rows() {
+        let alt = row.f64("altitude_ft")?;
+        let tas = row.f64("tas_kt")?;
+        let aa = row.f64("time_aa_s")?;
+        let mit = row.f64("time_mit_s")?;
         match cases.last_mut() {
             Some(c) if c.altitude_ft == alt => {
                 c.tas_kt.push(tas);
@@ -69,7 +71,7 @@ pub fn table_5_1_cases() -> Vec<DecelCase> {
             }),
         }
     }
-    cases
+    Ok(cases)
 }
 
 /// Idle-thrust level deceleration at `altitude_m` through the TAS breakpoints `tas_m_s`
@@ -141,7 +143,7 @@ pub fn table_5_1<M: AircraftModel + Clone>(
     settings: &SimSettings,
     gains: &AutopilotGains,
 ) -> Result<Vec<(DecelCase, DecelResult)>, SimError> {
-    table_5_1_cases()
+    table_5_1_cases()?
         .into_iter()
         .map(|c| {
             let v: Vec<f64> = c.tas_kt.iter().map(|&k| kt_to_m_s(k)).collect();
@@ -150,4 +152,43 @@ pub fn table_5_1<M: AircraftModel + Clone>(
             Ok((c, r))
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skyward_core::ReferenceError;
+
+    #[test]
+    fn table_5_1_by_column_name() {
+        let cases = table_5_1_cases().unwrap();
+        assert_eq!(cases.len(), 6);
+        // Page 90, first row: 35,000 ft, 509 → 447 kt in 54 s (MIT) / 60 s (AA).
+        assert_eq!(cases[0].altitude_ft, 35_000.0);
+        assert_eq!(&cases[0].tas_kt[..2], &[509.0, 447.0]);
+        assert_eq!(
+            (cases[0].mit_s[1], cases[0].american_airlines_s[1]),
+            (54.0, 60.0)
+        );
+    }
+
+    #[test]
+    fn bad_cell_is_an_error_not_a_nan() {
+        // Used to become NaN silently (positional parse, `unwrap_or(f64::NAN)`).
+        let bad = TABLE_5_1_CSV.replacen(",447,60,54", ",447,60,5 4", 1);
+        let e = parse_table_5_1(&bad).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                SimError::Reference(ReferenceError::BadCell {
+                    file: "seed000_table_5_1.csv",
+                    line: 3,
+                    column: 8,
+                    field: "time_mit_s",
+                    ..
+                })
+            ),
+            "{e}"
+        );
+    }
 }
