@@ -105,21 +105,22 @@ const TABLE: &str = include_str!("../../../data/validation/us1976_table.csv");
 
 #[test]
 fn val_us1976_table_geometric() {
-    let mut lines = TABLE.lines();
-    let header = lines.next().unwrap();
-    assert_eq!(
-        header,
-        "source,page,table,altitude_m,temperature_k,pressure_pa,density_kg_m3,speed_of_sound_m_s,dynamic_viscosity_pa_s"
-    );
+    let table = skyward_core::reference::ReferenceTable::parse("us1976_table.csv", TABLE).unwrap();
     let mut rows = 0;
     println!(
         "{:>7} {:>22} {:>24} {:>24} {:>18} {:>22}",
         "z m", "T K ours|table", "p Pa", "rho kg/m3", "a m/s", "mu Pa s"
     );
-    for line in lines.filter(|l| !l.trim().is_empty()) {
-        let f: Vec<&str> = line.split(',').collect();
-        let v: Vec<f64> = f[3..].iter().map(|s| s.trim().parse().unwrap()).collect();
-        let (z, t, p, rho, a, mu) = (v[0], v[1], v[2], v[3], v[4], v[5]);
+    for row in table.rows() {
+        let num = |name| row.f64(name).unwrap_or_else(|e| panic!("{e}"));
+        let (z, t, p, rho, a, mu) = (
+            num("altitude_m"),
+            num("temperature_k"),
+            num("pressure_pa"),
+            num("density_kg_m3"),
+            num("speed_of_sound_m_s"),
+            num("dynamic_viscosity_pa_s"),
+        );
         let air = us1976(z, 0.0).unwrap();
         println!(
             "{z:>7} {:>10.3}|{t:<10.3} {:>11.6e}|{p:<11.6e} {:>11.6e}|{rho:<11.6e} {:>8.2}|{a:<8.2} {:>10.4e}|{mu:<10.4e}",
