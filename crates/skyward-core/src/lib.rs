@@ -16,7 +16,7 @@
 //! | [`table`] | 1-D/2-D/3-D linear tables with explicit out-of-range policy | §4.7 |
 //! | [`solve`] | bounded Newton (FD Jacobian, line search), bisection, Brent minimiser | — |
 //! | [`reference`] | published reference tables (`data/validation/*.csv`) read by header | — |
-//! | [`fastmath`] | `atan2` without a libm call (fdlibm polynomial, ≤ 2 ulp vs std) | — |
+//! | [`fastmath`] | `atan`/`atan2`, `sin_cos` and `asin` kernels without a libm call on the hot path (fdlibm polynomials, ≤ 1–2 ulp vs std) | — |
 //! | [`error`] | `TableError`, `SolveError`, `ReferenceError`, `CoreError` | — |
 //!
 //! ```

@@ -1,13 +1,12 @@
 //! Level-flight maximum speed: max thrust = drag (spec §7.2 physical cross-check, §10.9 item 3).
 
-use crate::environment::Environment;
-use crate::error::SimError;
-use crate::model::AircraftModel;
-use crate::step::SimSettings;
 use skyward_core::solve::bisect::bisect;
 use skyward_core::solve::BoundSide;
-
-use crate::trim::{trim, LimitedControl, TrimControl, TrimRequest, TrimSpeed, TrimThrust};
+use skyward_sim::environment::Environment;
+use skyward_sim::error::SimError;
+use skyward_sim::model::AircraftModel;
+use skyward_sim::step::SimSettings;
+use skyward_sim::trim::{trim, LimitedControl, TrimControl, TrimRequest, TrimSpeed, TrimThrust};
 
 /// The level-flight maximum speed at one altitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,7 +87,7 @@ pub fn level_max_speed<M: AircraftModel>(
         });
     }
     let mach = bisect(lo, hi, 1e-5, f)?.x;
-    let a = crate::step::air_at(&env.atmosphere, altitude_m)?.speed_of_sound_m_s;
+    let a = skyward_sim::step::air_at(&env.atmosphere, altitude_m)?.speed_of_sound_m_s;
     Ok(MaxSpeed {
         altitude_m,
         mach,
@@ -99,8 +98,8 @@ pub fn level_max_speed<M: AircraftModel>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::b707::JetTransportSim;
     use skyward_core::units::ft_to_m;
+    use skyward_sim::b707::JetTransportSim;
 
     fn vmax(weight_lb: f64, altitude_m: f64) -> Result<MaxSpeed, SimError> {
         let ac = JetTransportSim::b707_320b()

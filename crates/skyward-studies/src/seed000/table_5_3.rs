@@ -6,11 +6,10 @@
 //! at 35,000 ft; IC 2: 835 ft/s at 25,000 ft); the distance is the table's initial distance.
 
 use skyward_core::reference::ReferenceTable;
-
-use crate::error::NavError;
+use skyward_nav4d::error::NavError;
 
 const FILE: &str = "seed000_table_5_3.csv";
-const CSV: &str = include_str!("../../../data/validation/seed000_table_5_3.csv");
+const CSV: &str = include_str!("../../../../data/validation/seed000_table_5_3.csv");
 
 /// One row of Table 5-3 (imperial, as published).
 #[derive(Debug, Clone, PartialEq)]
