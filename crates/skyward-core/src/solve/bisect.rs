@@ -109,11 +109,11 @@ mod tests {
     #[test]
     fn bad_bounds_tolerance_and_nan_are_errors() {
         assert!(matches!(
-            bisect(1.0, 0.0, 1e-6, |x| ok(x)),
+            bisect(1.0, 0.0, 1e-6, ok),
             Err(SolveError::InvalidBounds { .. })
         ));
         assert!(matches!(
-            bisect(0.0, 1.0, 0.0, |x| ok(x)),
+            bisect(0.0, 1.0, 0.0, ok),
             Err(SolveError::InvalidSetting { .. })
         ));
         assert!(matches!(

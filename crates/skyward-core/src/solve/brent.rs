@@ -186,7 +186,7 @@ mod tests {
     #[test]
     fn minimum_on_the_bound_is_named() {
         // f = x on [1, 3]: the constrained minimum is the lower bound, returned exactly.
-        let m = minimise(1.0, 3.0, 1e-9, 100, |x| ok(x)).unwrap();
+        let m = minimise(1.0, 3.0, 1e-9, 100, ok).unwrap();
         assert_eq!((m.x, m.f_x, m.at_bound), (1.0, 1.0, Some(BoundSide::Lower)));
         let m = minimise(1.0, 3.0, 1e-9, 100, |x| ok(-x * x)).unwrap();
         assert_eq!((m.x, m.at_bound), (3.0, Some(BoundSide::Upper)));
@@ -195,11 +195,11 @@ mod tests {
     #[test]
     fn errors_instead_of_panics() {
         assert!(matches!(
-            minimise(3.0, 1.0, 1e-9, 100, |x| ok(x)),
+            minimise(3.0, 1.0, 1e-9, 100, ok),
             Err(SolveError::InvalidBounds { .. })
         ));
         assert!(matches!(
-            minimise(0.0, 1.0, f64::NAN, 100, |x| ok(x)),
+            minimise(0.0, 1.0, f64::NAN, 100, ok),
             Err(SolveError::InvalidSetting { .. })
         ));
         assert!(matches!(
