@@ -71,4 +71,7 @@ pub mod pilot;
 pub use auto_flight::AutoFlight;
 pub use autopilot::{Autopilot, AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
 pub use pilot::{PilotImperfections, PilotModel};
-pub use trim::{trim, TrimFailure, TrimRequest, TrimResult, TrimSpeed, TrimThrust, TrimTurn};
+pub use trim::{
+    trim, LimitedControl, TrimControl, TrimFailure, TrimRequest, TrimResidual, TrimResult,
+    TrimSpeed, TrimThrust, TrimTurn,
+};
