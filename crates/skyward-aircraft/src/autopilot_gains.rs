@@ -1,6 +1,6 @@
 //! Autopilot gains as data: the `[autopilot]` table of an aircraft file (spec nav4d-707 §9
 //! design proposal — every gain configurable). The autopilot that uses them is
-//! `skyward_sim::autopilot`; the gains live here so that aircraft files can carry them.
+//! `skyward_sim::control::autopilot`; the gains live here so that aircraft files can carry them.
 
 use skyward_data::report::{Validate, ValidationReport};
 

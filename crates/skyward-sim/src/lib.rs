@@ -86,4 +86,7 @@ pub use six_dof::SixDof;
 pub use skyward_atmos::AirspeedLaw;
 pub use state::{AircraftState, StateDerivative};
 pub use step::{SimSettings, SimSetup, Simulation, StepScheme};
-pub use trim::{trim, TrimFailure, TrimRequest, TrimResult, TrimSpeed, TrimThrust, TrimTurn};
+pub use trim::{
+    trim, LimitedControl, TrimControl, TrimFailure, TrimRequest, TrimResidual, TrimResult,
+    TrimSpeed, TrimThrust, TrimTurn,
+};

@@ -8,12 +8,12 @@ use clap::{Args, Subcommand};
 use serde::Serialize;
 use skyward_atmos::AtmosphereModel;
 use skyward_core::units::{
-    deg_to_rad, ft_to_m, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, n_to_lbf,
-    rad_to_deg,
+    deg_to_rad, ft_to_m, kg_to_lb, kt_to_m_s, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi,
+    n_to_lbf, rad_to_deg,
 };
 use skyward_sim::{
-    trim, AircraftModel, Environment, JetTransportSim, SimSettings, TrimRequest, TrimSpeed,
-    TrimTurn,
+    trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
+    TrimSpeed, TrimTurn,
 };
 use skyward_studies::seed000::climb::{
     max_thrust_climb, table_5_2_rows, ClimbSchedule, ClimbTableRow,
@@ -350,7 +350,7 @@ fn decel(a: &DecelArgs) -> Result<(), CliError> {
     };
     // The MIT simulator flew every Table 5-1 row at 225,000 lb (spec §10.5).
     let (model, env, settings) = setup(&a.model, None)?;
-    let cases = table_5_1_cases();
+    let cases = table_5_1_cases()?;
     let rows: Vec<DecelReport> = match single {
         None => cases
             .iter()
@@ -406,7 +406,7 @@ fn climb(a: &ClimbArgs) -> Result<(), CliError> {
     let (model, env, settings) = setup(&a.model, Some(230_000.0))?;
     let schedule = ClimbSchedule::table_5_2();
     let marks = max_thrust_climb(&model, &env, &settings, &model.autopilot_gains(), &schedule)?;
-    let table = table_5_2_rows();
+    let table = table_5_2_rows()?;
     let base = table.first().copied();
     let rows: Vec<ClimbRow> = marks
         .iter()
@@ -542,7 +542,16 @@ struct VmaxReport {
 fn vmax(a: &VmaxArgs) -> Result<(), CliError> {
     B707_ALT_FT.check(a.alt_ft)?;
     let (model, env, settings) = setup(&a.model, None)?;
-    let v = level_max_speed(&model, &env, &settings, ft_to_m(a.alt_ft))?;
+    let v = level_max_speed(&model, &env, &settings, ft_to_m(a.alt_ft)).map_err(|e| match e {
+        // Name the user's flag and units (issue 9 item 12): the weight, not the altitude.
+        SimError::MaxSpeedTrim { mach, source, .. } => CliError::from(RunError::MaxSpeedWeight {
+            alt_ft: a.alt_ft,
+            weight_lb: a.model.weight_lb.unwrap_or_else(|| kg_to_lb(model.mass_kg)),
+            mach,
+            source,
+        }),
+        other => other.into(),
+    })?;
     let air = env.atmosphere.at(v.altitude_m).map_err(RunError::from)?;
     let cas_m_s = settings.airspeed_law.cas_from_mach_m_s(v.mach, &air);
     let report = VmaxReport {
