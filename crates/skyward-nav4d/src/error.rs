@@ -66,5 +66,11 @@ pub enum NavError {
     },
     /// A bundled validation CSV could not be read (file, line, column, field).
     #[error(transparent)]
-    Reference(#[from] skyward_core::ReferenceError),
+    Reference(Box<skyward_core::ReferenceError>),
+}
+
+impl From<skyward_core::ReferenceError> for NavError {
+    fn from(e: skyward_core::ReferenceError) -> Self {
+        Self::Reference(Box::new(e))
+    }
 }

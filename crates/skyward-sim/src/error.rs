@@ -111,7 +111,7 @@ pub enum SimError {
     /// A solver was given an unusable problem (bounds not finite or reversed, a bracket
     /// without a sign change, a non-finite function value).
     #[error("solver: {0}")]
-    Solve(#[from] SolveError),
+    Solve(Box<SolveError>),
     /// A run did not reach its end condition within its time budget.
     #[error("{run} did not finish within {limit_s} s of simulated time ({what})")]
     RunTimeout {
@@ -124,10 +124,22 @@ pub enum SimError {
     },
     /// A bundled reference table (`data/validation/*.csv`) could not be read.
     #[error(transparent)]
-    Reference(#[from] ReferenceError),
+    Reference(Box<ReferenceError>),
     /// An aircraft or scenario file could not be loaded or failed validation.
     #[error(transparent)]
     Data(#[from] skyward_aircraft::DataError),
+}
+
+impl From<SolveError> for SimError {
+    fn from(e: SolveError) -> Self {
+        Self::Solve(Box::new(e))
+    }
+}
+
+impl From<ReferenceError> for SimError {
+    fn from(e: ReferenceError) -> Self {
+        Self::Reference(Box::new(e))
+    }
 }
 
 /// Returns `Ok(value)` if finite, else a [`SimError::NonFinite`] naming stage, field and time.

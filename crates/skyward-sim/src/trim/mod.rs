@@ -254,7 +254,7 @@ mod tests {
         assert!(
             matches!(
                 err,
-                SimError::Solve(skyward_core::SolveError::InvalidBounds {
+                SimError::Solve(ref e) if matches!(**e, skyward_core::SolveError::InvalidBounds {
                     unknown: "alpha_rad",
                     ..
                 })

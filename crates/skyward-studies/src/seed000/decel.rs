@@ -181,7 +181,7 @@ mod tests {
         assert!(
             matches!(
                 e,
-                SimError::Reference(ReferenceError::BadCell {
+                SimError::Reference(ref r) if matches!(**r, ReferenceError::BadCell {
                     file: "seed000_table_5_1.csv",
                     line: 3,
                     column: 8,

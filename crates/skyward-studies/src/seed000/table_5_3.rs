@@ -78,13 +78,16 @@ mod tests {
         // Test 1B (line 3) with its EPTA typed as "76l".
         let bad = CSV.replacen(",761,", ",76l,", 1);
         let e = parse(&bad).unwrap_err();
-        let NavError::Reference(skyward_core::ReferenceError::BadCell {
+        let NavError::Reference(ref r) = e else {
+            panic!("{e}")
+        };
+        let skyward_core::ReferenceError::BadCell {
             file,
             line,
             column,
             field,
             ..
-        }) = e
+        } = **r
         else {
             panic!("{e}")
         };
