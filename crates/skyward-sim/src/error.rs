@@ -1,13 +1,17 @@
 //! The crate's single error type, [`SimError`], and the pipeline [`Stage`] names it reports.
 
 use skyward_atmos::AtmosError;
+use skyward_core::{ReferenceError, SolveError};
 
 use crate::trim::TrimFailure;
 
-/// A stage of the simulation step (spec nav4d-707 §3.10; see [`crate::step`]).
+/// A stage of the simulation step that can produce a non-finite value (spec nav4d-707 §3.10;
+/// the numbering of [`crate::step`], ARCHITECTURE.md and the crate docs). Stage 7, the checks,
+/// reports through its own variants ([`SimError::GroundContact`],
+/// [`SimError::AlphaOutOfRange`]) and, for a non-finite state, as [`Stage::Integrate`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
-    /// 1 — control processing (limits, spoiler blow-down, flap travel).
+    /// 1 — controls: processing (limits, spoiler blow-down, flap travel) and hold.
     Controls,
     /// 2 — atmosphere lookup.
     Atmosphere,
@@ -15,9 +19,9 @@ pub enum Stage {
     Airflow,
     /// 4 — aerodynamic and thrust loads, body axes.
     Loads,
-    /// 5 — rigid-body equations of motion.
+    /// 5 — rigid body: the equations of motion.
     Eom,
-    /// 6 — integration (state after the step).
+    /// 6 — integration (the state after the step, as stage 7 checks it).
     Integrate,
 }
 
@@ -93,6 +97,24 @@ pub enum SimError {
     /// Trim could not zero the residuals.
     #[error(transparent)]
     Trim(#[from] Box<TrimFailure>),
+    /// The level-flight maximum-speed search met a max-thrust trim that failed for another
+    /// reason than a lack of thrust: the weight (or the altitude) is outside what the model can
+    /// trim.
+    #[error("no level-flight maximum speed at {altitude_m} m for a mass of {mass_kg} kg: the max-thrust trim at Mach {mach:.2} fails ({source}); check the weight")]
+    MaxSpeedTrim {
+        /// Altitude, m.
+        altitude_m: f64,
+        /// Aircraft mass, kg.
+        mass_kg: f64,
+        /// Mach of the failing trim.
+        mach: f64,
+        /// The trim failure.
+        source: Box<TrimFailure>,
+    },
+    /// A solver was given an unusable problem (bounds not finite or reversed, a bracket
+    /// without a sign change, a non-finite function value).
+    #[error("solver: {0}")]
+    Solve(Box<SolveError>),
     /// A run did not reach its end condition within its time budget.
     #[error("{run} did not finish within {limit_s} s of simulated time ({what})")]
     RunTimeout {
@@ -103,9 +125,24 @@ pub enum SimError {
         /// What was awaited.
         what: &'static str,
     },
+    /// A bundled reference table (`data/validation/*.csv`) could not be read.
+    #[error(transparent)]
+    Reference(Box<ReferenceError>),
     /// An aircraft or scenario file could not be loaded or failed validation.
     #[error(transparent)]
     Data(#[from] skyward_aircraft::DataError),
+}
+
+impl From<SolveError> for SimError {
+    fn from(e: SolveError) -> Self {
+        Self::Solve(Box::new(e))
+    }
+}
+
+impl From<ReferenceError> for SimError {
+    fn from(e: ReferenceError) -> Self {
+        Self::Reference(Box::new(e))
+    }
 }
 
 /// Returns `Ok(value)` if finite, else a [`SimError::NonFinite`] naming stage, field and time.

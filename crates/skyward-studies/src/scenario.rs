@@ -11,13 +11,12 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 use skyward_atmos::AtmosphereModel;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::kt_to_m_s;
 use skyward_data::{check, Validate, ValidationReport};
-use skyward_sim::b707::JetTransportSim;
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
-use skyward_sim::{AirspeedLaw, SimSettings, TrimSpeed};
+use skyward_sim::JetTransportSim;
+use skyward_sim::{AirspeedLaw, SimSettings, StepScheme, TrimSpeed};
 
 /// The physical ranges of scenario fields, one set for every scenario file.
 pub mod ranges {
@@ -174,7 +173,7 @@ pub struct SimSection {
     pub dt_s: f64,
     /// Integrator.
     #[serde(default)]
-    pub integrator: IntegratorKind,
+    pub integrator: StepScheme,
     /// Atmosphere.
     #[serde(default = "default_atmosphere")]
     pub atmosphere: AtmosphereModel,
@@ -187,7 +186,7 @@ impl Default for SimSection {
     fn default() -> Self {
         Self {
             dt_s: DEFAULT_DT_S,
-            integrator: IntegratorKind::default(),
+            integrator: StepScheme::default(),
             atmosphere: default_atmosphere(),
             airspeed_law: None,
         }

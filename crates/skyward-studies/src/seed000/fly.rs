@@ -10,16 +10,17 @@ use crate::scenario::{
     exactly_one, ranges, validate_initial_speed, validate_output_interval, SimSection,
 };
 use skyward_atmos::AtmosphereModel;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_min_to_m_s, ft_to_m, kt_to_m_s};
 
 use skyward_sim::auto_flight::AutoFlight;
-use skyward_sim::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
-use skyward_sim::b707::JetTransportSim;
+use skyward_sim::control::autopilot::{
+    AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget,
+};
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
-use skyward_sim::model::AircraftModel;
-use skyward_sim::step::SimSettings;
+use skyward_sim::models::jet_transport::JetTransportSim;
+use skyward_sim::models::jet_transport::TransportModel;
+use skyward_sim::step::{SimSettings, StepScheme};
 use skyward_sim::trim::{trim, TrimRequest, TrimSpeed};
 
 /// A `b707 fly` scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
@@ -43,7 +44,7 @@ pub struct Scenario {
     pub dt_s: Option<f64>,
     /// Integrator: the older top-level spelling of `sim.integrator`.
     #[serde(default)]
-    pub integrator: Option<IntegratorKind>,
+    pub integrator: Option<StepScheme>,
     /// Atmosphere: the older top-level spelling of `sim.atmosphere`.
     #[serde(default)]
     pub atmosphere: Option<AtmosphereModel>,
@@ -298,7 +299,7 @@ pub struct FlightRun {
 /// # Errors
 /// Setup errors (trim, settings) are returned directly; errors during the flight end up in
 /// [`FlightRun::outcome`] with the history so far.
-pub fn fly<M: AircraftModel + Clone>(
+pub fn fly<M: TransportModel + Clone>(
     model: &M,
     scenario: &Scenario,
 ) -> Result<FlightRun, SimError> {
@@ -316,14 +317,22 @@ pub fn fly<M: AircraftModel + Clone>(
     let mut samples = Vec::with_capacity(steps / every + 2);
     let mut outcome = Ok(());
     for i in 0..=steps {
-        let m = match flight.sim.measurements() {
+        // One measurement per step, feeding both the sample and the autopilot: the full set
+        // when a sample is taken, else the autopilot's lean set (the same control values).
+        let sampled = i % every == 0;
+        let measured = if sampled {
+            flight.sim.measurements()
+        } else {
+            flight.sim.control_measurements()
+        };
+        let m = match measured {
             Ok(m) => m,
             Err(e) => {
                 outcome = Err(e);
                 break;
             }
         };
-        if i % every == 0 {
+        if sampled {
             let c = flight.sim.applied_controls;
             samples.push(Sample {
                 t_s: m.t_s,
@@ -357,7 +366,7 @@ pub fn fly<M: AircraftModel + Clone>(
         if i == steps {
             break;
         }
-        if let Err(e) = flight.step(&targets) {
+        if let Err(e) = flight.step_measured(&m, &targets) {
             outcome = Err(e);
             break;
         }

@@ -13,8 +13,8 @@ use std::path::{Path, PathBuf};
 
 use skyward_data::mutate::mutate;
 use skyward_data::DataError;
-use skyward_sim::b707::JetTransportSim;
 use skyward_sim::error::SimError;
+use skyward_sim::JetTransportSim;
 use skyward_studies::seed000::closed_loop::{run_closed_loop, ClosedLoopError, NavScenario};
 use skyward_studies::seed000::fly;
 
