@@ -215,13 +215,13 @@ fn mutated_bundled_files_never_panic_and_fail_only_at_the_door() {
     // Quiet panics: they are collected as failures.
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
-    for kind in 0..KINDS.len() {
+    for (kind, file) in KINDS.iter().enumerate() {
         let cases = if kind >= 3 { 200 } else { 400 };
         for seed in 0..cases {
             // Whole closed-loop runs for the first few accepted nav cases only.
             let nav_runs = seed < 40;
             match case(kind, seed, nav_runs) {
-                Ok(o) => *counts.entry((KINDS[kind], o)).or_insert(0) += 1,
+                Ok(o) => *counts.entry((*file, o)).or_insert(0) += 1,
                 Err(e) => failures.push(e),
             }
         }
