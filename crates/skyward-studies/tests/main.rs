@@ -147,6 +147,107 @@ fn every_table_ata_is_feasible_at_the_start() {
 
 mod closed_loop {
     use skyward_core::units::{kt_to_m_s, m_s_to_kt};
+
+    /// Bad numbers and impossible combinations in a nav file are refused at load, each at
+    /// its own line and column, with the range and its unit.
+    #[test]
+    fn regress_issue_9_nav_file_numbers_are_refused_at_their_line() {
+        let base = scenario::TEST_1A_TOML;
+        let line_of =
+            |text: &str, needle: &str| text.lines().position(|l| l.contains(needle)).unwrap() + 1;
+        for (from, to, field, expected) in [
+            (
+                "heading_deg = 53.1",
+                "heading_deg = nan",
+                "initial.heading_deg",
+                "a value in [-360, 360] deg",
+            ),
+            (
+                "weight_lb = 225000.0",
+                "weight_lb = 1e308",
+                "aircraft.weight_lb",
+                "a value in [1000, 1500000] lb",
+            ),
+            (
+                "cas_kt = 250.0",
+                "cas_kt = -300.0",
+                "waypoint.cas_kt",
+                "a value in [100, 399] kt",
+            ),
+            (
+                "profile = \"table-calibrated\"",
+                "profile = \"table-calibrated\"\nlookahead_s = 1e308",
+                "controller.lookahead_s",
+                "a value in [1, 600] s",
+            ),
+            (
+                "[controller]",
+                "[sim]\natmosphere = { model = \"us1976\", isa_dev_k = 200 }\n[controller]",
+                "sim.atmosphere.isa_dev_k",
+                "a value in [-80, 60] K",
+            ),
+        ] {
+            let text = base.replace(from, to);
+            assert_ne!(text, base, "{from}");
+            let Err(ClosedLoopError::Data(skyward_aircraft::DataError::Invalid { report, .. })) =
+                NavScenario::parse(&text, "t.toml")
+            else {
+                panic!("{to}: expected a validation error");
+            };
+            let p = report
+                .problems()
+                .iter()
+                .find(|p| p.field == field)
+                .unwrap_or_else(|| panic!("{to}: {report}"));
+            assert_eq!(p.expected, expected);
+            let key = field.rsplit('.').next().unwrap();
+            let needle = to.lines().find(|l| l.contains(key)).unwrap();
+            assert_eq!(
+                p.location.map(|l| l.0),
+                Some(line_of(&text, needle)),
+                "{p:?}"
+            );
+        }
+        // Inline tables deny unknown fields and the seed atmosphere's deviation.
+        for (bad, says) in [
+            (
+                "{ model = \"us1976\", isa_dev = 15 }",
+                "unknown field `isa_dev`",
+            ),
+            (
+                "{ model = \"seed000-fast\", isa_dev_k = 15 }",
+                "needs model = \"us1976\"",
+            ),
+        ] {
+            let text = base.replace(
+                "[controller]",
+                &format!("[sim]\natmosphere = {bad}\n[controller]"),
+            );
+            let err = NavScenario::parse(&text, "t.toml").unwrap_err().to_string();
+            let line = line_of(&text, "atmosphere =");
+            assert!(
+                err.contains(says) && err.contains(&format!("t.toml:{line}:")),
+                "{err}"
+            );
+        }
+        // Wind layers out of order: located at the offending layer.
+        let text = scenario::TEST_1A_TOML.replace(
+            "[controller]",
+            "[wind]\nlayers = [\n  { altitude_ft = 20000.0, speed_kt = 20.0, from_deg = 260.0 },\n  { altitude_ft = 10000.0, speed_kt = 50.0, from_deg = 270.0 },\n]\n[controller]",
+        );
+        let Err(ClosedLoopError::Data(skyward_aircraft::DataError::Invalid { report, .. })) =
+            NavScenario::parse(&text, "t.toml")
+        else {
+            panic!("expected a validation error");
+        };
+        let p = &report.problems()[0];
+        assert_eq!(p.field, "wind.layers[1].altitude_ft");
+        assert_eq!(p.found, "10000 after 20000");
+        assert_eq!(
+            p.location.map(|l| l.0),
+            Some(line_of(&text, "altitude_ft = 10000.0, speed_kt = 50.0"))
+        );
+    }
     use skyward_studies::seed000::closed_loop::table::table_5_3_setup;
     use skyward_studies::seed000::closed_loop::*;
     use skyward_studies::seed000::table_5_3::table_5_3;
