@@ -34,4 +34,27 @@ pub enum BatchError {
         /// Upper bound, same unit.
         max: f64,
     },
+    /// A random input whose likely draws (mean ± 4 sd, or its bounds) leave the physical
+    /// range of its field.
+    #[error("draws from {low} to {high} are likely, outside the physical range {min}…{max}")]
+    LikelyOutOfRange {
+        /// Lowest likely draw, in the field's unit.
+        low: f64,
+        /// Highest likely draw.
+        high: f64,
+        /// Lowest physical value.
+        min: f64,
+        /// Highest physical value.
+        max: f64,
+    },
+    /// One draw fell outside the physical range of its field.
+    #[error("drew {value}, outside the physical range {min}…{max}")]
+    DrawOutOfRange {
+        /// The value drawn, in the field's unit.
+        value: f64,
+        /// Lowest physical value.
+        min: f64,
+        /// Highest physical value.
+        max: f64,
+    },
 }

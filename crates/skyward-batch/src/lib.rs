@@ -14,6 +14,8 @@
 //!                                 ▼
 //! Summary::from_values(&errors) → runs, mean, sd, min, max, worst_abs,  stats.rs
 //!                                 within_fraction(t), abs_quantile(p)
+//! Run { index, inputs, outcome } → group_failures → FailureGroup        outcome.rs
+//!                                 { reason, example, runs: [indices] }
 //! ```
 //!
 //! This crate holds no physics and cites no seed equation; it is the harness that the
@@ -37,11 +39,13 @@
 #![warn(missing_docs)]
 
 pub mod error;
+pub mod outcome;
 pub mod random;
 pub mod runner;
 pub mod stats;
 
 pub use error::BatchError;
+pub use outcome::{group_failures, reason_key, FailureGroup, Run};
 pub use rand_chacha::ChaCha8Rng;
 pub use random::{Normal, RandomInput, Sampler, Uniform};
 pub use runner::{rng_for_run, run_batch, try_run_batch};

@@ -1,15 +1,21 @@
 //! Declared random inputs of scenario files: a field that is drawn once per Monte Carlo run.
 //!
-//! In a scenario TOML a random input is a table with a `distribution` tag; the unit is the
-//! unit of the field that holds it (style §3), and samples come back in that same unit:
+//! In a scenario TOML a random input is an inline table; the unit is the unit of the field
+//! that holds it (style §3), and samples come back in that same unit. The `distribution` tag
+//! may be left out: `{ sd }` or `{ mean, sd }` is a normal distribution, `{ min, max }` a
+//! uniform one (the short forms of the nav issue: a wind error and a weight are normal, a
+//! pilot delay uniform).
 //!
 //! ```toml
-//! wind_error_kt    = { distribution = "normal", sd = 5.0 }            # mean defaults to 0
+//! wind_error_kt    = { sd = 5.0 }                                     # normal, mean 0
+//! weight_lb        = { mean = 225000.0, sd = 10000.0 }                # normal
+//! pilot_delay_s    = { min = 0.5, max = 1.5 }                         # uniform
 //! weight_error_lb  = { distribution = "normal", mean = 200.0, sd = 50.0 }
 //! start_offset_nmi = { distribution = "uniform", min = -2.0, max = 2.0 }
 //! ```
 //!
-//! Unknown keys (a misspelt `stdev`) are parse errors. Physical checks (sd ≥ 0, min ≤ max,
+//! Unknown keys (a misspelt `stdev`), keys of the other distribution (`min` in a normal) and
+//! tables that name no distribution's keys are parse errors. Physical checks (sd ≥ 0, min ≤ max,
 //! everything finite) are [`Validate`] so they join the file's all-at-once report.
 //! Sampling is deterministic for a given generator state: [`rand_distr::Normal`] (ziggurat)
 //! and [`rand_distr::Uniform`] (closed interval `[min, max]`).
@@ -42,15 +48,94 @@ pub struct Uniform {
     pub max: f64,
 }
 
-/// One declared random input: `{ distribution = "normal" | "uniform", … }`.
+/// One declared random input: `{ distribution = "normal" | "uniform", … }` or a short form
+/// (see the module docs). Serialises with the tag.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "distribution", rename_all = "snake_case")]
+#[serde(
+    tag = "distribution",
+    rename_all = "snake_case",
+    try_from = "RandomInputTable"
+)]
 pub enum RandomInput {
     /// `{ distribution = "normal", mean = …, sd = … }`.
     Normal(Normal),
     /// `{ distribution = "uniform", min = …, max = … }`.
     Uniform(Uniform),
 }
+
+/// The `distribution` tag of a random input table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum DistributionKind {
+    Normal,
+    Uniform,
+}
+
+/// A random input table as written: every key optional, unknown keys refused.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RandomInputTable {
+    distribution: Option<DistributionKind>,
+    mean: Option<f64>,
+    sd: Option<f64>,
+    min: Option<f64>,
+    max: Option<f64>,
+}
+
+impl TryFrom<RandomInputTable> for RandomInput {
+    type Error = String;
+
+    fn try_from(t: RandomInputTable) -> Result<Self, String> {
+        let normal_keys = t.mean.is_some() || t.sd.is_some();
+        let uniform_keys = t.min.is_some() || t.max.is_some();
+        let kind = match t.distribution {
+            Some(k) => k,
+            None if normal_keys && !uniform_keys => DistributionKind::Normal,
+            None if uniform_keys && !normal_keys => DistributionKind::Uniform,
+            None => {
+                return Err(
+                    "a random input is { sd } or { mean, sd } (normal), { min, max } \
+                     (uniform), or names its `distribution`"
+                        .into(),
+                )
+            }
+        };
+        match kind {
+            DistributionKind::Normal => {
+                if let Some(k) = [("min", t.min), ("max", t.max)]
+                    .iter()
+                    .find_map(|(k, v)| v.map(|_| k))
+                {
+                    return Err(format!(
+                        "field `{k}` does not belong to a normal distribution (mean, sd)"
+                    ));
+                }
+                let sd = t.sd.ok_or("missing field `sd` of a normal distribution")?;
+                Ok(RandomInput::normal(t.mean.unwrap_or(0.0), sd))
+            }
+            DistributionKind::Uniform => {
+                if let Some(k) = [("mean", t.mean), ("sd", t.sd)]
+                    .iter()
+                    .find_map(|(k, v)| v.map(|_| k))
+                {
+                    return Err(format!(
+                        "field `{k}` does not belong to a uniform distribution (min, max)"
+                    ));
+                }
+                match (t.min, t.max) {
+                    (Some(min), Some(max)) => Ok(RandomInput::uniform(min, max)),
+                    (None, _) => Err("missing field `min` of a uniform distribution".into()),
+                    (_, None) => Err("missing field `max` of a uniform distribution".into()),
+                }
+            }
+        }
+    }
+}
+
+/// A normal input is checked against a physical range over mean ± this many standard
+/// deviations: a draw beyond it has a probability of 6.3e-5 (two-sided), so a distribution
+/// that passes makes an out-of-range draw unlikely in any batch of a few hundred runs.
+pub const NORMAL_RANGE_SIGMAS: f64 = 4.0;
 
 impl Normal {
     /// A validated sampler, or [`BatchError::BadNormal`].
@@ -109,6 +194,38 @@ impl RandomInput {
         Ok(self.sampler()?.sample(rng))
     }
 
+    /// The values this input draws in practice: `[min, max]` of a uniform, mean ±
+    /// [`NORMAL_RANGE_SIGMAS`] sd of a normal.
+    pub fn likely_range(&self) -> (f64, f64) {
+        match self {
+            RandomInput::Normal(n) => (
+                n.mean - NORMAL_RANGE_SIGMAS * n.sd,
+                n.mean + NORMAL_RANGE_SIGMAS * n.sd,
+            ),
+            RandomInput::Uniform(u) => (u.min, u.max),
+        }
+    }
+
+    /// Checks that [`RandomInput::likely_range`] lies inside the physical range
+    /// `[min, max]` of the field (before a batch: a distribution that would often draw
+    /// impossible values is bad input).
+    ///
+    /// # Errors
+    /// [`BatchError::LikelyOutOfRange`].
+    pub fn check_range(&self, min: f64, max: f64) -> Result<(), BatchError> {
+        let (low, high) = self.likely_range();
+        if low >= min && high <= max {
+            Ok(())
+        } else {
+            Err(BatchError::LikelyOutOfRange {
+                low,
+                high,
+                min,
+                max,
+            })
+        }
+    }
+
     /// Expected value of the distribution, in the field's unit (for nominal runs).
     pub fn mean(&self) -> f64 {
         match self {
@@ -134,6 +251,25 @@ impl Sampler {
         match &self.0 {
             SamplerKind::Normal(d) => d.sample(rng),
             SamplerKind::Uniform(d) => d.sample(rng),
+        }
+    }
+
+    /// Draw one value and refuse it outside the physical range `[min, max]` (the run that
+    /// drew it fails with this reason; nothing is clipped or redrawn).
+    ///
+    /// # Errors
+    /// [`BatchError::DrawOutOfRange`] with the value drawn.
+    pub fn sample_within<G: Rng + ?Sized>(
+        &self,
+        rng: &mut G,
+        min: f64,
+        max: f64,
+    ) -> Result<f64, BatchError> {
+        let value = self.sample(rng);
+        if (min..=max).contains(&value) {
+            Ok(value)
+        } else {
+            Err(BatchError::DrawOutOfRange { value, min, max })
         }
     }
 }
@@ -193,6 +329,87 @@ mod tests {
         .unwrap();
         assert_eq!(s.wind_error_kt, RandomInput::normal(0.0, 5.0));
         assert_eq!(s.offset_nmi, RandomInput::uniform(-2.0, 2.0));
+    }
+
+    #[test]
+    fn short_forms_name_their_natural_distribution() {
+        let s: Scenario = toml::from_str(
+            r#"
+            wind_error_kt = { sd = 10.0 }
+            offset_nmi = { min = 0.5, max = 1.5 }
+            "#,
+        )
+        .unwrap();
+        assert_eq!(s.wind_error_kt, RandomInput::normal(0.0, 10.0));
+        assert_eq!(s.offset_nmi, RandomInput::uniform(0.5, 1.5));
+        let w: RandomInput = toml::from_str("mean = 225000.0\nsd = 10000.0").unwrap();
+        assert_eq!(w, RandomInput::normal(225_000.0, 10_000.0));
+        // The explicit form still parses and serialises with its tag.
+        let e: RandomInput =
+            toml::from_str("distribution = \"uniform\"\nmin = 1.0\nmax = 2.0").unwrap();
+        assert_eq!(e, RandomInput::uniform(1.0, 2.0));
+        assert_eq!(
+            toml::to_string(&e).unwrap(),
+            "distribution = \"uniform\"\nmin = 1.0\nmax = 2.0\n"
+        );
+    }
+
+    #[test]
+    fn mixed_incomplete_and_misspelt_tables_are_refused() {
+        for (text, needle) in [
+            ("mean = 1.0\nmin = 0.0\nmax = 2.0", "a random input is"),
+            ("mean = 1.0", "missing field `sd`"),
+            ("min = 1.0", "missing field `max`"),
+            (
+                "distribution = \"normal\"\nsd = 1.0\nmax = 2.0",
+                "field `max`",
+            ),
+            (
+                "distribution = \"uniform\"\nmin = 1.0\nmax = 2.0\nsd = 1.0",
+                "field `sd`",
+            ),
+            ("sd = 1.0\nstdev = 2.0", "stdev"),
+            ("", "a random input is"),
+        ] {
+            let err = toml::from_str::<RandomInput>(text).unwrap_err().to_string();
+            assert!(err.contains(needle), "{text:?}: {err}");
+        }
+    }
+
+    #[test]
+    fn likely_range_is_four_sd_or_the_bounds() {
+        let w = RandomInput::normal(225_000.0, 10_000.0);
+        assert_eq!(w.likely_range(), (185_000.0, 265_000.0));
+        assert!(w.check_range(50_000.0, 400_000.0).is_ok());
+        // The issue's case: a weight sd so wide that 30,000 lb draws are likely.
+        assert_eq!(
+            RandomInput::normal(225_000.0, 60_000.0).check_range(50_000.0, 400_000.0),
+            Err(BatchError::LikelyOutOfRange {
+                low: -15_000.0,
+                high: 465_000.0,
+                min: 50_000.0,
+                max: 400_000.0
+            })
+        );
+        assert!(RandomInput::uniform(-1.0, 1.0)
+            .check_range(0.0, 5.0)
+            .is_err());
+        assert!(RandomInput::uniform(0.0, 5.0).check_range(0.0, 5.0).is_ok());
+    }
+
+    #[test]
+    fn a_draw_outside_the_range_is_an_error_with_its_value() {
+        let s = RandomInput::uniform(-3.0, -3.0).sampler().unwrap();
+        let mut rng = rng_for_run(0, 0);
+        assert_eq!(
+            s.sample_within(&mut rng, 0.0, 5.0),
+            Err(BatchError::DrawOutOfRange {
+                value: -3.0,
+                min: 0.0,
+                max: 5.0
+            })
+        );
+        assert_eq!(s.sample_within(&mut rng, -5.0, 0.0), Ok(-3.0));
     }
 
     #[test]

@@ -20,6 +20,9 @@ pub enum CliError {
     /// A run that started from valid input but failed.
     #[error("run failed: {0}")]
     RunFailed(String),
+    /// The run was stopped by SIGINT/SIGTERM; the message says how far it got.
+    #[error("interrupted {0}")]
+    Interrupted(String),
     /// Writing output (stdout, CSV, SVG) failed.
     #[error("cannot write {path}: {source}")]
     Output {
@@ -31,11 +34,13 @@ pub enum CliError {
 }
 
 impl CliError {
-    /// Process exit code: 2 for bad input, 1 for a failed run or failed output.
+    /// Process exit code: 2 for bad input, 1 for a failed run or failed output, 130 for an
+    /// interrupted run (128 + SIGINT, as a shell reports it).
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::BadArgument { .. } | CliError::Data(_) => 2,
             CliError::RunFailed(_) | CliError::Output { .. } => 1,
+            CliError::Interrupted(_) => 130,
         }
     }
 

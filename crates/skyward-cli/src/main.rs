@@ -1,11 +1,13 @@
 //! The `skyward` binary: parse arguments, run one command, map the outcome to an exit code.
 //!
-//! Exit codes: 0 success, 2 bad input (arguments, files), 1 a run that failed.
+//! Exit codes: 0 success, 2 bad input (arguments, files), 1 a run that failed, 130 a run
+//! interrupted by SIGINT/SIGTERM (see `interrupt`).
 //! `main` only calls [`run`]; every command returns `Result<(), CliError>`.
 
 mod args;
 mod commands;
 mod error;
+mod interrupt;
 mod output;
 mod writers;
 

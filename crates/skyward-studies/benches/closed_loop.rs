@@ -16,13 +16,13 @@ fn closed_loop(c: &mut Criterion) {
     g.sample_size(20);
     g.throughput(Throughput::Elements(1));
     g.bench_function("closed_loop_test_1a_descent", |b| {
-        b.iter(|| black_box(run_closed_loop(black_box(&setup)).unwrap().arrival))
+        b.iter(|| black_box(run_closed_loop(black_box(&setup), ()).unwrap().arrival))
     });
     // Test 2C: 35,000 ft, 122.8 nmi, ATA 25+00 — the "25-minute descent" target.
     let row_2c = rows.iter().find(|r| r.test == "2C").unwrap();
     let setup_2c = table_5_3_setup(row_2c, &Table53Options::default()).unwrap();
     g.bench_function("closed_loop_25_min_descent_test_2c", |b| {
-        b.iter(|| black_box(run_closed_loop(black_box(&setup_2c)).unwrap().arrival))
+        b.iter(|| black_box(run_closed_loop(black_box(&setup_2c), ()).unwrap().arrival))
     });
     let random = RandomSection {
         wind_error_kt: Some(skyward_batch::RandomInput::normal(0.0, 10.0)),

@@ -19,3 +19,4 @@
 #![warn(missing_docs)]
 
 pub mod seed000;
+pub mod sink;

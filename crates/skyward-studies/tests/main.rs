@@ -219,7 +219,7 @@ mod closed_loop {
         assert!(setup.wind_aware);
         let err_kt = sc.wind.along_track_kt.unwrap() - sc.wind.forecast_along_track_kt.unwrap();
         assert_eq!(err_kt, -30.0);
-        let run = run_closed_loop(&setup).unwrap();
+        let run = run_closed_loop(&setup, ()).unwrap();
         run.outcome.as_ref().unwrap();
         let a = run.arrival.unwrap();
         println!(
@@ -259,7 +259,7 @@ mod closed_loop {
             s.actual_wind = layers(1.0);
             s.forecast_wind = forecast;
             s.wind_aware = aware;
-            let run = run_closed_loop(&s).unwrap();
+            let run = run_closed_loop(&s, ()).unwrap();
             run.outcome.as_ref().unwrap();
             let a = run.arrival.unwrap();
             println!(
@@ -306,7 +306,7 @@ mod closed_loop {
         for ata_s in [600.0, 1500.0] {
             let mut s = table_5_3_setup(row, &Table53Options::default()).unwrap();
             s.waypoint.ata_s = ata_s;
-            let run = run_closed_loop(&s).unwrap();
+            let run = run_closed_loop(&s, ()).unwrap();
             run.outcome.as_ref().unwrap();
             let a = run.arrival.unwrap();
             println!(
@@ -327,12 +327,140 @@ mod closed_loop {
     fn stopped_run_keeps_its_history_and_error() {
         let rows = table_5_3().unwrap();
         let mut s = table_5_3_setup(&rows[1], &Table53Options::default()).unwrap();
-        s.time_limit_s = 60.5;
+        s.time_limit_s = Some(60.5);
         s.output_interval_s = 10.0;
-        let run = run_closed_loop(&s).unwrap();
+        let mut history = Vec::new();
+        let run = run_closed_loop(&s, &mut history).unwrap();
         assert!(matches!(run.outcome, Err(ClosedLoopError::Timeout { .. })));
         assert!(run.arrival.is_none());
-        assert_eq!(run.history.len(), 7); // t = 0, 10, …, 60 s
+        assert_eq!(history.len(), 7); // t = 0, 10, …, 60 s
+        assert_eq!(run.samples, 7);
+        assert_eq!(run.last.map(|h| h.t_s), history.last().map(|h| h.t_s));
+    }
+
+    /// Issue 9 item 5: 400 nmi with test 1A's ATA (1320 s) is unachievable late; the run
+    /// limit follows the start window, so the run completes saturated and reports the miss.
+    #[test]
+    fn regress_issue_9_late_arrival_completes_saturated() {
+        let path = examples_dir().join("test-1a.toml");
+        let text = std::fs::read_to_string(&path)
+            .unwrap()
+            .replace("distance_nmi = 125.4", "distance_nmi = 400.0");
+        let sc = NavScenario::parse(&text, "late.toml").unwrap();
+        let setup = sc.setup(&examples_dir()).unwrap();
+        let run = run_closed_loop(&setup, ()).unwrap();
+        assert!(!run.start.feasible && run.start.predicted_miss_s > 0.0);
+        // The limit is the later of ATA and LPTA plus 20 min, beyond the old ATA + 1200 s.
+        assert_eq!(
+            run.time_limit_s,
+            run.start.lpta_s.max(1320.0)
+                + skyward_studies::seed000::closed_loop::run::TIME_LIMIT_MARGIN_S
+        );
+        assert!(run.time_limit_s > 2520.0);
+        let start = run.start;
+        let a = run.arrived().unwrap();
+        println!(
+            "400 nmi: EPTA {:.0} s, predicted miss {:+.0} s, arrival error {:+.0} s",
+            start.epta_s, start.predicted_miss_s, a.arrival_error_s
+        );
+        // Flying the fastest schedule, it arrives near the EPTA: later than the old limit.
+        assert!(a.arrival_time_s > 2520.0);
+        assert!((a.arrival_time_s - start.epta_s).abs() < 0.05 * start.epta_s);
+    }
+
+    /// Issue 9 item 7: test 1A arrives on time; the closing window's 2.4-ms rounding at the
+    /// last cycle is not a lost ATA. The headwind of the CLI test is.
+    #[test]
+    fn regress_issue_9_on_time_arrival_is_not_a_lost_ata() {
+        let (_, setup) = load("test-1a.toml");
+        let mut history = Vec::new();
+        let run = run_closed_loop(&setup, &mut history).unwrap();
+        assert!(
+            history.iter().any(|h| !h.feasible),
+            "the controller's raw flag did trip"
+        );
+        assert!(run.feasibility.became_lost().is_none());
+        assert!(
+            run.feasibility.last_predicted_miss_s().unwrap().abs() < PREDICTED_MISS_TOLERANCE_S
+        );
+        assert!(run.arrival_error_s().unwrap().abs() < 0.01);
+    }
+
+    /// A sink that stops the run: the samples before it are delivered, the outcome says so.
+    #[test]
+    fn a_sink_can_stop_a_run_between_steps() {
+        struct StopAfter(Vec<HistorySample>, f64);
+        impl skyward_studies::sink::Sink<HistorySample> for StopAfter {
+            fn sample(&mut self, h: &HistorySample) -> std::ops::ControlFlow<()> {
+                self.0.push(*h);
+                std::ops::ControlFlow::Continue(())
+            }
+            fn stop_requested(&self) -> bool {
+                self.0.last().is_some_and(|h| h.t_s >= self.1)
+            }
+        }
+        let (_, setup) = load("test-1a.toml");
+        let mut sink = StopAfter(Vec::new(), 25.0);
+        let run = run_closed_loop(&setup, &mut sink).unwrap();
+        assert_eq!(sink.0.len(), 4); // t = 0, 10, 20, 30 s
+        assert!(matches!(
+            run.outcome,
+            Ok(skyward_studies::sink::RunEnd::Stopped { .. })
+        ));
+        assert!(matches!(
+            run.arrived(),
+            Err(ClosedLoopError::Stopped { .. })
+        ));
+    }
+
+    /// Issue 9 item 6: every run accounted for; a draw outside its range fails that run
+    /// (listed with its index), a distribution that makes such draws likely is refused.
+    #[test]
+    fn regress_issue_9_monte_carlo_reports_and_range_checks_its_draws() {
+        let (sc, setup) = load("monte-carlo.toml");
+        let mut random = sc.random;
+        // A wide weight distribution (mean ± 4 sd = -15,000…465,000 lb) is refused.
+        random.weight_lb = Some(skyward_batch::RandomInput::normal(225_000.0, 60_000.0));
+        let e = run_monte_carlo(&setup, &random, 4, 1, None).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ClosedLoopError::RandomInput {
+                    field: "random.weight_lb",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        // A pilot delay that always draws -3 s: every run fails for that reason.
+        let mut random = sc.random;
+        random.pilot_delay_s = Some(skyward_batch::RandomInput::uniform(-3.0, -3.0));
+        assert!(check_random(&random).is_err());
+        // Past the check (as a draw in a 4-sd tail would be), the run itself fails.
+        let mut rng = skyward_batch::rng_for_run(1, 0);
+        let e = sample_setup(&setup, &random, &mut rng)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("random.pilot_delay_s") && e.contains("-3"),
+            "{e}"
+        );
+        // A normal batch: requested = completed + failed, statistics over the completed.
+        let s = run_monte_carlo(&setup, &sc.random, 3, 5, None).unwrap();
+        assert_eq!(s.requested_runs, 3);
+        assert_eq!(s.completed_runs + s.failed_runs, 3);
+        assert_eq!(s.runs, s.completed_runs);
+        assert_eq!(
+            s.failures.iter().map(|g| g.runs.len()).sum::<usize>(),
+            s.failed_runs
+        );
+        // Replaying run 2 alone gives its arrival error bit for bit.
+        let (drawn, run) = replay_run(&setup, &sc.random, 5, 2, ()).unwrap();
+        assert!(drawn.weight_lb.is_some() && drawn.pilot_delay_s.is_some());
+        assert_eq!(
+            run.arrival_error_s().map(f64::to_bits),
+            s.errors_s[2].map(f64::to_bits)
+        );
     }
 
     /// Style §6 determinism: same seed ⇒ bit-identical batch on 1 and on 2 threads.
@@ -528,13 +656,59 @@ mod seed000_runs {
     fn ground_contact_stops_with_partial_history() {
         let ac = b707(225_000.0);
         let scenario: fly::Scenario = toml_scenario("duration_s = 900.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\nvertical_speed_fpm = -3000.0\n");
-        let run = fly::fly(&ac, &scenario).unwrap();
+        let mut samples = Vec::new();
+        let run = fly::fly(&ac, &scenario, &mut samples).unwrap();
         assert!(
             matches!(run.outcome, Err(SimError::GroundContact { .. })),
             "{:?}",
             run.outcome
         );
-        assert!(run.samples.len() > 10);
+        assert!(samples.len() > 10);
+        assert_eq!(run.samples, samples.len());
+    }
+
+    /// Issue 9 item 4: dt_s = output_interval_s = 1e-4 s over 1e6 s (1e10 samples, the 1.4 TB
+    /// allocation) is refused at load, naming the field; memory no longer depends on it.
+    #[test]
+    fn regress_issue_9_output_over_the_sample_limit_is_refused_at_load() {
+        let text = "duration_s = 1000000.0\ndt_s = 0.0001\noutput_interval_s = 0.0001\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
+        let e = skyward_aircraft::parse_toml::<fly::Scenario>(text, "huge.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("output_interval_s") && e.contains("10000000"),
+            "{e}"
+        );
+        // At the limit exactly it loads: 1e7 - 1 intervals + the t = 0 sample.
+        let ok = text.replace("duration_s = 1000000.0", "duration_s = 999.9999");
+        skyward_aircraft::parse_toml::<fly::Scenario>(&ok, "ok.toml").unwrap();
+    }
+
+    /// A sink that asks to stop: the run ends after the current step with the samples so far.
+    #[test]
+    fn a_stop_request_ends_a_flight_between_steps() {
+        struct StopAt(Vec<fly::Sample>);
+        impl skyward_studies::sink::Sink<fly::Sample> for StopAt {
+            fn sample(&mut self, s: &fly::Sample) -> std::ops::ControlFlow<()> {
+                self.0.push(*s);
+                std::ops::ControlFlow::Continue(())
+            }
+            fn stop_requested(&self) -> bool {
+                self.0.len() >= 3
+            }
+        }
+        let ac = b707(225_000.0);
+        let scenario = toml_scenario("duration_s = 900.0\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 30000.0\nmach = 0.78\n[autopilot]\nmach = 0.78\naltitude_ft = 30000.0\n");
+        let mut sink = StopAt(Vec::new());
+        let run = fly::fly(&ac, &scenario, &mut sink).unwrap();
+        assert_eq!(sink.0.len(), 3);
+        assert_eq!(run.samples, 3);
+        assert!(!run.completed());
+        // Sampled every 1 s from 0: stopped at t = 2 s, before the step to 2.02 s.
+        match run.outcome {
+            Ok(skyward_studies::sink::RunEnd::Stopped { t_s }) => assert!((t_s - 2.0).abs() < 1e-9),
+            other => panic!("{other:?}"),
+        }
     }
 
     fn toml_scenario(text: &str) -> fly::Scenario {
@@ -546,9 +720,10 @@ mod seed000_runs {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/b707");
         let scenario = fly::Scenario::load(&dir.join("cruise-descent.toml")).unwrap();
         let ac = scenario.load_aircraft(&dir).unwrap();
-        let run = fly::fly(&ac, &scenario).unwrap();
-        run.outcome.as_ref().unwrap();
-        let last = run.samples.last().unwrap();
+        let mut samples = Vec::new();
+        let run = fly::fly(&ac, &scenario, &mut samples).unwrap();
+        assert!(run.completed());
+        let last = samples.last().unwrap();
         println!(
             "after {} s: h = {:.0} m, CAS = {:.1} kt, ḣ = {:.0} ft/min",
             last.t_s,

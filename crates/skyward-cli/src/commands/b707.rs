@@ -18,13 +18,15 @@ use skyward_sim::{
 };
 use skyward_studies::seed000::climb::{max_thrust_climb, table_5_2_rows, ClimbSchedule};
 use skyward_studies::seed000::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
-use skyward_studies::seed000::fly::{fly, Scenario};
+use skyward_studies::seed000::fly::{fly, Sample, Scenario};
 use skyward_studies::seed000::vmax::level_max_speed;
+use skyward_studies::sink::RunEnd;
 
 use crate::args::finite_f64;
 use crate::error::CliError;
+use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
-use crate::writers::CsvWriter;
+use crate::writers::CsvStream;
 
 /// `skyward b707 …` subcommands.
 #[derive(Debug, Subcommand)]
@@ -577,55 +579,62 @@ const FLY_COLUMNS: [&str; 18] = [
     "spoiler_deg",
 ];
 
+/// One `b707 fly` CSV row, in [`FLY_COLUMNS`] order.
+fn fly_row(s: &Sample) -> [f64; 18] {
+    [
+        s.t_s,
+        s.north_m,
+        s.east_m,
+        m_to_ft(s.altitude_m),
+        m_s_to_kt(s.tas_m_s),
+        m_s_to_kt(s.cas_m_s),
+        s.mach,
+        m_s_to_ft_min(s.climb_rate_m_s),
+        rad_to_deg(s.alpha_rad),
+        rad_to_deg(s.beta_rad),
+        rad_to_deg(s.roll_rad),
+        rad_to_deg(s.pitch_rad),
+        rad_to_deg(s.heading_rad).rem_euclid(360.0),
+        s.throttle_norm,
+        rad_to_deg(s.elevator_rad),
+        rad_to_deg(s.aileron_rad),
+        rad_to_deg(s.rudder_rad),
+        rad_to_deg(s.spoiler_rad),
+    ]
+}
+
 fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
     let scenario = Scenario::load(&a.scenario).map_err(sim_error)?;
     let dir = a.scenario.parent().unwrap_or(Path::new("."));
     let model = scenario.load_aircraft(dir).map_err(sim_error)?;
-    let mut csv = match &a.csv {
-        // A path that cannot be created is a bad argument (exit 2), found before the run.
-        Some(p) => {
-            Some(CsvWriter::new(p, &FLY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?)
-        }
-        None => None,
+    // Rows stream to the file as they are computed (a bad path is exit 2, found first).
+    let mut stream = CsvStream::new(
+        a.csv.as_deref(),
+        &FLY_COLUMNS,
+        fly_row,
+        Interrupt::install()?,
+    )?;
+    let run = fly(&model, &scenario, &mut stream).map_err(sim_error)?;
+    let interrupted = stream.interrupted();
+    let (rows, _) = stream.finish()?;
+    let last = run.last.as_ref();
+    let stopped_at = match run.outcome {
+        Ok(RunEnd::Stopped { t_s }) => Some(t_s),
+        _ => None,
     };
-    let run = fly(&model, &scenario).map_err(sim_error)?;
-    if let Some(w) = csv.as_mut() {
-        for s in &run.samples {
-            w.row(&[
-                s.t_s,
-                s.north_m,
-                s.east_m,
-                m_to_ft(s.altitude_m),
-                m_s_to_kt(s.tas_m_s),
-                m_s_to_kt(s.cas_m_s),
-                s.mach,
-                m_s_to_ft_min(s.climb_rate_m_s),
-                rad_to_deg(s.alpha_rad),
-                rad_to_deg(s.beta_rad),
-                rad_to_deg(s.roll_rad),
-                rad_to_deg(s.pitch_rad),
-                rad_to_deg(s.heading_rad).rem_euclid(360.0),
-                s.throttle_norm,
-                rad_to_deg(s.elevator_rad),
-                rad_to_deg(s.aileron_rad),
-                rad_to_deg(s.rudder_rad),
-                rad_to_deg(s.spoiler_rad),
-            ])?;
-        }
-    }
-    if let Some(w) = csv {
-        w.finish()?;
-    }
-    let last = run.samples.last();
     let summary = json!({
-        "samples": run.samples.len(),
+        "samples": run.samples,
         "final_time_s": last.map(|s| s.t_s),
         "final_altitude_ft": last.map(|s| m_to_ft(s.altitude_m)),
         "final_cas_kt": last.map(|s| m_s_to_kt(s.cas_m_s)),
         "final_mach": last.map(|s| s.mach),
         "final_climb_rate_ft_min": last.map(|s| m_s_to_ft_min(s.climb_rate_m_s)),
-        "completed": run.outcome.is_ok(),
-        "error": run.outcome.as_ref().err().map(|e| e.to_string()),
+        "completed": run.completed(),
+        "error": match (&run.outcome, stopped_at) {
+            (Err(e), _) => Some(e.to_string()),
+            (_, Some(t_s)) => Some(format!("interrupted at t = {t_s:.1} s")),
+            _ => None,
+        },
     });
     if a.json {
         print_json(&summary)?;
@@ -634,7 +643,7 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
         out.line(&format!(
             "{}: {} samples to t = {:.1} s; final altitude {:.0} ft, CAS {:.1} kt, Mach {:.3}, vertical speed {:.0} ft/min",
             a.scenario.display(),
-            run.samples.len(),
+            run.samples,
             summary["final_time_s"].as_f64().unwrap_or(f64::NAN),
             summary["final_altitude_ft"].as_f64().unwrap_or(f64::NAN),
             summary["final_cas_kt"].as_f64().unwrap_or(f64::NAN),
@@ -646,11 +655,19 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
         }
         out.finish()?;
     }
-    match run.outcome {
-        Ok(()) => Ok(()),
-        Err(e) => Err(CliError::RunFailed(format!(
+    let kept = match &a.csv {
+        Some(p) => format!("{rows} rows kept in {}", p.display()),
+        None => format!("{} samples", run.samples),
+    };
+    match (run.outcome, stopped_at) {
+        (Err(e), _) => Err(CliError::RunFailed(format!(
             "{e} (the {} samples before it were kept)",
-            run.samples.len()
+            run.samples
         ))),
+        (_, Some(t_s)) if interrupted => Err(CliError::Interrupted(format!(
+            "at t = {t_s:.1} s of {} s ({kept})",
+            scenario.duration_s
+        ))),
+        _ => Ok(()),
     }
 }

@@ -15,8 +15,9 @@ use skyward_studies::seed000::decel::table_5_1;
 use crate::args::DemoArgs;
 use crate::commands::atmos::air_at;
 use crate::commands::b707::sim_error;
-use crate::commands::nav::{fly_parsed, summary, write_history, write_plots};
+use crate::commands::nav::{fly_parsed, history_stream, summary, write_plots};
 use crate::error::CliError;
+use crate::interrupt::Interrupt;
 use crate::output::Stdout;
 use crate::writers::{write_index, write_svg, Figure, LegendCorner, LineChart, SeriesStyle};
 
@@ -120,7 +121,10 @@ fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
 fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
     let scenario = NavScenario::parse(TEST_1A_TOML, "examples/nav/test-1a.toml")
         .map_err(super::nav::nav_error)?;
-    let run = fly_parsed(&scenario, Path::new("."))?;
+    let mut stream =
+        history_stream(Some(&dir.join("test-1a.csv")), Interrupt::never())?.keep_samples();
+    let run = fly_parsed(&scenario, Path::new("."), &mut stream)?;
+    let (_, history) = stream.finish()?;
     let ata_s = scenario.waypoint.assigned_time_s;
     let v = summary(&run, ata_s);
     out.line("")?;
@@ -141,8 +145,7 @@ fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
     if let Err(e) = &run.outcome {
         return Err(CliError::RunFailed(e.to_string()));
     }
-    write_history(&dir.join("test-1a.csv"), &run.history)?;
-    write_plots(dir, &run, ata_s)
+    write_plots(dir, &history, run.arrival, ata_s)
 }
 
 /// Sections 1 and 2: atmosphere and airspeeds.

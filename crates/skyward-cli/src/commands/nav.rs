@@ -7,14 +7,17 @@ use clap::{Args, Subcommand};
 use serde_json::{json, Value};
 use skyward_core::units::{m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, nmi_to_m, rad_to_deg};
 use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
+use skyward_studies::seed000::closed_loop::feasibility::is_lost;
 use skyward_studies::seed000::closed_loop::{
-    run_closed_loop, run_monte_carlo, table_5_3_closed_loop, ClosedLoopError, ClosedLoopRun,
-    HistorySample, NavScenario, Table53Options,
+    replay_run, run_closed_loop, run_monte_carlo, table_5_3_closed_loop, Arrival, ClosedLoopError,
+    ClosedLoopRun, HistorySample, NavScenario, Table53Options,
 };
+use skyward_studies::sink::{RunEnd, Sink};
 
 use crate::error::CliError;
+use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
-use crate::writers::{write_svg, CsvWriter, Figure, LineChart, Progress, SeriesStyle};
+use crate::writers::{write_svg, CsvStream, Figure, LineChart, Progress, SeriesStyle};
 
 /// `skyward nav …` subcommands.
 #[derive(Debug, Subcommand)]
@@ -71,6 +74,10 @@ pub struct BatchArgs {
     /// No progress bar (it is also hidden when stderr is not a terminal).
     #[arg(long)]
     quiet: bool,
+    /// Fly only run INDEX of the batch (same seed and runs ⇒ the same draws), printing the
+    /// inputs it drew: to look into one failure of the batch summary.
+    #[arg(long, value_name = "INDEX")]
+    replay: Option<usize>,
 }
 
 /// Run `skyward nav …`.
@@ -87,7 +94,9 @@ pub fn nav_error(e: ClosedLoopError) -> CliError {
     match e {
         ClosedLoopError::Data(d) => CliError::Data(d),
         ClosedLoopError::Sim(skyward_sim::SimError::Data(d)) => CliError::Data(d),
-        ClosedLoopError::InvalidSetting { .. } => CliError::BadArgument {
+        ClosedLoopError::InvalidSetting { .. }
+        | ClosedLoopError::TooManySamples { .. }
+        | ClosedLoopError::RandomInput { .. } => CliError::BadArgument {
             argument: "scenario".into(),
             reason: e.to_string(),
         },
@@ -95,10 +104,15 @@ pub fn nav_error(e: ClosedLoopError) -> CliError {
     }
 }
 
-/// Fly an already parsed scenario (aircraft paths relative to `dir`).
-pub fn fly_parsed(scenario: &NavScenario, dir: &Path) -> Result<ClosedLoopRun, CliError> {
+/// Fly an already parsed scenario (aircraft paths relative to `dir`), streaming its history
+/// into `sink`.
+pub fn fly_parsed<K: Sink<HistorySample>>(
+    scenario: &NavScenario,
+    dir: &Path,
+    sink: K,
+) -> Result<ClosedLoopRun, CliError> {
     let setup = scenario.setup(dir).map_err(nav_error)?;
-    run_closed_loop(&setup).map_err(nav_error)
+    run_closed_loop(&setup, sink).map_err(nav_error)
 }
 
 /// The JSON summary of a run (keys of the issue's contract first).
@@ -116,8 +130,12 @@ pub fn summary(run: &ClosedLoopRun, ata_s: f64) -> Value {
         "feasible": run.start.feasible,
         "predicted_miss_s": run.start.predicted_miss_s,
         "cross_track_ft": a.map(|a| m_to_ft(a.cross_track_m)),
-        "completed": run.outcome.is_ok(),
-        "error": run.outcome.as_ref().err().map(|e| e.to_string()),
+        "completed": matches!(run.outcome, Ok(RunEnd::Completed)),
+        "error": match &run.outcome {
+            Err(e) => Some(e.to_string()),
+            Ok(RunEnd::Stopped { t_s }) => Some(format!("interrupted at t = {t_s:.1} s")),
+            Ok(RunEnd::Completed) => None,
+        },
     })
 }
 
@@ -197,38 +215,28 @@ fn history_row(h: &HistorySample) -> [f64; 22] {
     ]
 }
 
-/// The first history row at which a run that started feasible became infeasible.
-pub fn first_infeasible(history: &[HistorySample]) -> Option<&HistorySample> {
-    if history.first().is_some_and(|h| !h.feasible) {
-        return None;
-    }
-    history.iter().find(|h| !h.feasible)
-}
-
-/// Write the history CSV.
-pub fn write_history(path: &Path, history: &[HistorySample]) -> Result<(), CliError> {
-    write_history_to(CsvWriter::new(path, &HISTORY_COLUMNS)?, history)
-}
-
-/// Write the history into an already opened CSV writer (opened before the run, so a bad
-/// path fails before minutes of simulation).
-fn write_history_to(mut w: CsvWriter, history: &[HistorySample]) -> Result<(), CliError> {
-    for h in history {
-        w.row(&history_row(h))?;
-    }
-    w.finish().map(|_| ())
+/// A history stream for `nav run --csv` (and `demo`): [`HISTORY_COLUMNS`] rows.
+pub fn history_stream(
+    path: Option<&Path>,
+    interrupt: Interrupt,
+) -> Result<CsvStream<'static, HistorySample, 22>, CliError> {
+    CsvStream::new(path, &HISTORY_COLUMNS, history_row, interrupt)
 }
 
 /// The three plots of a run, written into `dir`; returns their figures for an index page.
-pub fn write_plots(dir: &Path, run: &ClosedLoopRun, ata_s: f64) -> Result<Vec<Figure>, CliError> {
+pub fn write_plots(
+    dir: &Path,
+    h: &[HistorySample],
+    arrival: Option<Arrival>,
+    ata_s: f64,
+) -> Result<Vec<Figure>, CliError> {
     std::fs::create_dir_all(dir).map_err(|source| CliError::Output {
         path: dir.display().to_string(),
         source,
     })?;
-    let h = &run.history;
     let d = |s: &HistorySample| m_to_nmi(s.distance_to_go_m);
     let mut arrival_pts = Vec::new();
-    if let Some(a) = run.arrival {
+    if let Some(a) = arrival {
         arrival_pts.push((0.0, a.arrival_time_s / 60.0));
     }
     let d0 = h.first().map(d).unwrap_or(m_to_nmi(nmi_to_m(100.0)));
@@ -355,34 +363,71 @@ fn print_run_summary(out: &mut Stdout, v: &Value) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The late or early arrival of a run whose ATA was not achievable at the start (issue 9
+/// item 5: the run completes saturated on the fastest or slowest schedule and says so).
+fn saturated_arrival_line(v: &Value) -> Option<String> {
+    let error_s = v["arrival_error_s"].as_f64()?;
+    if v["feasible"] == true || !is_lost(error_s) {
+        return None;
+    }
+    let (side, bound, schedule) = if error_s > 0.0 {
+        (
+            "late",
+            format!("EPTA {:.0} s > ATA", v["epta_s"].as_f64()?),
+            "fastest",
+        )
+    } else {
+        (
+            "early",
+            format!("LPTA {:.0} s < ATA", v["lpta_s"].as_f64()?),
+            "slowest",
+        )
+    };
+    Some(format!(
+        "arrived {:.1} s {side}: the ATA was not achievable at the start ({bound} {:.0} s), so the {schedule} schedule was flown",
+        error_s.abs(),
+        v["ata_s"].as_f64()?
+    ))
+}
+
 fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
     let scenario = NavScenario::load(&a.scenario).map_err(nav_error)?;
-    let csv = match &a.csv {
-        // A path that cannot be created is a bad argument (exit 2), found before the run.
-        Some(p) => Some(
-            CsvWriter::new(p, &HISTORY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?,
-        ),
-        None => None,
-    };
-    let run = fly_parsed(&scenario, a.scenario.parent().unwrap_or(Path::new(".")))?;
-    if let Some(w) = csv {
-        write_history_to(w, &run.history)?;
+    // Rows stream to the file as they are computed (a bad path is exit 2, found first).
+    let mut stream = history_stream(a.csv.as_deref(), Interrupt::install()?)?;
+    if a.svg.is_some() {
+        stream = stream.keep_samples();
     }
+    let run = fly_parsed(
+        &scenario,
+        a.scenario.parent().unwrap_or(Path::new(".")),
+        &mut stream,
+    )?;
+    let interrupted = stream.interrupted();
+    let (rows, history) = stream.finish()?;
     if let Some(dir) = &a.svg {
-        write_plots(dir, &run, scenario.waypoint.assigned_time_s)?;
+        write_plots(
+            dir,
+            &history,
+            run.arrival,
+            scenario.waypoint.assigned_time_s,
+        )?;
     }
     let mut v = summary(&run, scenario.waypoint.assigned_time_s);
-    let lost = first_infeasible(&run.history);
+    let lost = run.feasibility.became_lost();
     v["became_infeasible_at_s"] = json!(lost.map(|h| h.t_s));
     v["became_infeasible_miss_s"] = json!(lost.map(|h| h.predicted_miss_s));
-    let last_miss = run.history.last().map(|h| h.predicted_miss_s);
+    let last_miss = run.feasibility.last_predicted_miss_s();
     v["last_predicted_miss_s"] = json!(last_miss);
+    v["arrival_on_time"] = json!(run.arrival_error_s().map(|e| !is_lost(e)));
     if a.json {
         print_json(&v)?;
     } else {
         let mut out = Stdout::new();
         out.line(&format!("{}", a.scenario.display()))?;
         print_run_summary(&mut out, &v)?;
+        if let Some(line) = saturated_arrival_line(&v) {
+            out.line(&line)?;
+        }
         if let Some(h_ft) = v["arrival_altitude_ft"].as_f64() {
             let miss_ft = h_ft - scenario.waypoint.altitude_ft;
             if miss_ft.abs() > ALTITUDE_MISS_WARN_FT {
@@ -413,10 +458,21 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
         out.finish()?;
     }
     match run.outcome {
-        Ok(()) => Ok(()),
+        Ok(RunEnd::Completed) => Ok(()),
+        Ok(RunEnd::Stopped { t_s }) if interrupted => Err(CliError::Interrupted(format!(
+            "at t = {t_s:.1} s, {:.1} nmi before the waypoint ({})",
+            run.last.map_or(f64::NAN, |h| m_to_nmi(h.distance_to_go_m)),
+            match &a.csv {
+                Some(p) => format!("{rows} history rows kept in {}", p.display()),
+                None => format!("{} history samples", run.samples),
+            }
+        ))),
+        Ok(RunEnd::Stopped { t_s }) => {
+            Err(CliError::RunFailed(format!("stopped at t = {t_s:.1} s")))
+        }
         Err(e) => Err(CliError::RunFailed(format!(
             "{e} (the {} history rows before it were kept)",
-            run.history.len()
+            run.samples
         ))),
     }
 }
@@ -523,35 +579,117 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
     let setup = scenario
         .setup(a.scenario.parent().unwrap_or(Path::new(".")))
         .map_err(nav_error)?;
+    if let Some(index) = a.replay {
+        return replay_cmd(a, &scenario, &setup, seed, index);
+    }
     let progress = Progress::new(runs as u64, a.quiet || a.json);
     let callback = progress.callback();
     let s = run_monte_carlo(&setup, &scenario.random, runs, seed, Some(&callback))
         .map_err(nav_error)?;
     progress.finish();
     if a.json {
-        return print_json(&json!({
+        print_json(&json!({
             "runs": s.runs,
+            "requested_runs": s.requested_runs,
+            "completed_runs": s.completed_runs,
             "failed_runs": s.failed_runs,
+            "failures": s.failures.iter().map(|g| json!({
+                "reason": g.reason,
+                "example": g.example,
+                "runs": g.runs,
+            })).collect::<Vec<_>>(),
             "seed": seed,
             "mean_error_s": s.mean_error_s,
             "sd_error_s": s.sd_error_s,
             "worst_error_s": s.worst_error_s,
             "within_10s_fraction": s.within_10s_fraction,
-        }));
+        }))?;
+    } else {
+        let mut out = Stdout::new();
+        out.line(&format!(
+            "{}: {} runs requested (seed {seed}), {} completed, {} failed",
+            a.scenario.display(),
+            s.requested_runs,
+            s.completed_runs,
+            s.failed_runs
+        ))?;
+        match (s.mean_error_s, s.sd_error_s, s.worst_error_s, s.within_10s_fraction) {
+            (Some(mean), Some(sd), Some(worst), Some(within)) => out.line(&format!(
+                "arrival error over the {} completed runs: mean {mean:+.2} s, sd {sd:.2} s, worst {worst:.2} s; within ±10 s: {:.1} %",
+                s.completed_runs,
+                100.0 * within
+            ))?,
+            _ => out.line("arrival error: no run completed")?,
+        }
+        for g in &s.failures {
+            let list: Vec<String> = g.runs.iter().map(usize::to_string).collect();
+            out.line(&format!(
+                "failed, {} run{}: {} (runs {}; e.g. {})",
+                g.runs.len(),
+                if g.runs.len() == 1 { "" } else { "s" },
+                g.reason,
+                list.join(", "),
+                g.example
+            ))?;
+        }
+        if let Some(g) = s.failures.first() {
+            out.line(&format!(
+                "replay one alone: skyward nav batch {} --seed {seed} --replay {}",
+                a.scenario.display(),
+                g.runs[0]
+            ))?;
+        }
+        out.finish()?;
     }
-    let mut out = Stdout::new();
-    out.line(&format!(
-        "{}: {} runs (seed {seed}), {} failed",
-        a.scenario.display(),
-        s.runs + s.failed_runs,
-        s.failed_runs
-    ))?;
-    out.line(&format!(
-        "arrival error: mean {:+.2} s, sd {:.2} s, worst {:.2} s; within ±10 s: {:.1} %",
-        s.mean_error_s,
-        s.sd_error_s,
-        s.worst_error_s,
-        100.0 * s.within_10s_fraction
-    ))?;
-    out.finish()
+    if s.failed_runs > 0 {
+        return Err(CliError::RunFailed(format!(
+            "{} of {} runs failed (listed above)",
+            s.failed_runs, s.requested_runs
+        )));
+    }
+    Ok(())
+}
+
+/// `nav batch --replay INDEX`: run `INDEX` of the batch alone, with its draws.
+fn replay_cmd(
+    a: &BatchArgs,
+    scenario: &NavScenario,
+    setup: &skyward_studies::seed000::closed_loop::ClosedLoopSetup,
+    seed: u64,
+    index: usize,
+) -> Result<(), CliError> {
+    let (drawn, run) =
+        replay_run(setup, &scenario.random, seed, index, ()).map_err(|e| match e {
+            // A draw outside its range is this run's failure, not bad input.
+            ClosedLoopError::RandomInput {
+                source: skyward_batch::BatchError::DrawOutOfRange { .. },
+                ..
+            } => CliError::RunFailed(format!("run {index}: {e}")),
+            e => nav_error(e),
+        })?;
+    let mut v = summary(&run, scenario.waypoint.assigned_time_s);
+    v["run"] = json!(index);
+    v["seed"] = json!(seed);
+    v["inputs"] = json!(drawn);
+    if a.json {
+        print_json(&v)?;
+    } else {
+        let mut out = Stdout::new();
+        let show =
+            |x: Option<f64>, unit: &str| x.map_or("-".to_string(), |x| format!("{x} {unit}"));
+        out.line(&format!(
+            "{} run {index} (seed {seed}): wind error {}, pilot delay {}, weight {}, noise seed {}",
+            a.scenario.display(),
+            show(drawn.wind_error_kt, "kt"),
+            show(drawn.pilot_delay_s, "s"),
+            show(drawn.weight_lb, "lb"),
+            drawn.noise_seed
+        ))?;
+        print_run_summary(&mut out, &v)?;
+        out.finish()?;
+    }
+    match run.outcome {
+        Ok(_) => Ok(()),
+        Err(e) => Err(CliError::RunFailed(format!("run {index}: {e}"))),
+    }
 }

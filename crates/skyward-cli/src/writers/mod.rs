@@ -9,6 +9,7 @@
 pub mod csv;
 pub mod html;
 pub mod progress;
+pub mod stream;
 pub mod svg;
 
 #[allow(unused_imports)] // re-exports for the commands that use the writers
@@ -17,6 +18,8 @@ pub use self::csv::CsvWriter;
 pub use self::html::{write_index, Figure};
 #[allow(unused_imports)]
 pub use self::progress::Progress;
+#[allow(unused_imports)]
+pub use self::stream::CsvStream;
 #[allow(unused_imports)]
 pub use self::svg::{write_svg, LegendCorner, LineChart, Series, SeriesStyle};
 

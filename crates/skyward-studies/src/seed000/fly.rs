@@ -17,6 +17,8 @@ use skyward_sim::model::AircraftModel;
 use skyward_sim::step::SimSettings;
 use skyward_sim::trim::{trim, TrimRequest, TrimSpeed};
 
+use crate::sink::{output_samples, RunEnd, Sink, MAX_OUTPUT_SAMPLES};
+
 /// A scenario file (TOML; unit-suffixed imperial fields at the edge, converted once).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -174,6 +176,20 @@ impl Validate for Scenario {
             self.dt_s,
             1.0e6,
         );
+        if let Some(n) = output_samples(self.duration_s, self.output_interval_s) {
+            if n > MAX_OUTPUT_SAMPLES as f64 {
+                report.push(
+                    "output_interval_s",
+                    format!(
+                        "at most {MAX_OUTPUT_SAMPLES} output samples (duration_s / output_interval_s + 1)"
+                    ),
+                    format!(
+                        "{n:.0} samples ({} s every {} s)",
+                        self.duration_s, self.output_interval_s
+                    ),
+                );
+            }
+        }
         report.check("aircraft", &self.aircraft);
         let i = &self.initial;
         report.in_range("initial.altitude_ft", i.altitude_ft, 100.0, 45_000.0);
@@ -312,23 +328,36 @@ pub struct Sample {
     pub spoiler_rad: f64,
 }
 
-/// A run's history and how it ended (the history is kept when the run stops early).
+/// How a run ended: samples delivered, the last of them, and whether it flew the full duration.
 #[derive(Debug)]
 pub struct FlightRun {
-    /// Samples, one per output interval (the first at t = 0).
-    pub samples: Vec<Sample>,
-    /// `Ok` if the full duration was flown, else the error that stopped it.
-    pub outcome: Result<(), SimError>,
+    /// Samples given to the sink, one per output interval (the first at t = 0).
+    pub samples: usize,
+    /// The last sample given to the sink.
+    pub last: Option<Sample>,
+    /// [`RunEnd::Completed`] if the full duration was flown, [`RunEnd::Stopped`] if the sink
+    /// stopped it, else the error that stopped it (every sample before it was delivered).
+    pub outcome: Result<RunEnd, SimError>,
 }
 
-/// Flies `scenario` with `model` from a level trim at the initial condition.
+impl FlightRun {
+    /// Whether the full duration was flown.
+    pub fn completed(&self) -> bool {
+        matches!(self.outcome, Ok(RunEnd::Completed))
+    }
+}
+
+/// Flies `scenario` with `model` from a level trim at the initial condition, handing every
+/// output sample to `sink` as it is computed (pass `&mut Vec::new()` to keep them). Memory
+/// does not grow with the duration; the sink's [`Sink::stop_requested`] is read between steps.
 ///
 /// # Errors
 /// Setup errors (trim, settings) are returned directly; errors during the flight end up in
-/// [`FlightRun::outcome`] with the history so far.
-pub fn fly<M: AircraftModel + Clone>(
+/// [`FlightRun::outcome`] after the samples before them were delivered.
+pub fn fly<M: AircraftModel + Clone, K: Sink<Sample>>(
     model: &M,
     scenario: &Scenario,
+    mut sink: K,
 ) -> Result<FlightRun, SimError> {
     let env = scenario.environment();
     let settings = scenario.settings();
@@ -341,19 +370,22 @@ pub fn fly<M: AircraftModel + Clone>(
     let targets = scenario.targets();
     let steps = (scenario.duration_s / settings.dt_s).round() as usize;
     let every = ((scenario.output_interval_s / settings.dt_s).round() as usize).max(1);
-    let mut samples = Vec::with_capacity(steps / every + 2);
-    let mut outcome = Ok(());
+    let mut run = FlightRun {
+        samples: 0,
+        last: None,
+        outcome: Ok(RunEnd::Completed),
+    };
     for i in 0..=steps {
         let m = match flight.sim.measurements() {
             Ok(m) => m,
             Err(e) => {
-                outcome = Err(e);
+                run.outcome = Err(e);
                 break;
             }
         };
         if i % every == 0 {
             let c = flight.sim.applied_controls;
-            samples.push(Sample {
+            let s = Sample {
                 t_s: m.t_s,
                 north_m: m.north_m,
                 east_m: m.east_m,
@@ -380,15 +412,25 @@ pub fn fly<M: AircraftModel + Clone>(
                 aileron_rad: c.aileron_rad,
                 rudder_rad: c.rudder_rad,
                 spoiler_rad: c.spoiler_rad,
-            });
+            };
+            run.samples += 1;
+            run.last = Some(s);
+            if sink.sample(&s).is_break() && i < steps {
+                run.outcome = Ok(RunEnd::Stopped { t_s: m.t_s });
+                break;
+            }
         }
         if i == steps {
             break;
         }
+        if sink.stop_requested() {
+            run.outcome = Ok(RunEnd::Stopped { t_s: m.t_s });
+            break;
+        }
         if let Err(e) = flight.step(&targets) {
-            outcome = Err(e);
+            run.outcome = Err(e);
             break;
         }
     }
-    Ok(FlightRun { samples, outcome })
+    Ok(run)
 }

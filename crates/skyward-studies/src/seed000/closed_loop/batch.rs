@@ -3,37 +3,116 @@
 //!
 //! Run `i` draws its inputs from skyward-batch's stream `rng_for_run(seed, i)` in a fixed order
 //! (wind error, airspeed error, position error, pilot delay, weight, then a `u64` seeding the
-//! run's measurement-noise generator), so a batch is bit-identical on any thread count.
+//! run's measurement-noise generator), so a batch is bit-identical on any thread count, and
+//! [`replay_run`] flies run `i` alone with the same draws.
+//!
+//! **Draws outside the physical range.** Before the batch, [`check_random`] refuses an input
+//! whose likely draws (mean ± 4 sd of a normal, the bounds of a uniform) leave the input's
+//! physical range (weight 50,000…400,000 lb, pilot delay 0…5 s, wind error ±300 kt): bad
+//! input, exit 2. A rarer draw outside the range in a batch that passed (beyond 4 sd:
+//! p ≈ 6e-5 a draw) is neither clipped nor redrawn: that run fails with the value drawn as its
+//! reason, and is counted and listed with the failures.
 
 use rand::RngCore;
 use serde::Serialize;
-use skyward_batch::{try_run_batch, ChaCha8Rng, RandomInput, Summary};
+use skyward_batch::{
+    group_failures, rng_for_run, run_batch, BatchError, ChaCha8Rng, FailureGroup, RandomInput, Run,
+    Summary,
+};
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 use skyward_sim::PilotImperfections;
 
 use crate::seed000::closed_loop::error::ClosedLoopError;
-use crate::seed000::closed_loop::run::run_closed_loop;
+use crate::seed000::closed_loop::run::{run_closed_loop, ClosedLoopRun, HistorySample};
 use crate::seed000::closed_loop::scenario::RandomSection;
 use crate::seed000::closed_loop::setup::{ChannelError, ClosedLoopSetup};
+use crate::sink::Sink;
 use skyward_nav4d::wind::{WindForecast, WindLayer, WindProfile};
 
-/// Arrival-error statistics of a batch (successful runs only; failures counted).
+/// Physical range of a drawn along-track wind error, kt (the scenario's wind range).
+pub const WIND_ERROR_RANGE_KT: (f64, f64) = (-300.0, 300.0);
+/// Physical range of a drawn pilot reaction delay, s (`[pilot] reaction_delay_s`).
+pub const PILOT_DELAY_RANGE_S: (f64, f64) = (0.0, 5.0);
+/// Physical range of a drawn gross weight, lb (`[aircraft] weight_lb` of a nav scenario).
+pub const WEIGHT_RANGE_LB: (f64, f64) = (50_000.0, 400_000.0);
+
+/// What a batch did: requested, completed and failed runs, the arrival-error statistics of
+/// the completed runs, and the failures grouped by reason with their run indices.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MonteCarloSummary {
-    /// Runs that reached the waypoint.
+    /// Runs asked for.
+    pub requested_runs: usize,
+    /// Runs that reached the waypoint (= `completed_runs`; the statistics are over these).
     pub runs: usize,
-    /// Runs that failed (diverged, timed out).
+    /// Runs that reached the waypoint.
+    pub completed_runs: usize,
+    /// Runs that failed (diverged, timed out, drew an input outside its range).
     pub failed_runs: usize,
-    /// Mean arrival error, s (+ late).
-    pub mean_error_s: f64,
+    /// Mean arrival error of the completed runs, s (+ late); `None` if none completed.
+    pub mean_error_s: Option<f64>,
     /// Sample standard deviation of the arrival error, s.
-    pub sd_error_s: f64,
+    pub sd_error_s: Option<f64>,
     /// Largest |arrival error|, s.
-    pub worst_error_s: f64,
-    /// Fraction of successful runs with |arrival error| ≤ 10 s.
-    pub within_10s_fraction: f64,
+    pub worst_error_s: Option<f64>,
+    /// Fraction of completed runs with |arrival error| ≤ 10 s.
+    pub within_10s_fraction: Option<f64>,
     /// Arrival error of every run in index order, s (`None` = failed run).
     pub errors_s: Vec<Option<f64>>,
+    /// The failures, grouped by reason, each with its run indices (replay one with
+    /// [`replay_run`]).
+    pub failures: Vec<FailureGroup>,
+}
+
+/// The inputs one run drew (each `None` when the `[random]` table does not declare it).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DrawnInputs {
+    /// Along-track wind error, kt (+ tailwind).
+    pub wind_error_kt: Option<f64>,
+    /// Pilot reaction delay, s.
+    pub pilot_delay_s: Option<f64>,
+    /// Gross weight, lb.
+    pub weight_lb: Option<f64>,
+    /// Seed of the run's measurement-noise generator.
+    pub noise_seed: u64,
+}
+
+/// Checks the `[random]` inputs before a batch: valid parameters, and draws that are likely
+/// (mean ± 4 sd, or the uniform bounds) inside each input's physical range
+/// ([`WIND_ERROR_RANGE_KT`], [`PILOT_DELAY_RANGE_S`], [`WEIGHT_RANGE_LB`]).
+///
+/// # Errors
+/// [`ClosedLoopError::RandomInput`] naming the field.
+pub fn check_random(random: &RandomSection) -> Result<(), ClosedLoopError> {
+    let wrap = |field: &'static str| move |source| ClosedLoopError::RandomInput { field, source };
+    for (field, input) in [
+        ("random.wind_error_kt", random.wind_error_kt),
+        ("random.airspeed_noise_kt", random.airspeed_noise_kt),
+        ("random.position_noise_ft", random.position_noise_ft),
+        ("random.pilot_delay_s", random.pilot_delay_s),
+        ("random.weight_lb", random.weight_lb),
+    ] {
+        if let Some(r) = input {
+            r.sampler().map_err(wrap(field))?;
+        }
+    }
+    for (field, input, (min, max)) in [
+        (
+            "random.wind_error_kt",
+            random.wind_error_kt,
+            WIND_ERROR_RANGE_KT,
+        ),
+        (
+            "random.pilot_delay_s",
+            random.pilot_delay_s,
+            PILOT_DELAY_RANGE_S,
+        ),
+        ("random.weight_lb", random.weight_lb, WEIGHT_RANGE_LB),
+    ] {
+        if let Some(r) = input {
+            r.check_range(min, max).map_err(wrap(field))?;
+        }
+    }
+    Ok(())
 }
 
 fn combine(c: ChannelError, extra: Option<RandomInput>, unit: f64) -> ChannelError {
@@ -78,19 +157,34 @@ fn add_along_track(
     })
 }
 
-/// The setup of run `index` with inputs drawn from `rng` (see the module docs for the order).
+/// The setup of run `index` with inputs drawn from `rng` (see the module docs for the order),
+/// and the inputs drawn.
 ///
 /// # Errors
-/// Bad distribution parameters or wind layers.
+/// Bad distribution parameters or wind layers; a draw outside its physical range
+/// ([`ClosedLoopError::RandomInput`] with [`skyward_batch::BatchError::DrawOutOfRange`]).
 pub fn sample_setup(
     base: &ClosedLoopSetup,
     random: &RandomSection,
     rng: &mut ChaCha8Rng,
-) -> Result<ClosedLoopSetup, ClosedLoopError> {
+) -> Result<(ClosedLoopSetup, DrawnInputs), ClosedLoopError> {
+    let draw = |field: &'static str, input: RandomInput, (min, max): (f64, f64), rng: &mut _| {
+        input
+            .sampler()
+            .and_then(|s| s.sample_within(rng, min, max))
+            .map_err(|source| ClosedLoopError::RandomInput { field, source })
+    };
     let mut s = base.clone();
+    let mut drawn = DrawnInputs {
+        wind_error_kt: None,
+        pilot_delay_s: None,
+        weight_lb: None,
+        noise_seed: 0,
+    };
     if let Some(w) = random.wind_error_kt {
-        let dv = kt_to_m_s(w.sample(rng)?);
-        s.actual_wind = add_along_track(&s.actual_wind, dv, s.course_rad())?;
+        let kt = draw("random.wind_error_kt", w, WIND_ERROR_RANGE_KT, rng)?;
+        drawn.wind_error_kt = Some(kt);
+        s.actual_wind = add_along_track(&s.actual_wind, kt_to_m_s(kt), s.course_rad())?;
     }
     s.errors.airspeed_m_s = combine(
         s.errors.airspeed_m_s,
@@ -99,25 +193,76 @@ pub fn sample_setup(
     );
     s.errors.position_m = combine(s.errors.position_m, random.position_noise_ft, ft_to_m(1.0));
     if let Some(d) = random.pilot_delay_s {
-        let delay = d.sample(rng)?.max(0.0);
+        let delay = draw("random.pilot_delay_s", d, PILOT_DELAY_RANGE_S, rng)?;
+        drawn.pilot_delay_s = Some(delay);
         let mut p = s.pilot.unwrap_or_default();
         p.reaction_delay_s = delay;
         s.pilot = Some(PilotImperfections { ..p });
     }
     if let Some(w) = random.weight_lb {
-        s.aircraft = s.aircraft.with_weight_lb(w.sample(rng)?);
+        let lb = draw("random.weight_lb", w, WEIGHT_RANGE_LB, rng)?;
+        drawn.weight_lb = Some(lb);
+        s.aircraft = s.aircraft.with_weight_lb(lb);
     }
     s.noise_seed = rng.next_u64();
-    Ok(s)
+    drawn.noise_seed = s.noise_seed;
+    Ok((s, drawn))
+}
+
+/// Run `index` of a batch with `seed`, alone: the same draws and the same flight as inside
+/// the batch, with its history to `sink`.
+///
+/// # Errors
+/// As [`run_closed_loop`]; a draw outside its range.
+pub fn replay_run<K: Sink<HistorySample>>(
+    base: &ClosedLoopSetup,
+    random: &RandomSection,
+    seed: u64,
+    index: usize,
+    sink: K,
+) -> Result<(DrawnInputs, ClosedLoopRun), ClosedLoopError> {
+    check_random(random)?;
+    base.check()?;
+    let (s, drawn) = sample_setup(base, random, &mut rng_for_run(seed, index))?;
+    Ok((drawn, run_closed_loop(&s, sink)?))
+}
+
+fn one_run(
+    base: &ClosedLoopSetup,
+    random: &RandomSection,
+    index: usize,
+    rng: &mut ChaCha8Rng,
+) -> Run<DrawnInputs, f64> {
+    let (s, drawn) = match sample_setup(base, random, rng) {
+        Ok(x) => x,
+        Err(e) => {
+            return Run {
+                index,
+                inputs: None,
+                outcome: Err(e.to_string()),
+            }
+        }
+    };
+    let outcome = run_closed_loop(&s, ())
+        .and_then(ClosedLoopRun::arrived)
+        .map(|a| a.arrival_error_s)
+        .map_err(|e| e.to_string());
+    Run {
+        index,
+        inputs: Some(drawn),
+        outcome,
+    }
 }
 
 /// Monte Carlo of `runs` closed-loop runs around `base` with the `[random]` inputs.
 ///
 /// `progress` (from the caller, e.g. the CLI's bar) is called once per finished run with the
-/// count so far. Same `seed` ⇒ bit-identical result on any rayon thread count.
+/// count so far. Same `seed` ⇒ bit-identical result on any rayon thread count. Every run is
+/// accounted for: a failed run is counted, grouped by reason with its index, and left out of
+/// the statistics (which say so: they are over `completed_runs`).
 ///
 /// # Errors
-/// Bad random inputs (checked before any run), or no run reaching the waypoint.
+/// Bad random inputs or setup (checked before any run, [`check_random`]).
 pub fn run_monte_carlo(
     base: &ClosedLoopSetup,
     random: &RandomSection,
@@ -125,39 +270,32 @@ pub fn run_monte_carlo(
     seed: u64,
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<MonteCarloSummary, ClosedLoopError> {
-    for r in [
-        random.wind_error_kt,
-        random.airspeed_noise_kt,
-        random.position_noise_ft,
-        random.pilot_delay_s,
-        random.weight_lb,
-    ]
-    .into_iter()
-    .flatten()
-    {
-        r.sampler()?;
-    }
+    check_random(random)?;
     base.check()?;
-    let results: Vec<Result<f64, ClosedLoopError>> =
-        try_run_batch(runs, seed, progress, |_, rng| {
-            let s = sample_setup(base, random, rng)?;
-            let run = run_closed_loop(&s)?;
-            let error_s = run.arrival_error_s();
-            run.outcome?;
-            error_s.ok_or(ClosedLoopError::Timeout {
-                limit_s: s.time_limit_s,
-                distance_to_go_m: f64::NAN,
-            })
-        });
-    let errors_s: Vec<Option<f64>> = results.iter().map(|r| r.as_ref().ok().copied()).collect();
-    let (summary, failed_runs) = Summary::from_results(&results)?;
+    let all: Vec<Run<DrawnInputs, f64>> =
+        run_batch(runs, seed, progress, |i, rng| one_run(base, random, i, rng));
+    let errors_s: Vec<Option<f64>> = all
+        .iter()
+        .map(|r| r.outcome.as_ref().ok().copied())
+        .collect();
+    let results: Vec<Result<f64, &String>> =
+        all.iter().map(|r| r.outcome.as_ref().copied()).collect();
+    let stats = match Summary::from_results(&results) {
+        Ok((s, _)) => Some(s),
+        Err(BatchError::NoValues) => None,
+        Err(e) => return Err(e.into()),
+    };
+    let completed_runs = errors_s.iter().flatten().count();
     Ok(MonteCarloSummary {
-        runs: summary.runs,
-        failed_runs,
-        mean_error_s: summary.mean,
-        sd_error_s: summary.sd,
-        worst_error_s: summary.worst_abs,
-        within_10s_fraction: summary.within_fraction(10.0),
+        requested_runs: runs,
+        runs: completed_runs,
+        completed_runs,
+        failed_runs: runs - completed_runs,
+        mean_error_s: stats.as_ref().map(|s| s.mean),
+        sd_error_s: stats.as_ref().map(|s| s.sd),
+        worst_error_s: stats.as_ref().map(|s| s.worst_abs),
+        within_10s_fraction: stats.as_ref().map(|s| s.within_fraction(10.0)),
         errors_s,
+        failures: group_failures(&all),
     })
 }

@@ -24,6 +24,15 @@ pub enum ClosedLoopError {
     /// A random input of a batch has bad parameters.
     #[error("batch: {0}")]
     Batch(#[from] BatchError),
+    /// A `[random]` input of a batch is unusable: bad parameters, likely draws outside its
+    /// physical range (before the batch), or one draw outside it (that run fails).
+    #[error("{field}: {source}")]
+    RandomInput {
+        /// Field name (`random.weight_lb`).
+        field: &'static str,
+        /// What is wrong, with the values.
+        source: BatchError,
+    },
     /// A setup value is outside its allowed range.
     #[error("invalid closed-loop setting {field} = {value}: expected {expected}")]
     InvalidSetting {
@@ -43,6 +52,24 @@ pub enum ClosedLoopError {
         limit_s: f64,
         /// Along-course distance to go when the limit was reached, m.
         distance_to_go_m: f64,
+    },
+    /// The run was stopped (by its sink: an interrupt, a write error) before the waypoint.
+    #[error("the run was stopped at t = {t_s:.1} s before reaching the waypoint")]
+    Stopped {
+        /// Simulated time when it stopped, s.
+        t_s: f64,
+    },
+    /// The configuration would produce more output samples than a run may.
+    #[error("output_interval_s = {output_interval_s} s over a run of up to {time_limit_s:.0} s gives {samples:.0} history samples; at most {max} are allowed")]
+    TooManySamples {
+        /// History interval, s.
+        output_interval_s: f64,
+        /// The run's time limit, s.
+        time_limit_s: f64,
+        /// Samples it would give.
+        samples: f64,
+        /// The limit ([`crate::sink::MAX_OUTPUT_SAMPLES`]).
+        max: u64,
     },
     /// One test of the Table 5-3 closed-loop runner failed.
     #[error("Table 5-3 test {test}: {source}")]

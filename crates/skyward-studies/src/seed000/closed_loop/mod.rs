@@ -7,21 +7,29 @@
 //!
 //! ```text
 //!  scenario.rs  NavScenario (TOML) ──setup()──► ClosedLoopSetup (SI)        setup.rs
-//!  run.rs       run_closed_loop(&setup) ──► ClosedLoopRun {start, arrival, history, outcome}
+//!  run.rs       run_closed_loop(&setup, sink) ──► ClosedLoopRun {start, arrival, outcome};
+//!               every history sample ──► sink (crate::sink::Sink) as it is computed
 //!  table.rs     table_5_3_closed_loop(&options) ──► 15 rows, ours vs thesis
 //!  batch.rs     run_monte_carlo(&setup, &random, runs, seed, progress) ──► MonteCarloSummary
 //! ```
 
 pub mod batch;
 pub mod error;
+pub mod feasibility;
 pub mod run;
 pub mod scenario;
 pub mod setup;
 pub mod table;
 
-pub use batch::{run_monte_carlo, MonteCarloSummary};
+pub use batch::{
+    check_random, replay_run, run_monte_carlo, sample_setup, DrawnInputs, MonteCarloSummary,
+};
 pub use error::ClosedLoopError;
-pub use run::{run_closed_loop, Arrival, ClosedLoopRun, HistorySample, StartWindow};
+pub use feasibility::{FeasibilityWatch, PREDICTED_MISS_TOLERANCE_S};
+pub use run::{
+    derived_time_limit_s, run_closed_loop, Arrival, ClosedLoopRun, HistorySample, StartWindow,
+    TIME_LIMIT_MARGIN_S,
+};
 pub use scenario::{NavScenario, RandomSection};
 pub use setup::{
     sim_wind, ChannelError, ClosedLoopSetup, InitialCondition, MeasurementErrors,

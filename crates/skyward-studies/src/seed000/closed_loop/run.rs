@@ -23,8 +23,12 @@ use skyward_sim::{
     PilotModel, SimError, Simulation, SpeedTarget, TrimRequest, VerticalTarget,
 };
 
+use std::ops::ControlFlow;
+
 use crate::seed000::closed_loop::error::ClosedLoopError;
+use crate::seed000::closed_loop::feasibility::FeasibilityWatch;
 use crate::seed000::closed_loop::setup::ClosedLoopSetup;
+use crate::sink::{output_samples, RunEnd, Sink, MAX_OUTPUT_SAMPLES};
 use skyward_nav4d::arrival_window::WindowStage;
 use skyward_nav4d::controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};
 use skyward_nav4d::profile::{Route, Segment};
@@ -115,23 +119,48 @@ pub struct Arrival {
     pub cross_track_m: f64,
 }
 
-/// A closed-loop run: start window, arrival (if reached), history, and how it ended.
+/// A closed-loop run: start window, arrival (if reached), and how it ended. The history went
+/// to the run's [`Sink`] as it was computed.
 #[derive(Debug)]
 pub struct ClosedLoopRun {
     /// The controller's window at the start.
     pub start: StartWindow,
     /// Arrival at the waypoint; `None` if the run stopped before.
     pub arrival: Option<Arrival>,
-    /// History, one sample per output interval from t = 0, plus the arrival instant.
-    pub history: Vec<HistorySample>,
-    /// `Ok` if the waypoint was passed, else the error that stopped the run (history kept).
-    pub outcome: Result<(), ClosedLoopError>,
+    /// History samples given to the sink (one per output interval from t = 0, plus the
+    /// arrival instant).
+    pub samples: usize,
+    /// The last history sample given to the sink.
+    pub last: Option<HistorySample>,
+    /// What a late arrival or a lost time looked like from the cockpit (see
+    /// [`FeasibilityWatch`]).
+    pub feasibility: FeasibilityWatch,
+    /// The simulated-time limit this run had, s ([`ClosedLoopSetup::time_limit_s`] or the
+    /// limit derived from the start window).
+    pub time_limit_s: f64,
+    /// [`RunEnd::Completed`] if the waypoint was passed, [`RunEnd::Stopped`] if the sink
+    /// stopped the run, else the error that stopped it (the samples before it delivered).
+    pub outcome: Result<RunEnd, ClosedLoopError>,
 }
 
 impl ClosedLoopRun {
     /// Arrival error, s, if the waypoint was reached.
     pub fn arrival_error_s(&self) -> Option<f64> {
         self.arrival.map(|a| a.arrival_error_s)
+    }
+
+    /// The arrival, or why there is none (the run's error, or [`ClosedLoopError::Stopped`]).
+    ///
+    /// # Errors
+    /// The error that ended the run, or [`ClosedLoopError::Stopped`] if the sink stopped it.
+    pub fn arrived(self) -> Result<Arrival, ClosedLoopError> {
+        match (self.outcome, self.arrival) {
+            (Err(e), _) => Err(e),
+            (Ok(_), Some(a)) => Ok(a),
+            (Ok(_), None) => Err(ClosedLoopError::Stopped {
+                t_s: self.last.map_or(0.0, |h| h.t_s),
+            }),
+        }
     }
 }
 
@@ -167,13 +196,22 @@ struct Snap {
     altitude_m: f64,
 }
 
-/// Flies `setup` until the waypoint is passed.
+/// Flies `setup` until the waypoint is passed, handing every history sample to `sink` as it
+/// is computed (`&mut Vec::new()` keeps them, `()` discards them). The sink's
+/// [`Sink::stop_requested`] is read between steps.
+///
+/// The run is limited to [`ClosedLoopSetup::time_limit_s`] of simulated time, or when that is
+/// `None` to [`derived_time_limit_s`] of the first navigation cycle's window (the slowest
+/// schedule's arrival, or the ATA if later, plus a margin).
 ///
 /// # Errors
 /// Setup errors (settings, wind, controller, trim, the first navigation cycle) are returned
-/// directly; errors during the flight end up in [`ClosedLoopRun::outcome`] with the history
-/// so far.
-pub fn run_closed_loop(setup: &ClosedLoopSetup) -> Result<ClosedLoopRun, ClosedLoopError> {
+/// directly; errors during the flight end up in [`ClosedLoopRun::outcome`] after the samples
+/// before them were delivered.
+pub fn run_closed_loop<K: Sink<HistorySample>>(
+    setup: &ClosedLoopSetup,
+    sink: K,
+) -> Result<ClosedLoopRun, ClosedLoopError> {
     setup.check()?;
     let env = setup.environment()?;
     // The controller's MIMAS lines are the aircraft file's `[envelope]` unless the scenario's
@@ -214,8 +252,12 @@ pub fn run_closed_loop(setup: &ClosedLoopSetup) -> Result<ClosedLoopRun, ClosedL
         course: setup.course_rad().sin_cos(),
         heading_cmd_rad: setup.initial.heading_rad,
         captured: false,
-        history: Vec::new(),
+        sink,
+        samples: 0,
+        last: None,
+        feasibility: FeasibilityWatch::default(),
         throttle_norm: t.controls.throttle_norm,
+        time_limit_s: 0.0,
     };
     let first = flight.navigate(&m0)?;
     let start = StartWindow {
@@ -225,19 +267,52 @@ pub fn run_closed_loop(setup: &ClosedLoopSetup) -> Result<ClosedLoopRun, ClosedL
         predicted_miss_s: first.predicted_miss_s,
         commanded_tas_m_s: first.commanded_tas_m_s,
     };
+    flight.time_limit_s = setup
+        .time_limit_s
+        .unwrap_or_else(|| derived_time_limit_s(setup.waypoint.ata_s, &start));
+    let samples = output_samples(flight.time_limit_s, setup.output_interval_s).unwrap_or(0.0);
+    if samples > MAX_OUTPUT_SAMPLES as f64 {
+        return Err(ClosedLoopError::TooManySamples {
+            output_interval_s: setup.output_interval_s,
+            time_limit_s: flight.time_limit_s,
+            samples,
+            max: MAX_OUTPUT_SAMPLES,
+        });
+    }
     let (arrival, outcome) = match flight.fly(first) {
-        Ok(a) => (Some(a), Ok(())),
+        Ok(Some(a)) => (Some(a), Ok(RunEnd::Completed)),
+        Ok(None) => (
+            None,
+            Ok(RunEnd::Stopped {
+                t_s: flight.sim.t_s,
+            }),
+        ),
         Err(e) => (None, Err(e)),
     };
     Ok(ClosedLoopRun {
         start,
         arrival,
-        history: flight.history,
+        samples: flight.samples,
+        last: flight.last,
+        feasibility: flight.feasibility,
+        time_limit_s: flight.time_limit_s,
         outcome,
     })
 }
 
-struct Flight<'a> {
+/// Margin of the derived time limit beyond the slowest schedule, s: room for an unforecast
+/// headwind (20 min, the limit the runner used to add to the ATA).
+pub const TIME_LIMIT_MARGIN_S: f64 = 1200.0;
+
+/// The simulated-time limit of a run whose [`ClosedLoopSetup::time_limit_s`] is `None`:
+/// the later of the ATA and the start window's LPTA (the arrival time of the slowest allowed
+/// schedule, seed 000 §4.2.2), plus [`TIME_LIMIT_MARGIN_S`]. A run whose ATA is unachievable
+/// early or late still has time to arrive saturated.
+pub fn derived_time_limit_s(ata_s: f64, start: &StartWindow) -> f64 {
+    ata_s.max(start.lpta_s).max(start.epta_s).max(0.0) + TIME_LIMIT_MARGIN_S
+}
+
+struct Flight<'a, K> {
     setup: &'a ClosedLoopSetup,
     nav: NavController,
     nav_state: NavState,
@@ -249,11 +324,15 @@ struct Flight<'a> {
     course: (f64, f64),
     heading_cmd_rad: f64,
     captured: bool,
-    history: Vec<HistorySample>,
+    sink: K,
+    samples: usize,
+    last: Option<HistorySample>,
+    feasibility: FeasibilityWatch,
     throttle_norm: f64,
+    time_limit_s: f64,
 }
 
-impl Flight<'_> {
+impl<K: Sink<HistorySample>> Flight<'_, K> {
     fn gauss(&mut self, sd: f64) -> f64 {
         if sd > 0.0 {
             let z: f64 = StandardNormal.sample(&mut self.rng);
@@ -363,10 +442,11 @@ impl Flight<'_> {
         })
     }
 
-    fn record(&mut self, m: &Measurements, s: &Snap, g: &Guidance) {
+    /// Hands one history sample to the sink; `Break` when the sink wants the run stopped.
+    fn record(&mut self, m: &Measurements, s: &Snap, g: &Guidance) -> ControlFlow<()> {
         let (vn, ve) = self.ground_velocity_ne();
         let c = self.sim.applied_controls;
-        self.history.push(HistorySample {
+        let h = HistorySample {
             t_s: m.t_s,
             distance_to_go_m: s.along_m,
             altitude_m: m.altitude_m,
@@ -392,10 +472,15 @@ impl Flight<'_> {
                 c.throttle_norm
             },
             spoiler_rad: c.spoiler_rad,
-        });
+        };
+        self.samples += 1;
+        self.last = Some(h);
+        self.feasibility.observe(&h);
+        self.sink.sample(&h)
     }
 
-    fn fly(&mut self, first: Guidance) -> Result<Arrival, ClosedLoopError> {
+    /// Flies to the fix: `Some(arrival)`, or `None` when the sink stopped the run.
+    fn fly(&mut self, first: Guidance) -> Result<Option<Arrival>, ClosedLoopError> {
         let setup = self.setup;
         let dt_s = self.sim.settings.dt_s;
         let bias = setup.errors.airspeed_m_s.bias;
@@ -415,8 +500,9 @@ impl Flight<'_> {
                 let lerp = |a: f64, b: f64| a + f * (b - a);
                 let arrival_time_s = lerp(p.t_s, s.t_s);
                 let cas = lerp(p.cas_m_s, s.cas_m_s);
-                self.record(&m, &s, &g);
-                return Ok(Arrival {
+                // The arrival sample is the last: a `Break` from it changes nothing.
+                let _ = self.record(&m, &s, &g);
+                return Ok(Some(Arrival {
                     arrival_time_s,
                     arrival_error_s: arrival_time_s - setup.waypoint.ata_s,
                     arrival_cas_m_s: cas,
@@ -424,11 +510,11 @@ impl Flight<'_> {
                     arrival_altitude_m: lerp(p.altitude_m, s.altitude_m),
                     arrival_tas_m_s: lerp(p.tas_m_s, s.tas_m_s),
                     cross_track_m: lerp(p.cross_m, s.cross_m),
-                });
+                }));
             }
-            if m.t_s > setup.time_limit_s {
+            if m.t_s > self.time_limit_s {
                 return Err(ClosedLoopError::Timeout {
-                    limit_s: setup.time_limit_s,
+                    limit_s: self.time_limit_s,
                     distance_to_go_m: s.along_m,
                 });
             }
@@ -437,8 +523,13 @@ impl Flight<'_> {
             }
             let targets = self.targets(&g, &m)?;
             if m.t_s >= next_output_s - 1e-9 {
-                self.record(&m, &s, &g);
                 next_output_s += setup.output_interval_s;
+                if self.record(&m, &s, &g).is_break() {
+                    return Ok(None);
+                }
+            }
+            if self.sink.stop_requested() {
+                return Ok(None);
             }
             // The indicator the autopilot/pilot flies by carries the airspeed bias (a biased
             // copy only when there is a bias).

@@ -19,8 +19,9 @@
 //! [autopilot] optional complete AutopilotGains set (SI; absent = the aircraft file's gains)
 //! [sim]       dt_s = 0.02, integrator = "rk4", atmosphere = {model = "seed000-fast"},
 //!             airspeed_law = "seed000-linear"
-//! [random]    runs, seed, wind_error_kt, airspeed_noise_kt, position_noise_ft, pilot_delay_s,
-//!             weight_lb  (skyward-batch RandomInput tables)
+//! [random]    runs, seed, wind_error_kt = {sd = 10}, airspeed_noise_kt, position_noise_ft,
+//!             pilot_delay_s = {min = 0.5, max = 1.5}, weight_lb = {mean, sd}
+//!             (skyward-batch RandomInput tables; the `distribution` tag is optional)
 //! ```
 //!
 //! **Wind decision.** Without a `[wind]` table the air is calm. The *actual* wind is
@@ -42,6 +43,9 @@ use skyward_sim::{
     AirspeedLaw, AutopilotGains, PilotImperfections, SimSettings, TrimSpeed, G_SEED000_M_S2,
 };
 
+use crate::seed000::closed_loop::batch::{
+    PILOT_DELAY_RANGE_S, WEIGHT_RANGE_LB, WIND_ERROR_RANGE_KT,
+};
 use crate::seed000::closed_loop::error::ClosedLoopError;
 use crate::seed000::closed_loop::setup::{
     ChannelError, ClosedLoopSetup, InitialCondition, MeasurementErrors, WaypointConstraint,
@@ -319,7 +323,12 @@ impl Validate for NavScenario {
             2_000.0,
         );
         if let Some(w) = self.aircraft.weight_lb {
-            r.in_range("aircraft.weight_lb", w, 50_000.0, 400_000.0);
+            r.in_range(
+                "aircraft.weight_lb",
+                w,
+                WEIGHT_RANGE_LB.0,
+                WEIGHT_RANGE_LB.1,
+            );
         }
         let i = &self.initial;
         r.in_range("initial.altitude_ft", i.altitude_ft, 1_000.0, 45_000.0);
@@ -399,7 +408,12 @@ impl Validate for NavScenario {
             });
         }
         if let Some(p) = &self.pilot {
-            r.in_range("pilot.reaction_delay_s", p.reaction_delay_s, 0.0, 5.0);
+            r.in_range(
+                "pilot.reaction_delay_s",
+                p.reaction_delay_s,
+                PILOT_DELAY_RANGE_S.0,
+                PILOT_DELAY_RANGE_S.1,
+            );
             r.non_negative("pilot.speed_dead_band_kt", p.speed_dead_band_kt);
             r.in_range("pilot.display_interval_s", p.display_interval_s, 0.0, 10.0);
         }
@@ -425,6 +439,30 @@ impl Validate for NavScenario {
         ] {
             if let Some(v) = v {
                 r.check(name, &v);
+            }
+        }
+        for (name, v, (min, max)) in [
+            (
+                "random.wind_error_kt",
+                rs.wind_error_kt,
+                WIND_ERROR_RANGE_KT,
+            ),
+            (
+                "random.pilot_delay_s",
+                rs.pilot_delay_s,
+                PILOT_DELAY_RANGE_S,
+            ),
+            ("random.weight_lb", rs.weight_lb, WEIGHT_RANGE_LB),
+        ] {
+            if let Some(v) = v.filter(|v| v.sampler().is_ok()) {
+                let (low, high) = v.likely_range();
+                if v.check_range(min, max).is_err() {
+                    r.push(
+                        name,
+                        format!("likely draws (mean ± 4 sd, or min…max) within {min}…{max}"),
+                        format!("{low}…{high}"),
+                    );
+                }
             }
         }
         for (name, v) in [

@@ -115,14 +115,18 @@ pub struct ClosedLoopSetup {
     pub output_interval_s: f64,
     /// Height above the waypoint altitude at which the autopilot captures and holds it, m.
     pub altitude_capture_m: f64,
-    /// Simulated-time limit, s (the run stops with [`ClosedLoopError::Timeout`]).
-    pub time_limit_s: f64,
+    /// Simulated-time limit, s (the run stops with [`ClosedLoopError::Timeout`]); `None`
+    /// (the default) derives it from the start window
+    /// ([`crate::seed000::closed_loop::run::derived_time_limit_s`]: the later of the ATA and
+    /// the LPTA, plus 20 min).
+    pub time_limit_s: Option<f64>,
 }
 
 impl ClosedLoopSetup {
     /// The seed-000 setup: seed atmosphere (eqs 3-2, 3-4) and gravity, RK4 at 50 Hz with the
     /// eq 3-7 cockpit KIAS, default autopilot, no pilot imperfections, listing controller,
-    /// calm air, no measurement errors, 10-s history, 50-ft altitude capture, limit ATA + 20 min.
+    /// calm air, no measurement errors, 10-s history, 50-ft altitude capture, time limit derived
+    /// from the start window.
     pub fn seed000(
         aircraft: JetTransportSim,
         initial: InitialCondition,
@@ -144,7 +148,7 @@ impl ClosedLoopSetup {
             noise_seed: 0,
             output_interval_s: 10.0,
             altitude_capture_m: ft_to_m(50.0),
-            time_limit_s: waypoint.ata_s.max(0.0) + 1200.0,
+            time_limit_s: None,
             aircraft,
         }
     }
@@ -234,8 +238,10 @@ impl ClosedLoopSetup {
         if !(self.altitude_capture_m.is_finite() && self.altitude_capture_m >= 0.0) {
             return bad("altitude_capture_m", self.altitude_capture_m, ">= 0");
         }
-        if !(self.time_limit_s.is_finite() && self.time_limit_s > 0.0) {
-            return bad("time_limit_s", self.time_limit_s, "> 0");
+        if let Some(limit_s) = self.time_limit_s {
+            if !(limit_s.is_finite() && limit_s > 0.0) {
+                return bad("time_limit_s", limit_s, "> 0");
+            }
         }
         for (field, c) in [
             ("errors.position_m", self.errors.position_m),

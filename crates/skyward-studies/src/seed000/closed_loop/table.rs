@@ -128,25 +128,20 @@ pub fn table_5_3_closed_loop(
             source: Box::new(e),
         };
         let setup = table_5_3_setup(row, options).map_err(wrap)?;
-        let run = run_closed_loop(&setup).map_err(wrap)?;
-        run.outcome.map_err(wrap)?;
-        let a = run.arrival.ok_or_else(|| {
-            wrap(ClosedLoopError::Timeout {
-                limit_s: setup.time_limit_s,
-                distance_to_go_m: f64::NAN,
-            })
-        })?;
+        let run = run_closed_loop(&setup, ()).map_err(wrap)?;
+        let start = run.start;
+        let a = run.arrived().map_err(wrap)?;
         Ok(Table53ClosedLoopRow {
             test: row.test.clone(),
             valid: row.valid,
             distance_nmi: row.distance_nmi,
             initial_altitude_ft: row.initial_altitude_ft,
-            epta_s: run.start.epta_s,
-            lpta_s: run.start.lpta_s,
+            epta_s: start.epta_s,
+            lpta_s: start.lpta_s,
             thesis_epta_s: row.thesis_epta_s,
             thesis_lpta_s: row.thesis_lpta_s,
             ata_s: row.ata_s,
-            feasible_at_start: run.start.feasible,
+            feasible_at_start: start.feasible,
             arrival_error_s: a.arrival_error_s,
             thesis_arrival_error_s: row.thesis_arrival_error_s,
             airspeed_error_kt: m_s_to_kt(a.airspeed_error_m_s),
