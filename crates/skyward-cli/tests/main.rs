@@ -818,6 +818,392 @@ mod nav {
     }
 }
 
+/// Issue 9 items 3–7: runs stream their rows and survive an interrupt; output is bounded; a
+/// late arrival completes; Monte Carlo reports its failures; no false alarm on time.
+mod issue_9 {
+    use super::*;
+    use std::path::PathBuf;
+    use std::time::{Duration, Instant};
+
+    fn tmp(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("skyward-issue9-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    /// A copy of a bundled scenario with replacements, the aircraft by bundled name.
+    fn scenario(from: &str, name: &str, edits: &[(&str, &str)]) -> PathBuf {
+        let mut text = std::fs::read_to_string(from).unwrap().replace(
+            "file = \"../../data/aircraft/b707-320b.toml\"",
+            "file = \"b707-320b\"",
+        );
+        for (a, b) in edits {
+            assert!(text.contains(a), "{from} has no {a:?}");
+            text = text.replace(a, b);
+        }
+        let path = tmp(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    }
+
+    /// Spawns the real binary, waits until `csv` holds a header and a row (the rows stream:
+    /// they are in the file while the run goes on), sends SIGINT and returns (code, stderr).
+    fn interrupt_after_first_rows(args: &[&str], csv: &std::path::Path) -> (Option<i32>, String) {
+        let bin = assert_cmd::cargo::cargo_bin("skyward");
+        let child = std::process::Command::new(bin)
+            .args(args)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let start = Instant::now();
+        loop {
+            let rows = std::fs::read_to_string(csv).map_or(0, |t| t.lines().count());
+            if rows >= 2 && start.elapsed() >= Duration::from_secs(1) {
+                break;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(30),
+                "no streamed rows in {} after 30 s",
+                csv.display()
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let status = std::process::Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let out = child.wait_with_output().unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    }
+
+    fn assert_complete_csv(csv: &std::path::Path, header_starts: &str, columns: usize) -> usize {
+        let text = std::fs::read_to_string(csv).unwrap();
+        assert!(text.ends_with('\n'), "last line incomplete");
+        let lines: Vec<&str> = text.lines().collect();
+        assert!(lines[0].starts_with(header_starts), "{}", lines[0]);
+        assert!(lines.len() >= 2, "no row");
+        for l in &lines {
+            assert_eq!(l.split(',').count(), columns, "{l}");
+        }
+        for c in lines.last().unwrap().split(',') {
+            assert!(c.parse::<f64>().unwrap().is_finite());
+        }
+        lines.len() - 1
+    }
+
+    #[test]
+    fn regress_issue_9_sigint_keeps_the_fly_rows_and_exits_130() {
+        // 10^6 s of level cruise (50 million steps): far longer than the test waits.
+        let path = scenario(
+            "../../examples/b707/cruise-descent.toml",
+            "long.toml",
+            &[
+                ("duration_s = 600.0", "duration_s = 1000000.0"),
+                ("vertical_speed_fpm = -2000.0", "altitude_ft = 35000.0"),
+            ],
+        );
+        let csv = tmp("long.csv");
+        std::fs::write(&csv, "what the file held before\n").unwrap();
+        let (code, stderr) = interrupt_after_first_rows(
+            &[
+                "b707",
+                "fly",
+                path.to_str().unwrap(),
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+            &csv,
+        );
+        assert_eq!(code, Some(130), "{stderr}");
+        let rows = assert_complete_csv(&csv, "time_s,north_m,east_m,altitude_ft", 18);
+        assert!(
+            stderr.contains("interrupted at t = ")
+                && stderr.contains("of 1000000 s")
+                && stderr.contains(&format!("({rows} rows kept in {})", csv.display())),
+            "{stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+
+    #[test]
+    fn regress_issue_9_sigint_keeps_the_nav_rows_and_exits_130() {
+        // Test 1A at 1000 nmi with a 1-ms step: about 7 million steps.
+        let path = scenario(
+            "../../examples/nav/test-1a.toml",
+            "slow-nav.toml",
+            &[
+                ("distance_nmi = 125.4", "distance_nmi = 1000.0"),
+                ("output_interval_s = 10.0", "output_interval_s = 1.0"),
+                ("[controller]", "[sim]\ndt_s = 0.001\n\n[controller]"),
+            ],
+        );
+        let csv = tmp("slow-nav.csv");
+        let (code, stderr) = interrupt_after_first_rows(
+            &[
+                "nav",
+                "run",
+                path.to_str().unwrap(),
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+            &csv,
+        );
+        assert_eq!(code, Some(130), "{stderr}");
+        let rows = assert_complete_csv(&csv, "time_s,distance_to_go_nmi", 22);
+        assert!(
+            stderr.contains("interrupted at t = ")
+                && stderr.contains("nmi before the waypoint")
+                && stderr.contains(&format!("({rows} history rows kept in")),
+            "{stderr}"
+        );
+    }
+
+    #[test]
+    fn regress_issue_9_a_run_that_fails_keeps_its_rows() {
+        // Descending at 3,000 ft/min from 3,000 ft: ground contact after about a minute.
+        let path = scenario(
+            "../../examples/b707/cruise-descent.toml",
+            "crash.toml",
+            &[
+                (
+                    "altitude_ft = 35000.0\nmach = 0.78",
+                    "altitude_ft = 3000.0\ncas_kt = 250.0",
+                ),
+                (
+                    "vertical_speed_fpm = -2000.0",
+                    "vertical_speed_fpm = -3000.0",
+                ),
+            ],
+        );
+        let csv = tmp("crash.csv");
+        let (_, stderr) = run(
+            &[
+                "b707",
+                "fly",
+                path.to_str().unwrap(),
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+            1,
+        );
+        let rows = assert_complete_csv(&csv, "time_s,", 18);
+        assert!(rows > 10 && stderr.contains("ground contact"), "{stderr}");
+        assert!(
+            stderr.contains(&format!("the {rows} samples before it were kept")),
+            "{stderr}"
+        );
+    }
+
+    #[test]
+    fn regress_issue_9_output_over_ten_million_rows_is_refused_before_the_run() {
+        // dt_s = output_interval_s = 0.0001 over 10^6 s: 10^10 rows (the 1.4 TB allocation).
+        let path = scenario(
+            "../../examples/b707/cruise-descent.toml",
+            "huge.toml",
+            &[
+                ("duration_s = 600.0", "duration_s = 1000000.0"),
+                ("dt_s = 0.02", "dt_s = 0.0001"),
+                ("output_interval_s = 1.0", "output_interval_s = 0.0001"),
+            ],
+        );
+        let start = Instant::now();
+        let (_, stderr) = run(&["b707", "fly", path.to_str().unwrap()], 2);
+        assert!(start.elapsed() < Duration::from_secs(10));
+        assert!(
+            stderr.contains("huge.toml")
+                && stderr.contains("output_interval_s")
+                && stderr.contains("10000000"),
+            "{stderr}"
+        );
+        // nav run: a 1-ms history over a 10^6-s limit is refused too, naming the field.
+        let path = scenario(
+            "../../examples/nav/test-1a.toml",
+            "huge-nav.toml",
+            &[(
+                "output_interval_s = 10.0",
+                "output_interval_s = 0.001\ntime_limit_s = 1000000.0",
+            )],
+        );
+        let (_, stderr) = run(&["nav", "run", path.to_str().unwrap()], 2);
+        assert!(stderr.contains("output_interval_s"), "{stderr}");
+    }
+
+    #[test]
+    fn regress_issue_9_late_arrival_completes_and_says_so() {
+        let path = scenario(
+            "../../examples/nav/test-1a.toml",
+            "late.toml",
+            &[("distance_nmi = 125.4", "distance_nmi = 400.0")],
+        );
+        let v = json(&["nav", "run", path.to_str().unwrap(), "--json"]);
+        assert_eq!(v["completed"], true, "{v}");
+        assert_eq!(v["feasible"], false);
+        assert_eq!(v["arrival_on_time"], false);
+        // Flown at the fastest schedule: late by about EPTA − ATA.
+        let late = v["arrival_error_s"].as_f64().unwrap();
+        let expected = v["epta_s"].as_f64().unwrap() - 1320.0;
+        assert!(
+            late > 2520.0 - 1320.0 && (late - expected).abs() < 0.05 * expected,
+            "{v}"
+        );
+        let (stdout, _) = run(&["nav", "run", path.to_str().unwrap()], 0);
+        assert!(
+            stdout.contains("s late: the ATA was not achievable at the start"),
+            "{stdout}"
+        );
+    }
+
+    #[test]
+    fn regress_issue_9_on_time_is_not_a_false_alarm() {
+        let (stdout, _) = run(&["nav", "run", "../../examples/nav/test-1a.toml"], 0);
+        assert!(stdout.contains("error +0.000 s"), "{stdout}");
+        assert!(!stdout.contains("NOT achievable"), "{stdout}");
+        let v = json(&["nav", "run", "../../examples/nav/test-1a.toml", "--json"]);
+        assert_eq!(v["became_infeasible_at_s"], Value::Null);
+        assert_eq!(v["arrival_on_time"], true);
+        // The raw controller figure is unchanged: 2.4 ms at the last cycle.
+        assert!(v["last_predicted_miss_s"].as_f64().unwrap() < 0.01);
+        let (stdout, _) = run(&["demo", "--out", tmp("demo").to_str().unwrap()], 0);
+        assert!(!stdout.contains("NOT achievable"), "{stdout}");
+    }
+
+    const MC: &str = "../../examples/nav/monte-carlo.toml";
+
+    #[test]
+    fn regress_issue_9_short_random_forms_give_the_same_batch() {
+        let short = scenario(
+            MC,
+            "short.toml",
+            &[
+                ("{ distribution = \"normal\", sd = 10.0 }", "{ sd = 10.0 }"),
+                (
+                    "{ distribution = \"uniform\", min = 0.5, max = 1.5 }",
+                    "{ min = 0.5, max = 1.5 }",
+                ),
+                (
+                    "{ distribution = \"normal\", mean = 225000.0, sd = 10000.0 }",
+                    "{ mean = 225000.0, sd = 10000.0 }",
+                ),
+            ],
+        );
+        let args = |p: &str| -> Vec<String> {
+            ["nav", "batch", p, "--runs", "4", "--seed", "7", "--json"]
+                .map(String::from)
+                .to_vec()
+        };
+        let a: Vec<String> = args(MC);
+        let b: Vec<String> = args(short.to_str().unwrap());
+        let a = json(&a.iter().map(String::as_str).collect::<Vec<_>>());
+        let b = json(&b.iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(a, b);
+        // Unknown or mixed fields in the inline tables are refused with file:line and field.
+        for (name, edit, needle) in [
+            ("stdev.toml", "{ sd = 10.0, stdev = 1.0 }", "stdev"),
+            ("mixed.toml", "{ sd = 10.0, max = 1.0 }", "max"),
+        ] {
+            let p = scenario(
+                MC,
+                name,
+                &[("{ distribution = \"normal\", sd = 10.0 }", edit)],
+            );
+            let (_, stderr) = run(&["nav", "batch", p.to_str().unwrap()], 2);
+            assert!(
+                stderr.contains(&format!("{name}:")) && stderr.contains(needle),
+                "{stderr}"
+            );
+        }
+    }
+
+    #[test]
+    fn regress_issue_9_draws_likely_outside_their_range_are_refused() {
+        for (name, from, to, field) in [
+            (
+                "heavy.toml",
+                "{ distribution = \"normal\", mean = 225000.0, sd = 10000.0 }",
+                "{ mean = 225000.0, sd = 60000.0 }",
+                "random.weight_lb",
+            ),
+            (
+                "delay.toml",
+                "{ distribution = \"uniform\", min = 0.5, max = 1.5 }",
+                "{ mean = 1.0, sd = 1.0 }",
+                "random.pilot_delay_s",
+            ),
+        ] {
+            let p = scenario(MC, name, &[(from, to)]);
+            let (_, stderr) = run(&["nav", "batch", p.to_str().unwrap(), "--runs", "2"], 2);
+            assert!(
+                stderr.contains(field) && stderr.contains("likely"),
+                "{stderr}"
+            );
+        }
+    }
+
+    #[test]
+    fn regress_issue_9_failed_runs_are_counted_grouped_and_replayable() {
+        // A 100-s limit: no run reaches the fix.
+        let p = scenario(
+            MC,
+            "timeout.toml",
+            &[(
+                "output_interval_s = 30.0",
+                "output_interval_s = 30.0\ntime_limit_s = 100.0",
+            )],
+        );
+        let path = p.to_str().unwrap();
+        let (stdout, stderr) = run(
+            &["nav", "batch", path, "--runs", "3", "--seed", "7", "--json"],
+            1,
+        );
+        let v: Value = serde_json::from_str(&stdout).unwrap();
+        assert_eq!(v["requested_runs"], 3);
+        assert_eq!(v["completed_runs"], 0);
+        assert_eq!(v["runs"], 0);
+        assert_eq!(v["failed_runs"], 3);
+        assert_eq!(v["mean_error_s"], Value::Null);
+        let f = v["failures"].as_array().unwrap();
+        assert_eq!(f.len(), 1, "{v}");
+        assert_eq!(f[0]["runs"], serde_json::json!([0, 1, 2]));
+        assert!(
+            f[0]["reason"]
+                .as_str()
+                .unwrap()
+                .contains("not passed within … s"),
+            "{v}"
+        );
+        assert!(stderr.contains("3 of 3 runs failed"), "{stderr}");
+        let (stdout, _) = run(&["nav", "batch", path, "--runs", "3", "--seed", "7"], 1);
+        assert!(
+            stdout.contains("failed, 3 runs: ") && stdout.contains("(runs 0, 1, 2;"),
+            "{stdout}"
+        );
+        assert!(stdout.contains("--replay 0"), "{stdout}");
+        // Replaying run 1 alone: its draws, and the same failure.
+        let (stdout, stderr) = run(
+            &[
+                "nav", "batch", path, "--seed", "7", "--replay", "1", "--json",
+            ],
+            1,
+        );
+        let r: Value = serde_json::from_str(&stdout).unwrap();
+        assert_eq!(r["run"], 1);
+        assert!(r["inputs"]["weight_lb"].as_f64().is_some(), "{r}");
+        assert!(
+            stderr.contains("run 1: the waypoint was not passed within 100 s"),
+            "{stderr}"
+        );
+        // The successful replay of a normal batch's run gives that run's arrival, bit for bit.
+        let whole = json(&["nav", "batch", MC, "--runs", "1", "--seed", "7", "--json"]);
+        let one = json(&["nav", "batch", MC, "--seed", "7", "--replay", "0", "--json"]);
+        assert_eq!(whole["mean_error_s"], one["arrival_error_s"]);
+    }
+}
+
 #[test]
 fn architecture_lists_every_workspace_crate() {
     let manifest = std::fs::read_to_string("../../Cargo.toml").unwrap();
@@ -840,7 +1226,9 @@ fn architecture_lists_every_workspace_crate() {
 /// unchanged, bit for bit. The fixtures under `tests/fixtures/figures-before-issue-8/` were
 /// written by the landed binary before the change (commit 963526c) with the arguments below.
 /// A fixture's keys (JSON) and columns (CSV) must be present with the same value; outputs may
-/// gain keys or columns (issue 9 adds failure counts to the batch summary).
+/// gain keys or columns (issue 9 adds failure counts to the batch summary). One value was
+/// changed on purpose, by issue 9 item 7: test 1A's `became_infeasible_*` keys are `null`
+/// (a 2.4-ms predicted miss is on time; see VALIDATION.md).
 mod figures_unchanged {
     use super::*;
     use std::path::PathBuf;

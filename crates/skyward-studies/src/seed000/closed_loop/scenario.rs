@@ -5,6 +5,7 @@
 //!
 //! ```toml
 //! output_interval_s = 10.0              # history interval (default 10 s)
+//! time_limit_s = 3000.0                 # optional (default: max(ATA, LPTA at start) + 1200 s)
 //! [aircraft]  file = "b707-320b"        # bundled name, or a path relative to this file
 //!             weight_lb = 225000.0      # optional (default: the file's)
 //! [initial]   altitude_ft = 35000.0, tas_kt = 476.4 (exactly one of mach | cas_kt | tas_kt),
@@ -66,6 +67,10 @@ pub struct NavScenario {
     /// Height above the waypoint altitude where the altitude is captured, ft (default 50).
     #[serde(default = "default_capture_ft")]
     pub altitude_capture_ft: f64,
+    /// Simulated-time limit of a run, s (default: the later of the ATA and the start
+    /// window's LPTA, plus 20 min; a run that has not passed the waypoint by then fails).
+    #[serde(default)]
+    pub time_limit_s: Option<f64>,
     /// `[aircraft]`.
     pub aircraft: AircraftSection,
     /// `[initial]`.
@@ -316,6 +321,9 @@ fn layers_problems(report: &mut ValidationReport, field: &str, layers: &[LayerSe
 impl Validate for NavScenario {
     fn validate(&self, r: &mut ValidationReport) {
         r.in_range("output_interval_s", self.output_interval_s, 1e-3, 1e4);
+        if let Some(t) = self.time_limit_s {
+            r.in_range("time_limit_s", t, 1.0, 1e6);
+        }
         r.in_range(
             "altitude_capture_ft",
             self.altitude_capture_ft,
@@ -596,6 +604,7 @@ impl NavScenario {
         };
         s.noise_seed = e.seed;
         s.output_interval_s = self.output_interval_s;
+        s.time_limit_s = self.time_limit_s;
         s.altitude_capture_m = ft_to_m(self.altitude_capture_ft);
         Ok(s)
     }
