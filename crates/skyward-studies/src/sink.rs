@@ -111,7 +111,7 @@ mod tests {
         assert_eq!(through(&mut s), (ControlFlow::Continue(()), false));
         assert_eq!(through(&mut s), (ControlFlow::Break(()), false));
         s.0 = 6;
-        assert_eq!(through(&mut s).1, true);
+        assert!(through(&mut s).1);
         assert_eq!(().sample(&3u8), ControlFlow::Continue(()));
     }
 
