@@ -9,7 +9,7 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
-use crate::error::CliError;
+use crate::error::{CliError, RunError};
 
 /// The interrupt flag of this process, set by the signal handler.
 #[derive(Debug, Clone)]
@@ -20,13 +20,12 @@ impl Interrupt {
     /// `termination` feature) and returns its flag.
     ///
     /// # Errors
-    /// [`CliError::RunFailed`] if a handler cannot be installed.
+    /// [`RunError::SignalHandler`] (exit 1) if a handler cannot be installed.
     pub fn install() -> Result<Self, CliError> {
         let flag = Arc::new(AtomicBool::new(false));
         let set = Arc::clone(&flag);
-        ctrlc::set_handler(move || set.store(true, Ordering::Relaxed)).map_err(|e| {
-            CliError::RunFailed(format!("cannot install the interrupt handler: {e}"))
-        })?;
+        ctrlc::set_handler(move || set.store(true, Ordering::Relaxed))
+            .map_err(|e| CliError::from(RunError::SignalHandler(e)))?;
         Ok(Interrupt(flag))
     }
 

@@ -19,7 +19,7 @@ use std::time::{Duration, Instant};
 
 use skyward_studies::sink::Sink;
 
-use super::{output_error, CsvWriter};
+use super::{output_error, Columns, RecordCsv};
 use crate::error::CliError;
 use crate::interrupt::Interrupt;
 
@@ -45,29 +45,27 @@ pub fn probe_output_file(path: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Streams samples of type `S` as CSV rows of `N` columns; see the module docs.
-pub struct CsvStream<'a, S, const N: usize> {
+/// Streams records of type `S` as CSV rows of `columns`; see the module docs.
+pub struct CsvStream<S: 'static> {
     path: Option<PathBuf>,
-    columns: &'a [&'a str; N],
-    row: fn(&S) -> [f64; N],
-    writer: Option<CsvWriter>,
+    columns: Columns<S>,
+    writer: Option<RecordCsv<S>>,
     interrupt: Interrupt,
     error: Option<CliError>,
     last_flush: Instant,
     kept: Option<Vec<S>>,
 }
 
-impl<'a, S: Clone, const N: usize> CsvStream<'a, S, N> {
-    /// A stream to `path` (`None`: no file; the interrupt still stops the run), with
-    /// `columns` and the function that turns a sample into a row. `path` is probed now
-    /// ([`probe_output_file`]); a bad path is a bad `--csv` argument (exit 2).
+impl<S: Clone + 'static> CsvStream<S> {
+    /// A stream to `path` (`None`: no file; the interrupt still stops the run) of `columns`.
+    /// `path` is probed now ([`probe_output_file`]); a bad path is a bad `--csv` argument
+    /// (exit 2).
     ///
     /// # Errors
     /// [`CliError::BadArgument`] for `--csv`.
     pub fn new(
         path: Option<&Path>,
-        columns: &'a [&'a str; N],
-        row: fn(&S) -> [f64; N],
+        columns: Columns<S>,
         interrupt: Interrupt,
     ) -> Result<Self, CliError> {
         if let Some(p) = path {
@@ -76,7 +74,6 @@ impl<'a, S: Clone, const N: usize> CsvStream<'a, S, N> {
         Ok(CsvStream {
             path: path.map(Path::to_path_buf),
             columns,
-            row,
             writer: None,
             interrupt,
             error: None,
@@ -85,7 +82,7 @@ impl<'a, S: Clone, const N: usize> CsvStream<'a, S, N> {
         })
     }
 
-    /// Also keep every sample in memory (for plots).
+    /// Also keep every record in memory (for plots).
     pub fn keep_samples(mut self) -> Self {
         self.kept = Some(Vec::new());
         self
@@ -101,10 +98,10 @@ impl<'a, S: Clone, const N: usize> CsvStream<'a, S, N> {
             return Ok(());
         };
         if self.writer.is_none() {
-            self.writer = Some(CsvWriter::new(path, self.columns)?);
+            self.writer = Some(RecordCsv::create(path, self.columns)?);
         }
         if let Some(w) = self.writer.as_mut() {
-            w.row(&(self.row)(sample))?;
+            w.record(sample)?;
             if self.last_flush.elapsed() >= FLUSH_INTERVAL {
                 w.flush()?;
                 self.last_flush = Instant::now();
@@ -113,7 +110,7 @@ impl<'a, S: Clone, const N: usize> CsvStream<'a, S, N> {
         Ok(())
     }
 
-    /// Flushes and closes the file: the rows written and the samples kept, or the first
+    /// Flushes and closes the file: the rows written and the records kept, or the first
     /// write error.
     ///
     /// # Errors
@@ -134,7 +131,7 @@ impl<'a, S: Clone, const N: usize> CsvStream<'a, S, N> {
     }
 }
 
-impl<S: Clone, const N: usize> Sink<S> for CsvStream<'_, S, N> {
+impl<S: Clone + 'static> Sink<S> for CsvStream<S> {
     fn sample(&mut self, sample: &S) -> ControlFlow<()> {
         if let Some(k) = self.kept.as_mut() {
             k.push(sample.clone());
@@ -158,19 +155,17 @@ mod tests {
     use super::*;
     use crate::writers::test_dir;
 
-    fn row(x: &f64) -> [f64; 2] {
-        [*x, 2.0 * x]
-    }
+    const COLUMNS: Columns<f64> = &[("a_m", |x| *x), ("b_m", |x| 2.0 * x)];
 
     #[test]
     fn an_existing_file_survives_until_the_first_row() {
         let dir = test_dir("stream");
         let path = dir.join("out.csv");
         std::fs::write(&path, "old contents\n").unwrap();
-        let s = CsvStream::new(Some(&path), &["a_m", "b_m"], row, Interrupt::never()).unwrap();
+        let s = CsvStream::new(Some(&path), COLUMNS, Interrupt::never()).unwrap();
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "old contents\n");
         drop(s);
-        let mut s = CsvStream::new(Some(&path), &["a_m", "b_m"], row, Interrupt::never())
+        let mut s = CsvStream::new(Some(&path), COLUMNS, Interrupt::never())
             .unwrap()
             .keep_samples();
         assert!(s.sample(&1.5).is_continue());
@@ -179,7 +174,7 @@ mod tests {
         assert_eq!(std::fs::read_to_string(&path).unwrap(), "a_m,b_m\n1.5,3\n");
         // A path that did not exist is not left behind by the probe.
         let fresh = dir.join("fresh.csv");
-        drop(CsvStream::new(Some(&fresh), &["a_m", "b_m"], row, Interrupt::never()).unwrap());
+        drop(CsvStream::new(Some(&fresh), COLUMNS, Interrupt::never()).unwrap());
         assert!(!fresh.exists());
         std::fs::remove_dir_all(dir).unwrap();
     }
@@ -189,8 +184,7 @@ mod tests {
         let dir = test_dir("stream-bad");
         let e = CsvStream::new(
             Some(&dir.join("no/such/dir.csv")),
-            &["a_m", "b_m"],
-            row,
+            COLUMNS,
             Interrupt::never(),
         )
         .err()
@@ -199,7 +193,7 @@ mod tests {
         assert!(e.to_string().contains("--csv"), "{e}");
         // A non-finite value cannot be written: the sink stops the run and keeps the error.
         let path = dir.join("nan.csv");
-        let mut s = CsvStream::new(Some(&path), &["a_m", "b_m"], row, Interrupt::never()).unwrap();
+        let mut s = CsvStream::new(Some(&path), COLUMNS, Interrupt::never()).unwrap();
         assert!(s.sample(&1.0).is_continue());
         assert!(s.sample(&f64::NAN).is_break());
         assert!(s.finish().is_err());
