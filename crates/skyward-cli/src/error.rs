@@ -10,6 +10,8 @@ use skyward_sim::SimError;
 use skyward_studies::seed000::closed_loop::ClosedLoopError;
 use thiserror::Error;
 
+use crate::format::num;
+
 /// Everything a command can fail with. [`CliError::exit_code`] maps bad input to 2 and failed
 /// runs to 1; [`CliError::is_broken_pipe`] marks a closed stdout, which `main` ends quietly
 /// with exit 0 (as ripgrep does: `skyward atmos --table … | head -1`).
@@ -77,6 +79,19 @@ pub enum RunError {
         index: usize,
         /// Why.
         source: Box<ClosedLoopError>,
+    },
+    /// V_max: the max-thrust trim failed for another reason than a lack of thrust (issue 9
+    /// item 12), reported in the user's units with the flag to change.
+    #[error("no level-flight maximum speed at {} ft for a weight of {} lb: the max-thrust trim at Mach {mach:.2} fails ({source}); the weight (--weight-lb) is outside what the model can trim at this altitude", num(*alt_ft), num(*weight_lb))]
+    MaxSpeedWeight {
+        /// Altitude as given, ft.
+        alt_ft: f64,
+        /// Weight as given (or the file's), lb.
+        weight_lb: f64,
+        /// Mach of the failing trim.
+        mach: f64,
+        /// The trim failure.
+        source: Box<skyward_sim::TrimFailure>,
     },
     /// A report could not be serialised as JSON.
     #[error("JSON: {0}")]

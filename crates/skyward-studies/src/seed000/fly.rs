@@ -376,14 +376,22 @@ pub fn fly<M: AircraftModel + Clone, K: Sink<Sample>>(
         outcome: Ok(RunEnd::Completed),
     };
     for i in 0..=steps {
-        let m = match flight.sim.measurements() {
+        // One measurement per step, feeding both the sample and the autopilot: the full set
+        // when a sample is taken, else the autopilot's lean set (the same control values).
+        let sampled = i % every == 0;
+        let measured = if sampled {
+            flight.sim.measurements()
+        } else {
+            flight.sim.control_measurements()
+        };
+        let m = match measured {
             Ok(m) => m,
             Err(e) => {
                 run.outcome = Err(e);
                 break;
             }
         };
-        if i % every == 0 {
+        if sampled {
             let c = flight.sim.applied_controls;
             let s = Sample {
                 t_s: m.t_s,
@@ -427,7 +435,7 @@ pub fn fly<M: AircraftModel + Clone, K: Sink<Sample>>(
             run.outcome = Ok(RunEnd::Stopped { t_s: m.t_s });
             break;
         }
-        if let Err(e) = flight.step(&targets) {
+        if let Err(e) = flight.step_measured(&m, &targets) {
             run.outcome = Err(e);
             break;
         }
