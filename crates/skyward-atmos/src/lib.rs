@@ -20,6 +20,7 @@
 //! | eq 3-6 exact CAS–Mach, §6.3 | [`airspeed::mach_from_cas`], [`airspeed::cas_from_mach`] |
 //! | listing MIMAS (TAS limit lines, §7.2) | [`SpeedLimits`] |
 //! | eq 3-7 linear CAS–Mach (M2IAS) | [`seed000::seed000_cas_from_mach_linear`] |
+//! | cockpit CAS ↔ Mach choice (eq 3-6 or eq 3-7) | [`AirspeedLaw`] |
 //! | FOURD S63WP linear IAS→Mach | [`seed000::seed000_nav_mach_from_ias_linear`] |
 //!
 //! ```
@@ -35,6 +36,7 @@
 #![warn(missing_docs)]
 
 pub mod airspeed;
+pub mod airspeed_law;
 mod error;
 mod model;
 pub mod seed000;
@@ -42,6 +44,7 @@ pub mod speed_limits;
 pub mod us1976;
 
 pub use airspeed::Airspeeds;
+pub use airspeed_law::AirspeedLaw;
 pub use error::AtmosError;
 pub use model::AtmosphereModel;
 pub use speed_limits::SpeedLimits;

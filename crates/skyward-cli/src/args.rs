@@ -2,7 +2,7 @@
 //! in each command, which reports the offending flag.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use skyward_core::integrator::IntegratorKind;
+use skyward_sim::StepScheme;
 
 /// Skyward: aircraft flight simulation and analysis.
 ///
@@ -74,23 +74,25 @@ pub enum AtmosphereArg {
 }
 
 /// Which integrator a 707 run uses (`b707 … --integrator`), mapped onto
-/// [`IntegratorKind`] (a foreign type cannot derive clap's `ValueEnum` here).
+/// [`StepScheme`] (a foreign type cannot derive clap's `ValueEnum` here). `ab2` is the seed
+/// scheme ([`StepScheme::Seed000`]; `seed000` is accepted too).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum IntegratorArg {
     /// Classical Runge–Kutta, 4th order.
     Rk4,
     /// Seed 000: AB2 on accelerations, rectangular on positions.
+    #[value(alias = "seed000")]
     Ab2,
     /// Forward Euler.
     Euler,
 }
 
-impl From<IntegratorArg> for IntegratorKind {
+impl From<IntegratorArg> for StepScheme {
     fn from(arg: IntegratorArg) -> Self {
         match arg {
-            IntegratorArg::Rk4 => IntegratorKind::Rk4,
-            IntegratorArg::Ab2 => IntegratorKind::Ab2,
-            IntegratorArg::Euler => IntegratorKind::Euler,
+            IntegratorArg::Rk4 => StepScheme::Rk4,
+            IntegratorArg::Ab2 => StepScheme::Seed000,
+            IntegratorArg::Euler => StepScheme::Euler,
         }
     }
 }

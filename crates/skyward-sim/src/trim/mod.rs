@@ -24,9 +24,11 @@ pub use request::{TrimRequest, TrimResult, TrimSpeed, TrimThrust, TrimTurn};
 
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::AircraftModel;
+use crate::model::FlightEnvelope;
+use crate::models::jet_transport::TransportModel;
 use crate::rigid_body::MassProperties;
-use crate::step::{air_at, evaluate, DerivativeContext, SimSettings};
+use crate::six_dof::{evaluate, DerivativeContext};
+use crate::step::{air_at, SimSettings};
 use six_dof::{Effort, Problem, Slots, TOLERANCE};
 
 /// Trims `model` at the requested condition (see the module docs).
@@ -37,7 +39,7 @@ use six_dof::{Effort, Problem, Slots, TOLERANCE};
 /// residual −0.31 m/s² remains; …"); atmosphere errors for altitudes out of range;
 /// [`SimError::Solve`] when the model's limits give an unusable interval (e.g. an α range with
 /// min > max).
-pub fn trim<M: AircraftModel>(
+pub fn trim<M: TransportModel>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -81,7 +83,7 @@ pub fn trim<M: AircraftModel>(
         tas_m_s,
         effort,
         fixed_throttle,
-        spoiler_max_rad: model.spoiler_limit_rad(cas_m_s),
+        spoiler_max_rad: model.envelope().speed_brake_max_rad(cas_m_s),
         lateral: req.turn != TrimTurn::WingsLevel,
         g: env.gravity_m_s2,
     };
@@ -144,7 +146,7 @@ pub fn trim<M: AircraftModel>(
         elevator_rad: b.controls.elevator_rad,
         throttle_norm: b.controls.throttle_norm,
         spoiler_rad: b.controls.spoiler_rad,
-        thrust_n: e.loads.thrust_n,
+        thrust_n: e.loads.thrust_force_body_n.x,
         drag_n: e.loads.drag_n,
         lift_n: e.loads.lift_n,
         tas_m_s,
@@ -161,8 +163,8 @@ pub fn trim<M: AircraftModel>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::b707::JetTransportSim;
     use crate::environment::G_SEED000_M_S2;
+    use crate::models::jet_transport::JetTransportSim;
     use skyward_core::units::{ft_to_m, kt_to_m_s};
 
     fn check(req: TrimRequest) -> TrimResult {
@@ -247,7 +249,7 @@ mod tests {
     fn regress_issue_9_reversed_alpha_range_is_an_error_not_a_panic() {
         let mut ac = JetTransportSim::b707_320b().unwrap();
         ac.aircraft.aero.lift.incidence_rad = 30f64.to_radians();
-        let (lo, hi) = ac.alpha_range_rad();
+        let (lo, hi) = crate::AircraftModel::envelope(&ac).alpha_range_rad();
         assert!(lo > hi, "{lo} {hi}");
         let req = TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0);
         let err = trim(&ac, &Environment::seed000(), &SimSettings::seed000(), &req).unwrap_err();

@@ -1,6 +1,6 @@
 //! What a trim is asked for ([`TrimRequest`]) and what it returns ([`TrimResult`]).
 
-use crate::model::Controls;
+use crate::models::jet_transport::Controls;
 use crate::state::AircraftState;
 
 /// Airspeed of a trim point.
@@ -8,7 +8,7 @@ use crate::state::AircraftState;
 pub enum TrimSpeed {
     /// True airspeed, m/s.
     Tas(f64),
-    /// Calibrated airspeed, m/s (per the settings' [`AirspeedLaw`](crate::step::AirspeedLaw)).
+    /// Calibrated airspeed, m/s (per the settings' [`AirspeedLaw`](crate::AirspeedLaw)).
     Cas(f64),
     /// Mach number.
     Mach(f64),

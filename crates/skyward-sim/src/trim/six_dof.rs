@@ -16,9 +16,10 @@ use skyward_core::solve::Unknown;
 use super::failure::{LimitedControl, TrimControl};
 use super::request::{TrimRequest, TrimTurn};
 use crate::error::SimError;
-use crate::model::{AircraftModel, Controls};
+use crate::model::FlightEnvelope;
+use crate::models::jet_transport::{Controls, TransportModel};
+use crate::six_dof::{evaluate, DerivativeContext};
 use crate::state::AircraftState;
-use crate::step::{evaluate, DerivativeContext};
 
 /// Residual tolerance: 1e-9 g on forces, 1e-9 rad/s² on moments.
 pub(super) const TOLERANCE: f64 = 1e-9;
@@ -66,7 +67,7 @@ pub(super) struct Solved {
     pub limited: Option<LimitedControl>,
 }
 
-pub(super) struct Problem<'a, M: AircraftModel> {
+pub(super) struct Problem<'a, M: TransportModel> {
     pub ctx: DerivativeContext<'a, M>,
     pub req: &'a TrimRequest,
     /// True airspeed, m/s.
@@ -82,11 +83,11 @@ pub(super) struct Problem<'a, M: AircraftModel> {
     pub g: f64,
 }
 
-impl<M: AircraftModel> Problem<'_, M> {
+impl<M: TransportModel> Problem<'_, M> {
     /// Every unknown with its name and bounds (unchecked here: the solver checks them).
     fn unknowns(&self) -> [Unknown; 6] {
         let l = self.ctx.model.control_limits();
-        let (amin, amax) = self.ctx.model.alpha_range_rad();
+        let (amin, amax) = self.ctx.model.envelope().alpha_range_rad();
         let effort = match self.effort {
             Effort::Throttle => Unknown::new("throttle_norm", 0.0, 1.0),
             Effort::Spoiler => Unknown::new("spoiler_rad", 0.0, self.spoiler_max_rad),

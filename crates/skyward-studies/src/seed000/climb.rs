@@ -11,10 +11,12 @@ use skyward_core::units::{ft_to_m, kt_to_m_s};
 
 use crate::seed000::crossing_time;
 use skyward_sim::auto_flight::AutoFlight;
-use skyward_sim::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
+use skyward_sim::control::autopilot::{
+    AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget,
+};
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
-use skyward_sim::model::AircraftModel;
+use skyward_sim::models::jet_transport::TransportModel;
 use skyward_sim::step::SimSettings;
 use skyward_sim::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
 
@@ -100,7 +102,7 @@ pub struct ClimbMark {
 ///
 /// # Errors
 /// Trim or simulation errors; [`SimError::RunTimeout`] after 3,600 s.
-pub fn max_thrust_climb<M: AircraftModel + Clone>(
+pub fn max_thrust_climb<M: TransportModel + Clone>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -141,7 +143,7 @@ pub fn max_thrust_climb<M: AircraftModel + Clone>(
             vertical,
             heading_rad: 0.0,
         })?;
-        distance_m += m.ground_speed_m_s * flight.sim.settings.dt_s;
+        distance_m += m.ground_speed_m_s * flight.sim.settings().dt_s;
         let h = flight.sim.state.altitude_m();
         let t1 = flight.sim.t_s;
         if next == 0 && schedule.marks_m[0] <= schedule.start_altitude_m {

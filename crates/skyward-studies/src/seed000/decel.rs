@@ -5,10 +5,12 @@ use skyward_core::units::{ft_to_m, kt_to_m_s};
 
 use crate::seed000::crossing_time;
 use skyward_sim::auto_flight::AutoFlight;
-use skyward_sim::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
+use skyward_sim::control::autopilot::{
+    AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget,
+};
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
-use skyward_sim::model::AircraftModel;
+use skyward_sim::models::jet_transport::TransportModel;
 use skyward_sim::step::SimSettings;
 use skyward_sim::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
 
@@ -82,7 +84,7 @@ fn parse_table_5_1(text: &str) -> Result<Vec<DecelCase>, SimError> {
 /// # Errors
 /// Trim or simulation errors; [`SimError::RunTimeout`] if the last breakpoint is not reached
 /// within 900 s.
-pub fn level_idle_deceleration<M: AircraftModel + Clone>(
+pub fn level_idle_deceleration<M: TransportModel + Clone>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -138,7 +140,7 @@ pub fn level_idle_deceleration<M: AircraftModel + Clone>(
 ///
 /// # Errors
 /// The first failing row's error.
-pub fn table_5_1<M: AircraftModel + Clone>(
+pub fn table_5_1<M: TransportModel + Clone>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,

@@ -5,16 +5,17 @@ use std::path::Path;
 use serde::Deserialize;
 use skyward_aircraft::{Validate, ValidationReport};
 use skyward_atmos::AtmosphereModel;
-use skyward_core::integrator::IntegratorKind;
 use skyward_core::units::{deg_to_rad, ft_min_to_m_s, ft_to_m, kt_to_m_s};
 
 use skyward_sim::auto_flight::AutoFlight;
-use skyward_sim::autopilot::{AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget};
-use skyward_sim::b707::JetTransportSim;
+use skyward_sim::control::autopilot::{
+    AutopilotGains, AutopilotTargets, SpeedTarget, VerticalTarget,
+};
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
-use skyward_sim::model::AircraftModel;
-use skyward_sim::step::SimSettings;
+use skyward_sim::models::jet_transport::JetTransportSim;
+use skyward_sim::models::jet_transport::TransportModel;
+use skyward_sim::step::{SimSettings, StepScheme};
 use skyward_sim::trim::{trim, TrimRequest, TrimSpeed};
 
 use crate::sink::{output_samples, RunEnd, Sink, MAX_OUTPUT_SAMPLES};
@@ -31,9 +32,9 @@ pub struct Scenario {
     /// Interval between output samples, s (default 1).
     #[serde(default = "default_output_interval_s")]
     pub output_interval_s: f64,
-    /// Integrator (`"rk4"` default, `"ab2"` seed scheme, `"euler"`).
+    /// Integrator (`"rk4"` default, `"seed000"` seed scheme (`"ab2"` accepted), `"euler"`).
     #[serde(default)]
-    pub integrator: Option<IntegratorKind>,
+    pub integrator: Option<StepScheme>,
     /// Atmosphere (`{ model = "seed000-fast" }` or `{ model = "us1976", isa_dev_k = 0 }`);
     /// default US 1976.
     #[serde(default)]
@@ -354,7 +355,7 @@ impl FlightRun {
 /// # Errors
 /// Setup errors (trim, settings) are returned directly; errors during the flight end up in
 /// [`FlightRun::outcome`] after the samples before them were delivered.
-pub fn fly<M: AircraftModel + Clone, K: Sink<Sample>>(
+pub fn fly<M: TransportModel + Clone, K: Sink<Sample>>(
     model: &M,
     scenario: &Scenario,
     mut sink: K,

@@ -4,7 +4,7 @@ use skyward_core::solve::bisect::bisect;
 use skyward_core::solve::BoundSide;
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
-use skyward_sim::model::AircraftModel;
+use skyward_sim::models::jet_transport::TransportModel;
 use skyward_sim::step::SimSettings;
 use skyward_sim::trim::{trim, LimitedControl, TrimControl, TrimRequest, TrimSpeed, TrimThrust};
 
@@ -25,7 +25,7 @@ pub struct MaxSpeed {
 /// excess thrust" answer (−1). Any other trim failure becomes [`SimError::MaxSpeedTrim`]
 /// (the weight or altitude is outside what the model can trim); every other error (atmosphere,
 /// settings, solver) is returned as it is.
-fn excess_path_rad<M: AircraftModel>(
+fn excess_path_rad<M: TransportModel>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -63,7 +63,7 @@ fn excess_path_rad<M: AircraftModel>(
 /// thrust (e.g. a weight so low that max thrust climbs beyond the trim's γ range, or so high
 /// that the elevator cannot hold the α); [`SimError::Solve`] if there is excess thrust at
 /// M 0.98 too (V_max above the range); atmosphere and other errors as they come.
-pub fn level_max_speed<M: AircraftModel>(
+pub fn level_max_speed<M: TransportModel>(
     model: &M,
     env: &Environment,
     settings: &SimSettings,
@@ -99,7 +99,7 @@ pub fn level_max_speed<M: AircraftModel>(
 mod tests {
     use super::*;
     use skyward_core::units::ft_to_m;
-    use skyward_sim::b707::JetTransportSim;
+    use skyward_sim::models::jet_transport::JetTransportSim;
 
     fn vmax(weight_lb: f64, altitude_m: f64) -> Result<MaxSpeed, SimError> {
         let ac = JetTransportSim::b707_320b()
