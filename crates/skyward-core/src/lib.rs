@@ -15,7 +15,7 @@
 //! | [`integrator`] | `FixedStep` trait: Euler, AB2 (seed eq A-1-1), RK4 | §3.9 |
 //! | [`table`] | 1-D/2-D/3-D linear tables with explicit out-of-range policy | §4.7 |
 //! | [`solve`] | bounded Newton (FD Jacobian, line search), bisection, Brent minimiser | — |
-//! | [`reference`] | published reference tables (`data/validation/*.csv`) read by header | — |
+//! | [`reference`](mod@reference) | published reference tables (`data/validation/*.csv`) read by header | — |
 //! | [`fastmath`] | `atan`/`atan2`, `sin_cos` and `asin` kernels without a libm call on the hot path (fdlibm polynomials, ≤ 1–2 ulp vs std) | — |
 //! | [`error`] | `TableError`, `SolveError`, `ReferenceError`, `CoreError` | — |
 //!

@@ -3,7 +3,7 @@
 //! **Climb mode (design):** at maximum thrust the throttle cannot hold speed, so the
 //! autopilot holds the speed on *pitch* ([`VerticalTarget::SpeedOnPitch`]): speed error → γ
 //! command (PI) → pitch-attitude loop → elevator. The speed target is the schedule's CAS until
-//! the Mach number reaches the schedule Mach (with the run's [`crate::AirspeedLaw`]; the seed
+//! the Mach number reaches the schedule Mach (with the run's [`skyward_atmos::AirspeedLaw`]; the seed
 //! reproduction uses eq 3-7, so M 0.78 is reached near 27,000 ft), then that Mach.
 
 use skyward_core::reference::ReferenceTable;
