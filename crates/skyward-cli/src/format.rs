@@ -29,6 +29,16 @@ pub fn num(value: f64) -> String {
     }
 }
 
+/// `value` with `decimals` fixed decimals for a report line, never `-0` (a negative value that
+/// rounds to zero prints as `0`, `0.0`, …); `NaN`, `inf` as such.
+pub fn fixed(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_string(),
+        _ => text,
+    }
+}
+
 /// `1.500000` → `1.5`, `2.000` → `2`, `300` → `300`.
 fn trim_zeros(text: &str) -> &str {
     if text.contains('.') {
@@ -62,5 +72,16 @@ mod tests {
         ] {
             assert_eq!(num(v), s, "{v:e}");
         }
+    }
+
+    #[test]
+    fn fixed_never_prints_minus_zero() {
+        assert_eq!(fixed(-0.0, 0), "0");
+        assert_eq!(fixed(-1.7e-13, 0), "0");
+        assert_eq!(fixed(-0.04, 1), "0.0");
+        assert_eq!(fixed(-0.06, 1), "-0.1");
+        assert_eq!(fixed(263.25, 1), "263.2");
+        assert_eq!(fixed(-2000.4, 0), "-2000");
+        assert_eq!(fixed(f64::NAN, 1), "NaN");
     }
 }

@@ -25,7 +25,7 @@ use skyward_studies::sink::RunEnd;
 
 use crate::args::{finite_f64, AtmosphereArg, IntegratorArg};
 use crate::error::{CliError, RunError};
-use crate::format::num;
+use crate::format::{fixed, num};
 use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::{
@@ -644,14 +644,14 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
         let nan = f64::NAN;
         let mut out = Stdout::new();
         out.line(&format!(
-            "{}: {} samples to t = {:.1} s; final altitude {:.0} ft, CAS {:.1} kt, Mach {:.3}, vertical speed {:.0} ft/min",
+            "{}: {} samples to t = {} s; final altitude {} ft, CAS {} kt, Mach {}, vertical speed {} ft/min",
             a.scenario.display(),
             report.samples,
-            report.final_time_s.unwrap_or(nan),
-            report.final_altitude_ft.unwrap_or(nan),
-            report.final_cas_kt.unwrap_or(nan),
-            report.final_mach.unwrap_or(nan),
-            report.final_climb_rate_ft_min.unwrap_or(nan),
+            fixed(report.final_time_s.unwrap_or(nan), 1),
+            fixed(report.final_altitude_ft.unwrap_or(nan), 0),
+            fixed(report.final_cas_kt.unwrap_or(nan), 1),
+            fixed(report.final_mach.unwrap_or(nan), 3),
+            fixed(report.final_climb_rate_ft_min.unwrap_or(nan), 0),
         ))?;
         if let Some(p) = &a.csv {
             out.line(&format!("time history written to {}", p.display()))?;
