@@ -50,7 +50,7 @@ fn trim_zeros(text: &str) -> &str {
 
 #[cfg(test)]
 mod tests {
-    use super::num;
+    use super::{fixed, num};
 
     #[test]
     fn short_forms() {
