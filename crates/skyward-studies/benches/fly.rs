@@ -28,9 +28,10 @@ fn cruise(c: &mut Criterion) {
         g.measurement_time(Duration::from_secs(budget_s));
         g.bench_function(name, |b| {
             b.iter(|| {
-                let run = fly(&model, black_box(&scenario)).unwrap();
-                assert!(run.outcome.is_ok());
-                black_box(run.samples.len())
+                // The samples go to a discarding sink: the bench times the run, not storage.
+                let run = fly(&model, black_box(&scenario), ()).unwrap();
+                assert!(run.completed());
+                black_box(run.last)
             })
         });
     }

@@ -20,3 +20,4 @@
 
 pub mod scenario;
 pub mod seed000;
+pub mod sink;

@@ -25,8 +25,9 @@ pub mod ranges {
     /// Altitudes of initial conditions and autopilot targets (above ground contact, below the
     /// 707's ceiling; inside both atmosphere models).
     pub const ALTITUDE_FT: Range = Range::new(100.0, 45_000.0, "ft");
-    /// Gross weight of `[aircraft] weight_lb` (a light aircraft to the heaviest transport).
-    pub const WEIGHT_LB: Range = Range::new(1_000.0, 1_500_000.0, "lb");
+    /// Gross weight of `[aircraft] weight_lb`: a transport aircraft (the only model form a
+    /// scenario flies; the Monte Carlo weight draws use the same range).
+    pub const WEIGHT_LB: Range = Range::new(50_000.0, 400_000.0, "lb");
     /// Mach of an initial condition or a speed bug (subsonic: the seed model form's range).
     pub const MACH: Range = Range::new(0.1, 0.95, "");
     /// CAS of an initial condition or a speed bug.

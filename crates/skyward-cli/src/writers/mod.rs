@@ -5,11 +5,13 @@
 pub mod csv;
 pub mod html;
 pub mod progress;
+pub mod stream;
 pub mod svg;
 
 pub use self::csv::{Columns, RecordCsv};
 pub use self::html::{write_index, Figure};
 pub use self::progress::Progress;
+pub use self::stream::CsvStream;
 pub use self::svg::{write_svg, LegendCorner, LineChart, SeriesStyle};
 
 use crate::error::CliError;

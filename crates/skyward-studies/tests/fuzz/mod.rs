@@ -15,7 +15,9 @@ use skyward_data::mutate::mutate;
 use skyward_data::DataError;
 use skyward_sim::error::SimError;
 use skyward_sim::JetTransportSim;
-use skyward_studies::seed000::closed_loop::{run_closed_loop, ClosedLoopError, NavScenario};
+use skyward_studies::seed000::closed_loop::{
+    run_closed_loop, ClosedLoopError, HistorySample, NavScenario,
+};
 use skyward_studies::seed000::fly;
 
 fn root() -> PathBuf {
@@ -96,14 +98,15 @@ fn fly_briefly(
 ) -> Result<Outcome, String> {
     let mut s = scenario.clone();
     s.duration_s = s.duration_s.min(max_s);
-    match fly::fly(ac, &s) {
+    let mut samples: Vec<fly::Sample> = Vec::new();
+    match fly::fly(ac, &s, &mut samples) {
         Err(e) => check_sim_error(&e),
         Ok(run) => {
-            for sample in &run.samples {
+            for sample in &samples {
                 all_finite("a fly sample", sample)?;
             }
             match &run.outcome {
-                Ok(()) => Ok(Outcome::Flown),
+                Ok(_) => Ok(Outcome::Flown),
                 Err(e) => check_sim_error(e),
             }
         }
@@ -175,17 +178,18 @@ pub fn case(kind: usize, seed: u64, nav_runs: bool) -> Result<Outcome, String> {
                 if !nav_runs {
                     return Ok(Outcome::Flown);
                 }
-                let run = match run_closed_loop(&setup) {
+                let mut history: Vec<HistorySample> = Vec::new();
+                let run = match run_closed_loop(&setup, &mut history) {
                     Ok(r) => r,
                     Err(ClosedLoopError::Sim(e)) => return check_sim_error(&e),
                     Err(e) => return Err(format!("run of validated scenario failed: {e}")),
                 };
                 all_finite("the start window", &run.start)?;
-                for h in &run.history {
+                for h in &history {
                     all_finite("a nav history sample", h)?;
                 }
                 match &run.outcome {
-                    Ok(()) => Ok(Outcome::Flown),
+                    Ok(_) => Ok(Outcome::Flown),
                     Err(ClosedLoopError::Sim(e)) => check_sim_error(e),
                     // A late arrival beyond the run limit (issue 9 item 5, the run limit's
                     // fix is not part of this test): counted apart.

@@ -5,6 +5,7 @@
 //!
 //! ```toml
 //! output_interval_s = 10.0              # history interval (default 10 s)
+//! time_limit_s = 3000.0                 # optional (default: max(ATA, LPTA at start) + 1200 s)
 //! [aircraft]  file = "b707-320b"        # bundled name, or a path relative to this file
 //!             weight_lb = 225000.0      # optional (default: the file's)
 //! [initial]   altitude_ft = 35000.0, tas_kt = 476.4 (exactly one of mach | cas_kt | tas_kt),
@@ -19,8 +20,9 @@
 //! [autopilot] optional complete AutopilotGains set (SI; absent = the aircraft file's gains)
 //! [sim]       dt_s = 0.02, integrator = "rk4", atmosphere = {model = "seed000-fast"},
 //!             airspeed_law (default: follows the atmosphere)   (crate::scenario::SimSection)
-//! [random]    runs, seed, wind_error_kt, airspeed_noise_kt, position_noise_ft, pilot_delay_s,
-//!             weight_lb  (skyward-batch RandomInput tables)
+//! [random]    runs, seed, wind_error_kt = {sd = 10}, airspeed_noise_kt, position_noise_ft,
+//!             pilot_delay_s = {min = 0.5, max = 1.5}, weight_lb = {mean, sd}
+//!             (skyward-batch RandomInput tables; the `distribution` tag is optional)
 //! ```
 //!
 //! **Wind decision.** Without a `[wind]` table the air is calm. The *actual* wind is
@@ -154,6 +156,9 @@ use skyward_batch::RandomInput;
 use skyward_core::units::{deg_to_rad, ft_to_m, kt_to_m_s, nmi_to_m};
 use skyward_sim::{AutopilotGains, PilotImperfections, TrimSpeed};
 
+use crate::seed000::closed_loop::batch::{
+    PILOT_DELAY_RANGE_S, WEIGHT_RANGE_LB, WIND_ERROR_RANGE_KT,
+};
 use crate::seed000::closed_loop::error::ClosedLoopError;
 use crate::seed000::closed_loop::setup::{
     ChannelError, ClosedLoopSetup, InitialCondition, MeasurementErrors, WaypointConstraint,
@@ -174,6 +179,10 @@ pub struct NavScenario {
     /// Height above the waypoint altitude where the altitude is captured, ft (default 50).
     #[serde(default = "default_capture_ft")]
     pub altitude_capture_ft: f64,
+    /// Simulated-time limit of a run, s (default: the later of the ATA and the start
+    /// window's LPTA, plus 20 min; a run that has not passed the waypoint by then fails).
+    #[serde(default)]
+    pub time_limit_s: Option<f64>,
     /// `[aircraft]`.
     pub aircraft: AircraftSection,
     /// `[initial]`.
@@ -410,6 +419,9 @@ fn layers_problems(report: &mut ValidationReport, field: &str, layers: &[LayerSe
 impl Validate for NavScenario {
     fn validate(&self, r: &mut ValidationReport) {
         validate_output_interval(r, self.output_interval_s, self.sim.dt_s);
+        if let Some(t) = self.time_limit_s {
+            r.in_range("time_limit_s", t, 1.0, 1e6);
+        }
         r.in_range(
             "altitude_capture_ft",
             self.altitude_capture_ft,
@@ -532,6 +544,30 @@ impl Validate for NavScenario {
         ] {
             if let Some(v) = v {
                 r.check(name, &v);
+            }
+        }
+        for (name, v, (min, max)) in [
+            (
+                "random.wind_error_kt",
+                rs.wind_error_kt,
+                WIND_ERROR_RANGE_KT,
+            ),
+            (
+                "random.pilot_delay_s",
+                rs.pilot_delay_s,
+                PILOT_DELAY_RANGE_S,
+            ),
+            ("random.weight_lb", rs.weight_lb, WEIGHT_RANGE_LB),
+        ] {
+            if let Some(v) = v.filter(|v| v.sampler().is_ok()) {
+                let (low, high) = v.likely_range();
+                if v.check_range(min, max).is_err() {
+                    r.push(
+                        name,
+                        format!("likely draws (mean ± 4 sd, or min…max) within {min}…{max}"),
+                        format!("{low}…{high}"),
+                    );
+                }
             }
         }
         for (name, v) in [
@@ -658,6 +694,7 @@ impl NavScenario {
         };
         s.noise_seed = e.seed;
         s.output_interval_s = self.output_interval_s;
+        s.time_limit_s = self.time_limit_s;
         s.altitude_capture_m = ft_to_m(self.altitude_capture_ft);
         Ok(s)
     }
