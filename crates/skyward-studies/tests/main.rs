@@ -798,7 +798,8 @@ mod seed000_runs {
     /// allocation) is refused at load, naming the field; memory no longer depends on it.
     #[test]
     fn regress_issue_9_output_over_the_sample_limit_is_refused_at_load() {
-        let text = "duration_s = 1000000.0\ndt_s = 0.0001\noutput_interval_s = 0.0001\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
+        // The smallest step and interval the ranges allow (1 ms), for a million seconds.
+        let text = "duration_s = 1000000.0\ndt_s = 0.001\noutput_interval_s = 0.001\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
         let e = skyward_aircraft::parse_toml::<fly::Scenario>(text, "huge.toml")
             .unwrap_err()
             .to_string();
@@ -806,8 +807,8 @@ mod seed000_runs {
             e.contains("output_interval_s") && e.contains("10000000"),
             "{e}"
         );
-        // At the limit exactly it loads: 1e7 - 1 intervals + the t = 0 sample.
-        let ok = text.replace("duration_s = 1000000.0", "duration_s = 999.9999");
+        // At the limit it loads: 1e7 - 1 intervals + the t = 0 sample.
+        let ok = text.replace("duration_s = 1000000.0", "duration_s = 9999.999");
         skyward_aircraft::parse_toml::<fly::Scenario>(&ok, "ok.toml").unwrap();
     }
 
