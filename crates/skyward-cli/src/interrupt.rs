@@ -2,7 +2,8 @@
 //! sink reads between simulation steps; the run then ends after the current step, its files
 //! are flushed and closed, and the command exits 130 saying how far it got.
 //!
-//! Installed by the commands that stream a run (`b707 fly`, `nav run`), once per process; the
+//! Installed by the commands that stream a run (`b707 fly`, `nav run`) and by `nav batch`
+//! (which then starts no further run and reports the runs so far), once per process; the
 //! libraries never install a handler. Other commands keep the default action (the process
 //! ends at once).
 

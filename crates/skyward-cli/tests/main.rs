@@ -29,6 +29,15 @@ fn json(args: &[&str]) -> Value {
     serde_json::from_str(&stdout).expect("valid JSON")
 }
 
+/// A path in the repository (`examples/…`) as a string argument.
+fn example_path(path: &str) -> String {
+    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+        .to_string_lossy()
+        .into_owned()
+}
+
 fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
@@ -1387,6 +1396,41 @@ mod issue_9 {
     }
 
     #[test]
+    fn sigint_stops_a_batch_with_the_runs_so_far_and_exits_130() {
+        let scenario = example_path("examples/nav/monte-carlo.toml");
+        let bin = assert_cmd::cargo::cargo_bin("skyward");
+        let child = std::process::Command::new(bin)
+            .args([
+                "nav", "batch", &scenario, "--runs", "100000", "--json", "--quiet",
+            ])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(1500));
+        let status = std::process::Command::new("kill")
+            .args(["-INT", &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(130), "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("the summary so far, as JSON");
+        let (done, skipped) = (
+            v["completed_runs"].as_u64().unwrap(),
+            v["skipped_runs"].as_u64().unwrap(),
+        );
+        assert!(done >= 1 && skipped >= 1, "{v}");
+        assert_eq!(done + v["failed_runs"].as_u64().unwrap() + skipped, 100_000);
+        assert!(v["mean_error_s"].as_f64().unwrap().is_finite());
+        assert!(
+            stderr.contains("interrupted after") && stderr.contains("not started"),
+            "{stderr}"
+        );
+    }
+
+    #[test]
     fn regress_issue_9_a_run_that_fails_keeps_its_rows() {
         // Descending at 3,000 ft/min from 3,000 ft: ground contact after about a minute.
         let path = scenario(
@@ -1662,14 +1706,6 @@ mod figures_unchanged {
             .join(name)
     }
 
-    fn example(path: &str) -> String {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("../..")
-            .join(path)
-            .to_string_lossy()
-            .into_owned()
-    }
-
     /// Every key of `before` is in `now` with an identical value (numbers compared as f64
     /// bits through serde_json's shortest round-trip text).
     fn assert_contains(before: &Value, now: &Value, path: &str) {
@@ -1780,7 +1816,7 @@ mod figures_unchanged {
 
     #[test]
     fn monte_carlo_64_runs_json() {
-        let scenario = example("examples/nav/monte-carlo.toml");
+        let scenario = example_path("examples/nav/monte-carlo.toml");
         check_json(
             "nav_batch_64.json",
             &[
@@ -1795,7 +1831,7 @@ mod figures_unchanged {
             std::env::temp_dir().join(format!("skyward-fig-{fixture_stem}-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let csv = dir.join("history.csv");
-        let scenario = example(scenario);
+        let scenario = example_path(scenario);
         let args = [
             command[0],
             command[1],

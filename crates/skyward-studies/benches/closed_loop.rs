@@ -32,7 +32,9 @@ fn closed_loop(c: &mut Criterion) {
     g.throughput(Throughput::Elements(16));
     g.sample_size(10);
     g.bench_function("monte_carlo_16_runs", |b| {
-        b.iter(|| black_box(run_monte_carlo(&setup, &random, 16, 1, None).unwrap()))
+        b.iter(|| {
+            black_box(run_monte_carlo(&setup, &random, 16, 1, BatchHooks::default()).unwrap())
+        })
     });
     g.finish();
 }

@@ -522,7 +522,7 @@ mod closed_loop {
         let mut random = sc.random;
         // A wide weight distribution (mean ± 4 sd = -15,000…465,000 lb) is refused.
         random.weight_lb = Some(skyward_batch::RandomInput::normal(225_000.0, 60_000.0));
-        let e = run_monte_carlo(&setup, &random, 4, 1, None).unwrap_err();
+        let e = run_monte_carlo(&setup, &random, 4, 1, BatchHooks::default()).unwrap_err();
         assert!(
             matches!(
                 e,
@@ -547,7 +547,7 @@ mod closed_loop {
             "{e}"
         );
         // A normal batch: requested = completed + failed, statistics over the completed.
-        let s = run_monte_carlo(&setup, &sc.random, 3, 5, None).unwrap();
+        let s = run_monte_carlo(&setup, &sc.random, 3, 5, BatchHooks::default()).unwrap();
         assert_eq!(s.requested_runs, 3);
         assert_eq!(s.completed_runs + s.failed_runs, 3);
         assert_eq!(s.runs, s.completed_runs);
@@ -564,6 +564,37 @@ mod closed_loop {
         );
     }
 
+    /// A stop request (the CLI's SIGINT) starts no further run: the started runs are exactly
+    /// those of the whole batch, the rest are skipped, neither completed nor failed.
+    #[test]
+    fn stopped_batch_keeps_what_it_ran_and_skips_the_rest() {
+        let (sc, setup) = load("monte-carlo.toml");
+        let whole = run_monte_carlo(&setup, &sc.random, 6, 3, BatchHooks::default()).unwrap();
+        assert_eq!(whole.skipped_runs, 0);
+        let started = std::sync::atomic::AtomicUsize::new(0);
+        let stop = || started.fetch_add(1, std::sync::atomic::Ordering::SeqCst) >= 2;
+        let one_thread = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let part = one_thread.install(|| {
+            let hooks = BatchHooks {
+                progress: None,
+                stop: Some(&stop),
+            };
+            run_monte_carlo(&setup, &sc.random, 6, 3, hooks).unwrap()
+        });
+        assert_eq!(part.requested_runs, 6);
+        assert_eq!(part.skipped_runs, 4);
+        assert_eq!(part.completed_runs + part.failed_runs, 2);
+        for (i, e) in part.errors_s.iter().enumerate() {
+            match e {
+                Some(v) => assert_eq!(v.to_bits(), whole.errors_s[i].unwrap().to_bits()),
+                None => assert!(i >= 2 || whole.errors_s[i].is_none(), "run {i}"),
+            }
+        }
+    }
+
     /// Style §6 determinism: same seed ⇒ bit-identical batch on 1 and on 2 threads.
     #[test]
     fn det_monte_carlo_same_on_1_and_2_threads() {
@@ -573,7 +604,9 @@ mod closed_loop {
                 .num_threads(threads)
                 .build()
                 .unwrap()
-                .install(|| run_monte_carlo(&setup, &sc.random, 8, 99, None).unwrap())
+                .install(|| {
+                    run_monte_carlo(&setup, &sc.random, 8, 99, BatchHooks::default()).unwrap()
+                })
         };
         let (a, b) = (go(1), go(2));
         println!("8-run batch: {a:?}");

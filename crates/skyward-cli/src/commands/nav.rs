@@ -9,8 +9,8 @@ use skyward_batch::{BatchError, FailureGroup, Summary};
 use skyward_core::units::m_to_nmi;
 use skyward_studies::seed000::closed_loop::feasibility::is_lost;
 use skyward_studies::seed000::closed_loop::{
-    replay_run, run_monte_carlo, table_5_3_closed_loop, ClosedLoopError, ClosedLoopSetup,
-    DrawnInputs, NavScenario, Table53ClosedLoopRow, Table53Options,
+    replay_run, run_monte_carlo, table_5_3_closed_loop, BatchHooks, ClosedLoopError,
+    ClosedLoopSetup, DrawnInputs, NavScenario, Table53ClosedLoopRow, Table53Options,
 };
 use skyward_studies::sink::RunEnd;
 
@@ -331,6 +331,8 @@ struct BatchReport {
     completed_runs: usize,
     /// Runs that failed (not summarised).
     failed_runs: usize,
+    /// Runs never started because the batch was interrupted (exit 130).
+    skipped_runs: usize,
     /// The failures grouped by reason, with their run indices (`--replay INDEX`).
     failures: Vec<FailureGroup>,
     /// The batch seed.
@@ -372,13 +374,20 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
     }
     let progress = Progress::new(runs as u64, a.quiet || a.json);
     let callback = progress.callback();
-    let s = run_monte_carlo(&setup, &scenario.random, runs, seed, Some(&callback))?;
+    let interrupt = Interrupt::install()?;
+    let stop = || interrupt.is_set();
+    let hooks = BatchHooks {
+        progress: Some(&callback),
+        stop: Some(&stop),
+    };
+    let s = run_monte_carlo(&setup, &scenario.random, runs, seed, hooks)?;
     progress.finish();
     let report = BatchReport {
         runs: s.runs,
         requested_runs: s.requested_runs,
         completed_runs: s.completed_runs,
         failed_runs: s.failed_runs,
+        skipped_runs: s.skipped_runs,
         failures: s.failures,
         seed,
         mean_error_s: s.mean_error_s,
@@ -391,11 +400,16 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
     } else {
         let mut out = Stdout::new();
         out.line(&format!(
-            "{}: {} runs requested (seed {seed}), {} completed, {} failed",
+            "{}: {} runs requested (seed {seed}), {} completed, {} failed{}",
             a.scenario.display(),
             report.requested_runs,
             report.completed_runs,
-            report.failed_runs
+            report.failed_runs,
+            if report.skipped_runs > 0 {
+                format!(", {} not started (interrupted)", report.skipped_runs)
+            } else {
+                String::new()
+            }
         ))?;
         match (
             report.mean_error_s,
@@ -429,6 +443,14 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
             ))?;
         }
         out.finish()?;
+    }
+    if report.skipped_runs > 0 {
+        return Err(CliError::Interrupted(format!(
+            "after {} of {} runs ({} not started); the summary above is over the runs that finished",
+            report.requested_runs - report.skipped_runs,
+            report.requested_runs,
+            report.skipped_runs
+        )));
     }
     if report.failed_runs > 0 {
         return Err(RunError::BatchFailures {

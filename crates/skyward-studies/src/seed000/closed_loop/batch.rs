@@ -52,6 +52,9 @@ pub struct MonteCarloSummary {
     pub completed_runs: usize,
     /// Runs that failed (diverged, timed out, drew an input outside its range).
     pub failed_runs: usize,
+    /// Runs never started because the caller asked the batch to stop (an interrupt); neither
+    /// completed nor failed. 0 for a batch that ran to the end.
+    pub skipped_runs: usize,
     /// Mean arrival error of the completed runs, s (+ late); `None` if none completed.
     pub mean_error_s: Option<f64>,
     /// Sample standard deviation of the arrival error, s.
@@ -60,7 +63,7 @@ pub struct MonteCarloSummary {
     pub worst_error_s: Option<f64>,
     /// Fraction of completed runs with |arrival error| ≤ 10 s.
     pub within_10s_fraction: Option<f64>,
-    /// Arrival error of every run in index order, s (`None` = failed run).
+    /// Arrival error of every run in index order, s (`None` = failed or skipped run).
     pub errors_s: Vec<Option<f64>>,
     /// The failures, grouped by reason, each with its run indices (replay one with
     /// [`replay_run`]).
@@ -231,7 +234,31 @@ pub fn replay_run<K: Sink<HistorySample>>(
     Ok((drawn, run_closed_loop(&s, sink)?))
 }
 
+/// What a [`run_monte_carlo`] caller passes besides the inputs: a progress callback (called
+/// once per finished run with the count so far) and a stop request (read before each run
+/// starts; a run in flight finishes). Both optional.
+#[derive(Clone, Copy, Default)]
+pub struct BatchHooks<'a> {
+    /// Progress, e.g. the CLI's bar.
+    pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
+    /// `true` once the batch should start no more runs (e.g. SIGINT).
+    pub stop: Option<&'a (dyn Fn() -> bool + Sync)>,
+}
+
 fn one_run(
+    base: &ClosedLoopSetup,
+    random: &RandomSection,
+    index: usize,
+    rng: &mut ChaCha8Rng,
+    stop: Option<&(dyn Fn() -> bool + Sync)>,
+) -> Option<Run<DrawnInputs, f64>> {
+    if stop.is_some_and(|stop| stop()) {
+        return None;
+    }
+    Some(one_started_run(base, random, index, rng))
+}
+
+fn one_started_run(
     base: &ClosedLoopSetup,
     random: &RandomSection,
     index: usize,
@@ -260,8 +287,10 @@ fn one_run(
 
 /// Monte Carlo of `runs` closed-loop runs around `base` with the `[random]` inputs.
 ///
-/// `progress` (from the caller, e.g. the CLI's bar) is called once per finished run with the
-/// count so far. Same `seed` ⇒ bit-identical result on any rayon thread count. Every run is
+/// `hooks.progress` (from the caller, e.g. the CLI's bar) is called once per finished run with
+/// the count so far; once `hooks.stop` returns `true` no further run starts (those are
+/// `skipped_runs`; the result is then the batch so far, each run as it would be in the whole
+/// batch). Same `seed` ⇒ bit-identical result on any rayon thread count. Every run is
 /// accounted for: a failed run is counted, grouped by reason with its index, and left out of
 /// the statistics (which say so: they are over `completed_runs`).
 ///
@@ -272,16 +301,20 @@ pub fn run_monte_carlo(
     random: &RandomSection,
     runs: usize,
     seed: u64,
-    progress: Option<&(dyn Fn(usize) + Sync)>,
+    hooks: BatchHooks<'_>,
 ) -> Result<MonteCarloSummary, ClosedLoopError> {
     check_random(random)?;
     base.check()?;
-    let all: Vec<Run<DrawnInputs, f64>> =
-        run_batch(runs, seed, progress, |i, rng| one_run(base, random, i, rng));
-    let errors_s: Vec<Option<f64>> = all
-        .iter()
-        .map(|r| r.outcome.as_ref().ok().copied())
-        .collect();
+    let maybe: Vec<Option<Run<DrawnInputs, f64>>> =
+        run_batch(runs, seed, hooks.progress, |i, rng| {
+            one_run(base, random, i, rng, hooks.stop)
+        });
+    let skipped_runs = maybe.iter().filter(|r| r.is_none()).count();
+    let mut errors_s = vec![None; runs];
+    let all: Vec<Run<DrawnInputs, f64>> = maybe.into_iter().flatten().collect();
+    for r in &all {
+        errors_s[r.index] = r.outcome.as_ref().ok().copied();
+    }
     let results: Vec<Result<f64, &String>> =
         all.iter().map(|r| r.outcome.as_ref().copied()).collect();
     let stats = match Summary::from_results(&results) {
@@ -294,7 +327,8 @@ pub fn run_monte_carlo(
         requested_runs: runs,
         runs: completed_runs,
         completed_runs,
-        failed_runs: runs - completed_runs,
+        failed_runs: runs - completed_runs - skipped_runs,
+        skipped_runs,
         mean_error_s: stats.as_ref().map(|s| s.mean),
         sd_error_s: stats.as_ref().map(|s| s.sd),
         worst_error_s: stats.as_ref().map(|s| s.worst_abs),

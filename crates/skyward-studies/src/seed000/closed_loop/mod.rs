@@ -22,7 +22,8 @@ pub mod setup;
 pub mod table;
 
 pub use batch::{
-    check_random, replay_run, run_monte_carlo, sample_setup, DrawnInputs, MonteCarloSummary,
+    check_random, replay_run, run_monte_carlo, sample_setup, BatchHooks, DrawnInputs,
+    MonteCarloSummary,
 };
 pub use error::ClosedLoopError;
 pub use feasibility::{FeasibilityWatch, PREDICTED_MISS_TOLERANCE_S};
