@@ -44,5 +44,5 @@ pub mod stats;
 pub use error::BatchError;
 pub use rand_chacha::ChaCha8Rng;
 pub use random::{Normal, RandomInput, Sampler, Uniform};
-pub use runner::{rng_for_run, run_batch, try_run_batch};
+pub use runner::{rng_for_run, run_batch};
 pub use stats::Summary;

@@ -7,7 +7,9 @@
 //! in index order.
 //!
 //! A panic inside a run is propagated by rayon to the caller after the other runs stop;
-//! runs that can fail on user input should return `Result` and use [`try_run_batch`].
+//! runs that can fail on user input return `Result` (`R = Result<T, E>`): every run is attempted
+//! and every result kept, in index order, and a failed run does not stop or change the others
+//! (each has its own random stream), so `results[i]` is the same whether or not run `j` failed.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -40,6 +42,11 @@ pub fn rng_for_run(seed: u64, index: usize) -> ChaCha8Rng {
 /// let draws = skyward_batch::run_batch(4, 7, None, |i, rng| (i, rng.random::<f64>()));
 /// assert_eq!(draws.iter().map(|d| d.0).collect::<Vec<_>>(), [0, 1, 2, 3]);
 /// assert_eq!(draws, skyward_batch::run_batch(4, 7, None, |i, rng| (i, rng.random::<f64>())));
+/// // Runs that can fail: every result is kept, in index order.
+/// let results = skyward_batch::run_batch(3, 1, None, |i, _rng| {
+///     if i == 1 { Err(format!("run {i} diverged")) } else { Ok(i * 10) }
+/// });
+/// assert_eq!(results, [Ok(0), Err("run 1 diverged".to_string()), Ok(20)]);
 /// ```
 pub fn run_batch<R, F>(
     runs: usize,
@@ -63,30 +70,6 @@ where
             result
         })
         .collect()
-}
-
-/// Like [`run_batch`] for runs that can fail: every run is attempted and every result is
-/// kept, in index order. A failed run does not stop or change the others (each has its own
-/// random stream), so `results[i]` is the same whether or not run `j` failed.
-///
-/// ```
-/// let results = skyward_batch::try_run_batch(3, 1, None, |i, _rng| {
-///     if i == 1 { Err(format!("run {i} diverged")) } else { Ok(i * 10) }
-/// });
-/// assert_eq!(results, [Ok(0), Err("run 1 diverged".to_string()), Ok(20)]);
-/// ```
-pub fn try_run_batch<R, E, F>(
-    runs: usize,
-    seed: u64,
-    progress: Option<&(dyn Fn(usize) + Sync)>,
-    f: F,
-) -> Vec<Result<R, E>>
-where
-    R: Send,
-    E: Send,
-    F: Fn(usize, &mut ChaCha8Rng) -> Result<R, E> + Sync,
-{
-    run_batch(runs, seed, progress, f)
 }
 
 #[cfg(test)]
@@ -128,8 +111,8 @@ mod tests {
 
     #[test]
     fn failed_runs_are_kept_and_others_unchanged() {
-        let all_ok = try_run_batch(10, 9, None, |_, rng| Ok::<f64, String>(rng.random()));
-        let some_fail = try_run_batch(10, 9, None, |i, rng| {
+        let all_ok = run_batch(10, 9, None, |_, rng| Ok::<f64, String>(rng.random()));
+        let some_fail = run_batch(10, 9, None, |i, rng| {
             let x: f64 = rng.random();
             if i % 3 == 0 {
                 Err(format!("run {i}"))

@@ -2,7 +2,7 @@
 //!
 //! NaN and ±infinity are never skipped silently: [`Summary::from_values`] refuses them with
 //! [`BatchError::NonFiniteValue`] naming the first offending index. A caller whose runs can
-//! fail keeps the failures as `Err` from [`crate::try_run_batch`], counts them itself, and
+//! fail keeps the failures as `Err` from [`crate::run_batch`], counts them itself, and
 //! summarises the finite successes; [`Summary::from_results`] does exactly that and reports
 //! the failure count beside the summary.
 
@@ -63,7 +63,7 @@ impl Summary {
         })
     }
 
-    /// Summarise the successful runs of a [`crate::try_run_batch`] result and count the
+    /// Summarise the successful runs of a [`crate::run_batch`] result and count the
     /// failed ones: `(summary of the Ok values, number of Err)`. The summary is an error when
     /// no run succeeded or a successful run produced a non-finite value (`index` is then the
     /// run index in `results`).

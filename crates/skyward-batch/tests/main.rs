@@ -2,7 +2,7 @@
 
 use rand::Rng;
 use rayon::ThreadPoolBuilder;
-use skyward_batch::{run_batch, try_run_batch, RandomInput, Summary};
+use skyward_batch::{run_batch, RandomInput, Summary};
 
 /// A run that consumes a data-dependent amount of randomness, so any sharing of generators
 /// between runs or dependence on scheduling would show up.
@@ -34,7 +34,7 @@ fn determinism_same_seed_same_bits_on_1_and_4_threads() {
     assert_eq!(one, four);
     // And the fallible variant agrees with the infallible one.
     let tried = in_pool(4, || {
-        try_run_batch(500, 77, None, |i, rng| Ok::<_, String>(noisy_run(i, rng)))
+        run_batch(500, 77, None, |i, rng| Ok::<_, String>(noisy_run(i, rng)))
     });
     assert!(tried.iter().zip(&one).all(|(t, o)| t.as_ref() == Ok(o)));
 }
@@ -79,7 +79,7 @@ fn runs_within_a_batch_are_independent_streams() {
 fn monte_carlo_summary_end_to_end() {
     let error = RandomInput::normal(1.0, 2.0).sampler().unwrap();
     let results = in_pool(4, || {
-        try_run_batch(2000, 11, None, |i, rng| {
+        run_batch(2000, 11, None, |i, rng| {
             if i % 100 == 0 {
                 Err(format!("run {i} diverged"))
             } else {

@@ -7,7 +7,7 @@
 
 use rand::RngCore;
 use serde::Serialize;
-use skyward_batch::{try_run_batch, ChaCha8Rng, RandomInput, Summary};
+use skyward_batch::{run_batch, ChaCha8Rng, RandomInput, Summary};
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 use skyward_sim::PilotImperfections;
 
@@ -138,17 +138,16 @@ pub fn run_monte_carlo(
         r.sampler()?;
     }
     base.check()?;
-    let results: Vec<Result<f64, ClosedLoopError>> =
-        try_run_batch(runs, seed, progress, |_, rng| {
-            let s = sample_setup(base, random, rng)?;
-            let run = run_closed_loop(&s)?;
-            let error_s = run.arrival_error_s();
-            run.outcome?;
-            error_s.ok_or(ClosedLoopError::Timeout {
-                limit_s: s.time_limit_s,
-                distance_to_go_m: f64::NAN,
-            })
-        });
+    let results: Vec<Result<f64, ClosedLoopError>> = run_batch(runs, seed, progress, |_, rng| {
+        let s = sample_setup(base, random, rng)?;
+        let run = run_closed_loop(&s)?;
+        let error_s = run.arrival_error_s();
+        run.outcome?;
+        error_s.ok_or(ClosedLoopError::Timeout {
+            limit_s: s.time_limit_s,
+            distance_to_go_m: f64::NAN,
+        })
+    });
     let errors_s: Vec<Option<f64>> = results.iter().map(|r| r.as_ref().ok().copied()).collect();
     let (summary, failed_runs) = Summary::from_results(&results)?;
     Ok(MonteCarloSummary {

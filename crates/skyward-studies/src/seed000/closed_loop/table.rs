@@ -121,7 +121,7 @@ pub fn table_5_3_closed_loop(
     options: &Table53Options,
 ) -> Result<Vec<Table53ClosedLoopRow>, ClosedLoopError> {
     let rows = table_5_3()?;
-    let results = skyward_batch::try_run_batch(rows.len(), 0, None, |i, _rng| {
+    let results = skyward_batch::run_batch(rows.len(), 0, None, |i, _rng| {
         let row = &rows[i];
         let wrap = |e: ClosedLoopError| ClosedLoopError::TableTest {
             test: row.test.clone(),
