@@ -48,25 +48,11 @@ impl MassProperties {
 }
 
 /// Body-axis translational acceleration of the air-relative velocity, m/s² (eq 2-3, §3.4):
-/// `v̇ = F/m + C_body←NED·(0, 0, g) − ω × v − C_body←NED·dW/dt`.
+/// `v̇ = F·(1/m) + C_body←NED·(0, 0, g) − ω × v − C_body←NED·dW/dt`.
 ///
-/// `force_body_n` excludes gravity; `gravity_body_m_s2` is g expressed in body axes.
-#[inline]
-pub fn translational_accel_m_s2(
-    force_body_n: &Vector3<f64>,
-    mass_kg: f64,
-    gravity_body_m_s2: &Vector3<f64>,
-    omega_body_rad_s: &Vector3<f64>,
-    velocity_body_m_s: &Vector3<f64>,
-    wind_rate_body_m_s2: &Vector3<f64>,
-) -> Vector3<f64> {
-    force_body_n / mass_kg + gravity_body_m_s2
-        - omega_body_rad_s.cross(velocity_body_m_s)
-        - wind_rate_body_m_s2
-}
-
-/// [`translational_accel_m_s2`] with the force multiplied by `mass_inverse_per_kg` = 1/m
-/// (1/kg) instead of divided by m: equal within rounding, no division in the derivative.
+/// `force_body_n` excludes gravity; `gravity_body_m_s2` is g expressed in body axes. The force
+/// is multiplied by `mass_inverse_per_kg` = 1/m (1/kg, [`MassProperties::mass_inverse_per_kg`])
+/// instead of divided by m: no division in the derivative (equal to `F/m` within rounding).
 #[inline(always)]
 pub fn translational_accel_inv_mass_m_s2(
     force_body_n: &Vector3<f64>,
