@@ -1,27 +1,15 @@
 //! Benchmarks of the 6-DOF step and trim (style §7).
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use skyward_core::units::ft_to_m;
 use skyward_sim::*;
 use std::hint::black_box;
 
 fn setup(integrator: StepScheme) -> (Simulation<SixDof<JetTransportSim>>, Controls) {
-    let ac = JetTransportSim::b707_320b().unwrap();
-    let env = Environment::seed000();
     let settings = SimSettings {
         integrator,
         ..SimSettings::seed000()
     };
-    let t = trim(
-        &ac,
-        &env,
-        &settings,
-        &TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0),
-    )
-    .unwrap();
-    (
-        Simulation::new(ac, env, settings, t.state, t.controls).unwrap(),
-        t.controls,
-    )
+    let (sim, t) = models::trimmed_cruise(Environment::seed000(), settings).unwrap();
+    (sim, t.controls)
 }
 
 fn step(c: &mut Criterion) {
@@ -67,19 +55,7 @@ fn step(c: &mut Criterion) {
     let env = Environment::seed000();
     let settings = SimSettings::seed000();
     g.bench_function("trim_707_cruise", |b| {
-        b.iter(|| {
-            trim(
-                &ac,
-                &env,
-                &settings,
-                black_box(&TrimRequest::wings_level(
-                    ft_to_m(35_000.0),
-                    TrimSpeed::Mach(0.78),
-                    0.0,
-                )),
-            )
-            .unwrap()
-        })
+        b.iter(|| trim(&ac, &env, &settings, black_box(&models::cruise_request())).unwrap())
     });
     g.finish();
 }

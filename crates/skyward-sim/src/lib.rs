@@ -8,15 +8,18 @@
 //! are NED (earth), body (x fwd, y right, z down) and wind axes (skyward-core).
 //!
 //! ```
-//! use skyward_sim::{trim, Environment, JetTransportSim, SimSettings, Simulation, TrimRequest, TrimSpeed};
+//! use skyward_sim::{models, trim, Environment, JetTransportSim, SimSettings, Simulation};
+//! // The 707 trimmed at FL350, Mach 0.78 (10,668 m), by hand …
 //! let ac = JetTransportSim::b707_320b()?;
-//! let env = Environment::seed000();
-//! let settings = SimSettings::seed000();
-//! let t = trim(&ac, &env, &settings, &TrimRequest::wings_level(10_668.0, TrimSpeed::Mach(0.78), 0.0))?;
+//! let (env, settings) = (Environment::seed000(), SimSettings::seed000());
+//! let t = trim(&ac, &env, &settings, &models::cruise_request())?;
 //! assert!(t.residual_g.iter().all(|r| r.abs() < 1e-6));
 //! let mut sim = Simulation::new(ac, env, settings, t.state, t.controls)?;
 //! for _ in 0..50 { sim.step(&t.controls, 130.0)?; }
 //! assert!((sim.state.altitude_m() - 10_668.0).abs() < 0.1);
+//! // … or as the shared fixture.
+//! let (fixture, _) = models::trimmed_cruise(env, settings)?;
+//! assert_eq!(fixture.state.altitude_m(), t.state.altitude_m());
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
@@ -40,7 +43,7 @@
 //! |---|---|
 //! | eqs 2-1, 2-2, 2-10…2-13 (V, α, β; exact forms) | [`Airflow::from_state`] |
 //! | eq 2-14 (wind → body forces), thrust vector | [`BodyLoads::from_wind_forces`], [`Thrust`] |
-//! | eq 2-3 (force equations) | [`rigid_body::translational_accel_inv_mass_m_s2`] (the step), [`rigid_body::translational_accel_m_s2`] (reference form) |
+//! | eq 2-3 (force equations) | [`rigid_body::translational_accel_inv_mass_m_s2`] |
 //! | eq 2-4 (moments; coupled with Ixz, or seed EQMM decoupled) | [`rigid_body::angular_accel_rad_s2`], [`MomentEquations`] |
 //! | eqs 2-5…2-8 (Euler rates, SICOS) | replaced by the quaternion ([`state`]) |
 //! | eq 2-9 (position) | [`six_dof::derivative`] (RK4, Euler) |

@@ -158,20 +158,11 @@ fn quaternion_norm_after_a_million_steps() {
 #[test]
 fn free_flight_trimmed_start_stays_trimmed_60s() {
     for integrator in [StepScheme::Rk4, StepScheme::Seed000] {
-        let ac = b707(225_000.0);
-        let env = Environment::seed000();
         let settings = SimSettings {
             integrator,
             ..SimSettings::seed000()
         };
-        let t = trim(
-            &ac,
-            &env,
-            &settings,
-            &TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0),
-        )
-        .unwrap();
-        let mut sim = Simulation::new(ac, env, settings, t.state, t.controls).unwrap();
+        let (mut sim, t) = models::trimmed_cruise(Environment::seed000(), settings).unwrap();
         for _ in 0..3_000 {
             sim.step(&t.controls, 0.0).unwrap();
         }

@@ -179,11 +179,7 @@ mod tests {
 
     #[test]
     fn cruise_m078_fl350() {
-        let t = check(TrimRequest::wings_level(
-            ft_to_m(35_000.0),
-            TrimSpeed::Mach(0.78),
-            0.0,
-        ));
+        let t = check(crate::models::cruise_request());
         assert!(t.alpha_rad.to_degrees() > 0.0 && t.alpha_rad.to_degrees() < 8.0);
         assert!(t.throttle_norm > 0.3 && t.throttle_norm < 1.0);
     }
@@ -209,11 +205,7 @@ mod tests {
 
     #[test]
     fn reference_level_cruise_lift_is_weight_and_thrust_is_drag() {
-        let t = check(TrimRequest::wings_level(
-            ft_to_m(35_000.0),
-            TrimSpeed::Mach(0.78),
-            0.0,
-        ));
+        let t = check(crate::models::cruise_request());
         assert_path_balance(&t, "FL350 M0.78 level");
         // Level: θ = α; and C_L·q̄·S with q̄ = ½ρV² from the atmosphere (seed 000 fit, eq 3-2)
         // and the file's wing area carries the weight but for the thrust's share T·sin α.
@@ -251,7 +243,7 @@ mod tests {
         ac.aircraft.aero.lift.incidence_rad = 30f64.to_radians();
         let (lo, hi) = crate::AircraftModel::envelope(&ac).alpha_range_rad();
         assert!(lo > hi, "{lo} {hi}");
-        let req = TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0);
+        let req = crate::models::cruise_request();
         let err = trim(&ac, &Environment::seed000(), &SimSettings::seed000(), &req).unwrap_err();
         assert!(
             matches!(
