@@ -9,7 +9,7 @@ use crate::measurements::Measurements;
 use crate::models::jet_transport::TransportModel;
 use crate::six_dof::SixDof;
 use crate::step::{SimSettings, Simulation};
-use crate::trim::TrimResult;
+use crate::trim::{trim, TrimRequest, TrimResult};
 
 /// A simulation with an engaged autopilot, started from a trim point.
 #[derive(Debug, Clone)]
@@ -38,6 +38,23 @@ impl<M: TransportModel> AutoFlight<M> {
             sim,
             autopilot: Autopilot::engage(gains, &m, &trim.controls),
         })
+    }
+
+    /// Trims `model` for `req` ([`trim`]) and engages the autopilot there
+    /// ([`AutoFlight::from_trim`]): the preamble of a study that needs nothing of the trim
+    /// point but the flight it starts.
+    ///
+    /// # Errors
+    /// Trim failures and invalid settings.
+    pub fn from_request(
+        model: M,
+        env: Environment,
+        settings: SimSettings,
+        gains: AutopilotGains,
+        req: &TrimRequest,
+    ) -> Result<Self, SimError> {
+        let t = trim(&model, &env, &settings, req)?;
+        Self::from_trim(model, env, settings, gains, &t)
     }
 
     /// One autopilot update and one simulation step. Returns the measurements *before* it.
@@ -69,6 +86,7 @@ impl<M: TransportModel> AutoFlight<M> {
             targets,
             self.sim.settings().dt_s,
             &self.sim.applied_controls,
+            self.sim.model().spoiler_limit_rad(m.cas_m_s),
         );
         self.sim.step(&u, m.cas_m_s)
     }

@@ -6,11 +6,15 @@ use skyward_atmos::{AirData, AirspeedLaw};
 use crate::airflow::Airflow;
 use crate::environment::Environment;
 use crate::error::SimError;
-use crate::model::{AircraftModel, FlightEnvelope};
 use crate::six_dof::derivative::with_air;
 use crate::state::AircraftState;
 
 /// What the cockpit shows (and the autopilot and the writers use), SI, derived from a state.
+///
+/// Vehicle-neutral: only the state, the atmosphere and the airspeed law. A model's own limits
+/// reach its pilot by the pilot's own path (the transport's spoiler blow-down:
+/// [`Pilot::update`](crate::Pilot::update)'s `spoiler_max_rad`, from
+/// [`TransportModel::spoiler_limit_rad`](crate::TransportModel::spoiler_limit_rad)).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Measurements {
     /// Simulation time, s.
@@ -45,8 +49,6 @@ pub struct Measurements {
     pub q_rad_s: f64,
     /// Body yaw rate, rad/s.
     pub r_rad_s: f64,
-    /// Largest speed-brake (spoiler) deflection allowed now (the envelope's blow-down), rad.
-    pub spoiler_limit_rad: f64,
     /// North position, m.
     pub north_m: f64,
     /// East position, m.
@@ -55,8 +57,7 @@ pub struct Measurements {
 
 impl Measurements {
     /// Cockpit quantities of state `x` at time `t_s`.
-    pub fn from_state<M: AircraftModel>(
-        model: &M,
+    pub fn from_state(
         env: &Environment,
         law: AirspeedLaw,
         x: &AircraftState,
@@ -66,7 +67,7 @@ impl Measurements {
         // matched first: with the seed's fits and the seed's linear law only the density and
         // the speed of sound are read, so the optimiser drops the pressure's `powf` and the
         // viscosity's square root.
-        Self::from_state_for::<M, true>(model, env, law, x, t_s)
+        Self::from_state_for::<true>(env, law, x, t_s)
     }
 
     /// The quantities an autopilot flies by: [`Measurements::from_state`] without the ones
@@ -75,20 +76,18 @@ impl Measurements {
     ///
     /// # Errors
     /// As [`Measurements::from_state`].
-    pub fn for_control_from_state<M: AircraftModel>(
-        model: &M,
+    pub fn for_control_from_state(
         env: &Environment,
         law: AirspeedLaw,
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        Self::from_state_for::<M, false>(model, env, law, x, t_s)
+        Self::from_state_for::<false>(env, law, x, t_s)
     }
 
     /// [`Measurements::from_state`] (`FULL`) or [`Measurements::for_control_from_state`].
     #[inline(always)]
-    fn from_state_for<M: AircraftModel, const FULL: bool>(
-        model: &M,
+    fn from_state_for<const FULL: bool>(
         env: &Environment,
         law: AirspeedLaw,
         x: &AircraftState,
@@ -96,32 +95,28 @@ impl Measurements {
     ) -> Result<Self, SimError> {
         match law {
             AirspeedLaw::Seed000Linear => {
-                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Seed000Linear, x, t_s)
+                Self::from_state_in::<FULL>(env, AirspeedLaw::Seed000Linear, x, t_s)
             }
-            AirspeedLaw::Exact => {
-                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Exact, x, t_s)
-            }
+            AirspeedLaw::Exact => Self::from_state_in::<FULL>(env, AirspeedLaw::Exact, x, t_s),
         }
     }
 
     /// [`Measurements::from_state`] for one airspeed law (a constant after inlining).
     #[inline(always)]
-    fn from_state_in<M: AircraftModel, const FULL: bool>(
-        model: &M,
+    fn from_state_in<const FULL: bool>(
         env: &Environment,
         law: AirspeedLaw,
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
         with_air!(env.atmosphere, x.altitude_m(), t_s, |air| {
-            Self::from_state_with_air::<M, FULL>(model, env, law, x, t_s, air)
+            Self::from_state_with_air::<FULL>(env, law, x, t_s, air)
         })
     }
 
     /// [`Measurements::from_state`] with the air data at the state's altitude.
     #[inline(always)]
-    fn from_state_with_air<M: AircraftModel, const FULL: bool>(
-        model: &M,
+    fn from_state_with_air<const FULL: bool>(
         env: &Environment,
         law: AirspeedLaw,
         x: &AircraftState,
@@ -185,7 +180,6 @@ impl Measurements {
             p_rad_s: x.omega_body_rad_s.x,
             q_rad_s: x.omega_body_rad_s.y,
             r_rad_s: x.omega_body_rad_s.z,
-            spoiler_limit_rad: model.envelope().speed_brake_max_rad(cas_m_s),
             north_m: x.position_ned_m.x,
             east_m: x.position_ned_m.y,
         })

@@ -97,9 +97,4 @@ pub trait AircraftModel {
     fn loads(&self, flow: &Airflow, air: &AirData, controls: &Self::Controls) -> BodyLoads {
         self.loads_held(flow, air, &self.hold_controls(controls))
     }
-    /// The autopilot gains this aircraft is flown with (its data file's `[autopilot]` table);
-    /// the generic defaults unless the model overrides it.
-    fn autopilot_gains(&self) -> crate::control::autopilot::AutopilotGains {
-        crate::control::autopilot::AutopilotGains::default()
-    }
 }

@@ -12,7 +12,7 @@ use skyward_core::units::{
     n_to_lbf, rad_to_deg,
 };
 use skyward_sim::{
-    trim, AircraftModel, Environment, JetTransportSim, SimError, SimSettings, TrimRequest,
+    trim, Environment, JetTransportSim, SimError, SimSettings, TransportModel, TrimRequest,
     TrimSpeed, TrimTurn,
 };
 use skyward_studies::seed000::climb::{

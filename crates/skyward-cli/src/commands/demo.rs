@@ -5,9 +5,7 @@ use skyward_core::units::{ft_to_m, kt_to_m_s, m_s_to_kt};
 
 use std::path::Path;
 
-use skyward_sim::{
-    trim, AircraftModel, Environment, JetTransportSim, SimSettings, TrimRequest, TrimSpeed,
-};
+use skyward_sim::{trim, Environment, JetTransportSim, SimSettings, TransportModel};
 use skyward_studies::seed000::closed_loop::scenario::TEST_1A_TOML;
 use skyward_studies::seed000::closed_loop::NavScenario;
 use skyward_studies::seed000::decel::table_5_1;
@@ -50,8 +48,12 @@ fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
     let (env, settings) = (Environment::seed000(), SimSettings::seed000());
     out.line("")?;
     out.line("3. Boeing 707-320B 6-DOF model (seed 000)")?;
-    let req = TrimRequest::wings_level(ft_to_m(35_000.0), TrimSpeed::Mach(0.78), 0.0);
-    let t = trim(&model, &env, &settings, &req)?;
+    let t = trim(
+        &model,
+        &env,
+        &settings,
+        &skyward_sim::models::cruise_request(),
+    )?;
     out.line(&format!(
         "   trim at FL350, M 0.78: α {:.2}°, elevator {:.2}°, throttle {:.3}, thrust {:.0} lbf",
         t.alpha_rad.to_degrees(),

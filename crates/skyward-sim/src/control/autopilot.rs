@@ -90,7 +90,9 @@ impl Autopilot {
         }
     }
 
-    /// One control update (held over the next step of `dt_s`), the flap left at `flap_rad`.
+    /// One control update (held over the next step of `dt_s`), the flap left at `flap_rad`,
+    /// the spoiler command at most `spoiler_max_rad` (rad: the aircraft's blow-down limit now,
+    /// [`TransportModel::spoiler_limit_rad`](crate::TransportModel::spoiler_limit_rad)).
     /// Pure apart from `self`.
     pub fn controls(
         &mut self,
@@ -98,6 +100,7 @@ impl Autopilot {
         targets: &AutopilotTargets,
         dt_s: f64,
         flap_rad: f64,
+        spoiler_max_rad: f64,
     ) -> Controls {
         let g = &self.gains;
         let v = m.tas_m_s.max(1.0);
@@ -124,7 +127,7 @@ impl Autopilot {
                 }
                 let excess = -speed_error_m_s - g.spoiler_margin_m_s;
                 let spoiler = if sat <= 0.0 && excess > 0.0 {
-                    (g.spoiler_per_m_s * excess).min(m.spoiler_limit_rad)
+                    (g.spoiler_per_m_s * excess).min(spoiler_max_rad)
                 } else {
                     0.0
                 };
@@ -203,7 +206,8 @@ impl Pilot for Autopilot {
         targets: &AutopilotTargets,
         dt_s: f64,
         applied: &Controls,
+        spoiler_max_rad: f64,
     ) -> Controls {
-        self.controls(m, targets, dt_s, applied.flap_rad)
+        self.controls(m, targets, dt_s, applied.flap_rad, spoiler_max_rad)
     }
 }

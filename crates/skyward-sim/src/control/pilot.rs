@@ -11,13 +11,17 @@ use crate::models::jet_transport::Controls;
 pub trait Pilot {
     /// One control update, held over the next step of `dt_s` (s). `applied` are the controls
     /// the aircraft applied over the last step (after processing: e.g. the flap position it
-    /// has reached). The result is a *command*: the model's control processing still applies
-    /// its limits and rates.
+    /// has reached); `spoiler_max_rad` is the largest spoiler deflection the aircraft allows
+    /// now (rad, its blow-down at the true CAS:
+    /// [`TransportModel::spoiler_limit_rad`](crate::TransportModel::spoiler_limit_rad)), which
+    /// the spoiler command does not exceed. The result is a *command*: the model's control
+    /// processing still applies its limits and rates.
     fn update(
         &mut self,
         m: &Measurements,
         targets: &AutopilotTargets,
         dt_s: f64,
         applied: &Controls,
+        spoiler_max_rad: f64,
     ) -> Controls;
 }

@@ -86,13 +86,15 @@ impl PilotModel {
         (self.head + MAX_DELAY_STEPS - 1 - age.min(self.filled - 1)) % MAX_DELAY_STEPS
     }
 
-    /// One update of the pilot at the simulation rate, the flap left at `flap_rad`.
+    /// One update of the pilot at the simulation rate, the flap left at `flap_rad`, the
+    /// spoiler lever at most `spoiler_max_rad` (rad, the blow-down limit now).
     pub fn controls(
         &mut self,
         m: &Measurements,
         targets: &AutopilotTargets,
         dt_s: f64,
         flap_rad: f64,
+        spoiler_max_rad: f64,
     ) -> Controls {
         if self.shown_targets.is_none() || m.t_s + 1e-9 >= self.next_display_t_s {
             self.shown_targets = Some(*targets);
@@ -110,7 +112,9 @@ impl PilotModel {
             SpeedTarget::Cas(c) if (c - m.cas_m_s).abs() < band => SpeedTarget::Cas(m.cas_m_s),
             other => other,
         };
-        let mut controls = self.autopilot.controls(m, &acting, dt_s, flap_rad);
+        let mut controls = self
+            .autopilot
+            .controls(m, &acting, dt_s, flap_rad, spoiler_max_rad);
         let now = (self.head + MAX_DELAY_STEPS - 1) % MAX_DELAY_STEPS;
         self.levers[now] = (controls.throttle_norm, controls.spoiler_rad);
         let (throttle_norm, spoiler_rad) = self.levers[self.aged(delay_steps)];
@@ -129,8 +133,9 @@ impl Pilot for PilotModel {
         targets: &AutopilotTargets,
         dt_s: f64,
         applied: &Controls,
+        spoiler_max_rad: f64,
     ) -> Controls {
-        self.controls(m, targets, dt_s, applied.flap_rad)
+        self.controls(m, targets, dt_s, applied.flap_rad, spoiler_max_rad)
     }
 }
 
@@ -153,7 +158,7 @@ mod tests {
         let h = ft_to_m(20_000.0);
         let req = TrimRequest::wings_level(h, TrimSpeed::Cas(kt_to_m_s(300.0)), 0.0);
         let t = trim(&model, &env, &settings, &req).unwrap();
-        let gains = crate::AircraftModel::autopilot_gains(&model);
+        let gains = crate::TransportModel::autopilot_gains(&model);
         let mut flight = AutoFlight::from_trim(model, env, settings, gains, &t).unwrap();
         let mut pilot = PilotModel::new(flight.autopilot, PilotImperfections::default());
         let targets = AutopilotTargets {
@@ -165,7 +170,13 @@ mod tests {
         let mut last = flight.sim.measurements().unwrap();
         for _ in 0..(240.0 / settings.dt_s) as usize {
             let m = flight.sim.measurements().unwrap();
-            let c = pilot.update(&m, &targets, settings.dt_s, &flight.sim.applied_controls);
+            let c = pilot.update(
+                &m,
+                &targets,
+                settings.dt_s,
+                &flight.sim.applied_controls,
+                crate::TransportModel::spoiler_limit_rad(flight.sim.model(), m.cas_m_s),
+            );
             flight.sim.step(&c, m.cas_m_s).unwrap();
             max_dh = max_dh.max((m.altitude_m - h).abs());
             last = m;

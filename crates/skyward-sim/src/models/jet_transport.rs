@@ -12,6 +12,7 @@ use skyward_atmos::AirData;
 use skyward_core::units::lb_to_kg;
 
 use crate::airflow::Airflow;
+use crate::control::autopilot::AutopilotGains;
 use crate::loads::{BodyLoads, Thrust};
 use crate::model::{AircraftModel, FlightEnvelope, Inertia};
 
@@ -36,9 +37,19 @@ pub struct Controls {
 
 /// A model whose controls are the transport's [`Controls`] and whose surfaces have the
 /// transport's [`ControlLimits`]: what the 6-DOF trim and the bug-following autopilot fly.
+/// The autopilot's configuration lives here, not in the generic [`AircraftModel`].
 pub trait TransportModel: AircraftModel<Controls = Controls> {
-    /// Control deflection limits (seed Table 2-3).
+    /// Control deflection limits (seed Table 2-3 and the spoiler blow-down of eq 2-18).
     fn control_limits(&self) -> &ControlLimits;
+    /// Largest spoiler deflection allowed at calibrated airspeed `cas_m_s` (m/s, as the cockpit
+    /// shows it without errors), rad: the blow-down of [`TransportModel::control_limits`]
+    /// (eq 2-18), which control processing applies and the autopilot's command respects.
+    #[inline]
+    fn spoiler_limit_rad(&self, cas_m_s: f64) -> f64 {
+        self.control_limits().spoiler.max_spoiler_rad(cas_m_s)
+    }
+    /// The autopilot gains this aircraft is flown with (its data file's `[autopilot]` table).
+    fn autopilot_gains(&self) -> AutopilotGains;
 }
 
 /// Margin beyond the stall angle (fuselage α) after which a run stops, rad (2°): the mirror
@@ -117,10 +128,6 @@ impl AircraftModel for JetTransportSim {
         }
     }
 
-    fn autopilot_gains(&self) -> crate::control::autopilot::AutopilotGains {
-        self.aircraft.autopilot
-    }
-
     fn mass_kg(&self) -> f64 {
         self.mass_kg
     }
@@ -195,6 +202,10 @@ impl AircraftModel for JetTransportSim {
 impl TransportModel for JetTransportSim {
     fn control_limits(&self) -> &ControlLimits {
         &self.aircraft.controls
+    }
+
+    fn autopilot_gains(&self) -> AutopilotGains {
+        self.aircraft.autopilot
     }
 }
 

@@ -232,7 +232,6 @@ impl<M: AircraftModel> Simulation<SixDof<M>> {
     /// Cockpit quantities of the current state.
     pub fn measurements(&self) -> Result<Measurements, SimError> {
         Measurements::from_state(
-            self.model(),
             self.env(),
             self.settings().airspeed_law,
             &self.state,
@@ -244,7 +243,6 @@ impl<M: AircraftModel> Simulation<SixDof<M>> {
     /// [`Measurements::for_control_from_state`] (reports-only fields left NaN).
     pub fn control_measurements(&self) -> Result<Measurements, SimError> {
         Measurements::for_control_from_state(
-            self.model(),
             self.env(),
             self.settings().airspeed_law,
             &self.state,

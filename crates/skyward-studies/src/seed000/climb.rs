@@ -18,7 +18,7 @@ use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
 use skyward_sim::models::jet_transport::TransportModel;
 use skyward_sim::step::SimSettings;
-use skyward_sim::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
+use skyward_sim::trim::{TrimRequest, TrimSpeed, TrimThrust};
 
 /// Table 5-2 of the seed (page 93), as bundled in `data/validation/seed000_table_5_2.csv`.
 pub const TABLE_5_2_CSV: &str = include_str!("../../../../data/validation/seed000_table_5_2.csv");
@@ -115,8 +115,7 @@ pub fn max_thrust_climb<M: TransportModel + Clone>(
         0.0,
     );
     req.thrust = TrimThrust::FixedFindPath { throttle_norm: 1.0 };
-    let t = trim(model, env, settings, &req)?;
-    let mut flight = AutoFlight::from_trim(model.clone(), *env, *settings, *gains, &t)?;
+    let mut flight = AutoFlight::from_request(model.clone(), *env, *settings, *gains, &req)?;
     let vertical = VerticalTarget::SpeedOnPitch { throttle_norm: 1.0 };
     let mut marks = Vec::with_capacity(schedule.marks_m.len());
     let mut mach_phase = false;

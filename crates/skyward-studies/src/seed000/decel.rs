@@ -12,7 +12,7 @@ use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
 use skyward_sim::models::jet_transport::TransportModel;
 use skyward_sim::step::SimSettings;
-use skyward_sim::trim::{trim, TrimRequest, TrimSpeed, TrimThrust};
+use skyward_sim::trim::{TrimRequest, TrimSpeed, TrimThrust};
 
 /// One Table 5-1 row: altitude and TAS breakpoints, with the thesis' times.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,8 +95,7 @@ pub fn level_idle_deceleration<M: TransportModel + Clone>(
     let start = tas_m_s[0] + kt_to_m_s(3.0);
     let mut req = TrimRequest::wings_level(altitude_m, TrimSpeed::Tas(start), 0.0);
     req.thrust = TrimThrust::FixedAccelerating { throttle_norm: 0.0 };
-    let t = trim(model, env, settings, &req)?;
-    let mut flight = AutoFlight::from_trim(model.clone(), *env, *settings, *gains, &t)?;
+    let mut flight = AutoFlight::from_request(model.clone(), *env, *settings, *gains, &req)?;
     let targets = AutopilotTargets {
         speed: SpeedTarget::Throttle(0.0),
         vertical: VerticalTarget::Altitude(altitude_m),

@@ -20,7 +20,8 @@ use serde::Serialize;
 use skyward_atmos::seed000::seed000_cas_from_mach_linear;
 use skyward_sim::{
     trim, AirspeedLaw, Autopilot, AutopilotTargets, JetTransportSim, Measurements, Pilot,
-    PilotModel, SimError, Simulation, SixDof, SpeedTarget, TrimRequest, VerticalTarget,
+    PilotModel, SimError, Simulation, SixDof, SpeedTarget, TransportModel, TrimRequest,
+    VerticalTarget,
 };
 
 use crate::seed000::closed_loop::error::ClosedLoopError;
@@ -435,9 +436,13 @@ impl Flight<'_> {
             } else {
                 &m
             };
-            let u = self
-                .flyer
-                .update(shown, &targets, dt_s, &self.sim.applied_controls);
+            let u = self.flyer.update(
+                shown,
+                &targets,
+                dt_s,
+                &self.sim.applied_controls,
+                self.sim.model().spoiler_limit_rad(m.cas_m_s),
+            );
             self.sim.step(&u, m.cas_m_s)?;
             prev = Some(s);
         }

@@ -132,7 +132,7 @@ impl ClosedLoopSetup {
             atmosphere: AtmosphereModel::Seed000Fast,
             gravity_m_s2: G_SEED000_M_S2,
             settings: SimSettings::seed000(),
-            gains: skyward_sim::AircraftModel::autopilot_gains(&aircraft),
+            gains: skyward_sim::TransportModel::autopilot_gains(&aircraft),
             pilot: None,
             initial,
             waypoint,
