@@ -207,8 +207,10 @@ mod tests {
             let q = quat_from_euler(&EulerAngles::new(r, p, y));
             let v = Vector3::new(230.0, -4.5, 12.25);
             assert_eq!(rotate_body_to_ned(q.quaternion(), &v), q * v);
-            let g = q.inverse() * Vector3::new(0.0, 0.0, 9.81456);
-            let mine = gravity_body_m_s2(q.quaternion(), 9.81456);
+            // The seed-000 g (32.2 ft/s²), as the 6-DOF uses it.
+            let g_m_s2 = 32.2 * crate::units::M_PER_FT;
+            let g = q.inverse() * Vector3::new(0.0, 0.0, g_m_s2);
+            let mine = gravity_body_m_s2(q.quaternion(), g_m_s2);
             for i in 0..3 {
                 // Equal values (signs of zero aside).
                 assert!(mine[i] == g[i], "{mine:?} {g:?}");

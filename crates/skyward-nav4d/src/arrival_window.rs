@@ -99,7 +99,8 @@ pub struct WindowInputs {
     pub tas_m_s: f64,
     /// Waypoint TAS V_f, m/s.
     pub fix_tas_m_s: f64,
-    /// Forecast along-track wind, m/s (+ tail), for the track in use.
+    /// Ground track in use, rad (0 north, clockwise): the forecast wind is resolved along it
+    /// (+ tail).
     pub track_rad: f64,
 }
 

@@ -395,7 +395,7 @@ mod closed_loop {
 
 /// The seed-000 validation runs (Table 5-1, Table 5-2, V_max) and the `fly` scenario runner.
 mod seed000_runs {
-    use skyward_core::units::{ft_to_m, m_s_to_kt, m_to_ft, m_to_nmi};
+    use skyward_core::units::{ft_to_m, m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi};
     use skyward_sim::*;
     use skyward_studies::seed000::{climb, decel, fly, vmax};
 
@@ -580,10 +580,10 @@ mod seed000_runs {
             last.t_s,
             last.altitude_m,
             m_s_to_kt(last.cas_m_s),
-            last.climb_rate_m_s / 0.00508
+            m_s_to_ft_min(last.climb_rate_m_s)
         );
         assert!((m_s_to_kt(last.cas_m_s) - 300.0).abs() < 5.0);
-        assert!((last.climb_rate_m_s / 0.00508 + 2000.0).abs() < 200.0);
+        assert!((m_s_to_ft_min(last.climb_rate_m_s) + 2000.0).abs() < 200.0);
     }
 
     /// The bundled one-hour cruise (FL350, M 0.78, 120 Hz, US 1976): the autopilot holds Mach and

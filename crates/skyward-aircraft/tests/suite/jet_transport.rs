@@ -704,7 +704,10 @@ fn level_flight_max_thrust_equals_drag_near_mach_0_86_at_25000_ft() {
     let h_ft = 25_000.0;
     let x = h_ft / 65_536.0;
     let rho = 0.002_378 * (1.0 - 1.835 * x + x * x) * SLUG / (FT * FT * FT);
-    let sound_m_s = 1_116.4 * (1.0 - 3.6824e-6 * h_ft) * FT;
+    // Eq 3-4's lapse k as the listing's routine SOUND has it (the text rounds it to 3.683e-6),
+    // as `seed000_fast` runs it; written out here to stay independent of skyward-atmos.
+    const SOUND_LAPSE_LISTING_PER_FT: f64 = 3.6826e-6;
+    let sound_m_s = 1_116.4 * (1.0 - SOUND_LAPSE_LISTING_PER_FT * h_ft) * FT;
     let weight_n = a.mass.weight_n;
     let excess = |m: f64| {
         let v = m * sound_m_s;

@@ -31,7 +31,7 @@ impl Default for PilotImperfections {
     fn default() -> Self {
         Self {
             reaction_delay_s: 1.0,
-            speed_dead_band_m_s: 2.0 * 1852.0 / 3600.0,
+            speed_dead_band_m_s: skyward_core::units::kt_to_m_s(2.0),
             display_interval_s: 1.0 / 3.0,
         }
     }
