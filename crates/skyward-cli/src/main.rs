@@ -1,7 +1,7 @@
 //! The `skyward` binary: parse arguments, run one command, map the outcome to an exit code.
 //!
 //! Exit codes: 0 success, 2 bad input (arguments, files), 1 a run that failed, 130
-//! interrupted (the shell's code for SIGINT). A closed stdout (`skyward atmos --table … |
+//! interrupted by SIGINT/SIGTERM (the shell's code for SIGINT; see `interrupt`). A closed stdout (`skyward atmos --table … |
 //! head -1`) ends the command quietly with 0, as ripgrep does: the reader has what it wanted.
 //! `main` only calls [`run`]; every command returns `Result<(), CliError>`.
 
@@ -9,6 +9,7 @@ mod args;
 mod commands;
 mod error;
 mod format;
+mod interrupt;
 mod output;
 mod ranges;
 mod writers;

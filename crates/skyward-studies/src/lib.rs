@@ -18,4 +18,6 @@
 //! engagements), `nesc` (the NASA check-cases).
 #![warn(missing_docs)]
 
+pub mod scenario;
 pub mod seed000;
+pub mod sink;

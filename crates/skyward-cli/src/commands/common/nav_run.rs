@@ -6,17 +6,26 @@ use std::path::Path;
 use serde::Serialize;
 use skyward_core::units::{m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, nmi_to_m, rad_to_deg};
 use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
+use skyward_studies::seed000::closed_loop::feasibility::is_lost;
 use skyward_studies::seed000::closed_loop::{
-    run_closed_loop, ClosedLoopRun, HistorySample, NavScenario,
+    run_closed_loop, Arrival, ClosedLoopRun, HistorySample, NavScenario,
 };
+use skyward_studies::sink::{RunEnd, Sink};
+
+use crate::interrupt::Interrupt;
 
 use crate::error::CliError;
-use crate::writers::{write_svg, Columns, Figure, LineChart, RecordCsv, SeriesStyle};
+use crate::writers::{write_svg, Columns, CsvStream, Figure, LineChart, SeriesStyle};
 
-/// Fly an already parsed scenario (aircraft paths relative to `dir`).
-pub fn fly_scenario(scenario: &NavScenario, dir: &Path) -> Result<ClosedLoopRun, CliError> {
+/// Fly an already parsed scenario (aircraft paths relative to `dir`), streaming its history
+/// into `sink` as it is computed.
+pub fn fly_scenario<K: Sink<HistorySample>>(
+    scenario: &NavScenario,
+    dir: &Path,
+    sink: K,
+) -> Result<ClosedLoopRun, CliError> {
     let setup = scenario.setup(dir)?;
-    Ok(run_closed_loop(&setup)?)
+    Ok(run_closed_loop(&setup, sink)?)
 }
 
 /// The report of one run: the JSON contract of `nav run --json` (keys of the issue's contract
@@ -53,6 +62,9 @@ pub struct NavRunReport {
     pub became_infeasible_at_s: Option<f64>,
     /// Predicted miss at that moment, s.
     pub became_infeasible_miss_s: Option<f64>,
+    /// Whether the arrival was within `PREDICTED_MISS_TOLERANCE_S` (1 s) of the ATA (none when
+    /// the waypoint was not reached).
+    pub arrival_on_time: Option<bool>,
     /// Predicted miss at the last recorded cycle, s.
     pub last_predicted_miss_s: Option<f64>,
 }
@@ -61,7 +73,8 @@ impl NavRunReport {
     /// The report of `run`, flown against the assigned time `ata_s`, s.
     pub fn new(run: &ClosedLoopRun, ata_s: f64) -> Self {
         let a = run.arrival;
-        let lost = first_infeasible(&run.history);
+        // A predicted miss within the tolerance is on time (issue 9 item 7).
+        let lost = run.feasibility.became_lost();
         NavRunReport {
             epta_s: run.start.epta_s,
             lpta_s: run.start.lpta_s,
@@ -74,21 +87,18 @@ impl NavRunReport {
             feasible: run.start.feasible,
             predicted_miss_s: run.start.predicted_miss_s,
             cross_track_ft: a.map(|a| m_to_ft(a.cross_track_m)),
-            completed: run.outcome.is_ok(),
-            error: run.outcome.as_ref().err().map(|e| e.to_string()),
+            completed: matches!(run.outcome, Ok(RunEnd::Completed)),
+            error: match &run.outcome {
+                Err(e) => Some(e.to_string()),
+                Ok(RunEnd::Stopped { t_s }) => Some(format!("interrupted at t = {t_s:.1} s")),
+                Ok(RunEnd::Completed) => None,
+            },
             became_infeasible_at_s: lost.map(|h| h.t_s),
             became_infeasible_miss_s: lost.map(|h| h.predicted_miss_s),
-            last_predicted_miss_s: run.history.last().map(|h| h.predicted_miss_s),
+            last_predicted_miss_s: run.feasibility.last_predicted_miss_s(),
+            arrival_on_time: a.map(|a| !is_lost(a.arrival_error_s)),
         }
     }
-}
-
-/// The first history row at which a run that started feasible became infeasible.
-pub fn first_infeasible(history: &[HistorySample]) -> Option<&HistorySample> {
-    if history.first().is_some_and(|h| !h.feasible) {
-        return None;
-    }
-    history.iter().find(|h| !h.feasible)
 }
 
 fn stage_number(s: WindowStage) -> f64 {
@@ -151,19 +161,26 @@ pub const HISTORY_COLUMNS: Columns<HistorySample> = &[
     ("predicted_miss_s", |h| h.predicted_miss_s),
 ];
 
-/// Open the history CSV at `path` (before the run, so a bad path fails before minutes of
-/// simulation).
-pub fn open_history(path: &Path) -> Result<RecordCsv<HistorySample>, CliError> {
-    RecordCsv::create(path, HISTORY_COLUMNS)
+/// The history stream of `nav run --csv` (and the demo's `test-1a.csv`): rows written as
+/// they are computed; `path` is checked now, without touching an existing file.
+pub fn history_stream(
+    path: Option<&Path>,
+    interrupt: Interrupt,
+) -> Result<CsvStream<HistorySample>, CliError> {
+    CsvStream::new(path, HISTORY_COLUMNS, interrupt)
 }
 
 /// The three plots of a run, written into `dir` (which must exist: see
 /// [`super::paths::prepare_output_dir`]); returns their figures for an index page.
-pub fn write_plots(dir: &Path, run: &ClosedLoopRun, ata_s: f64) -> Result<Vec<Figure>, CliError> {
-    let h = &run.history;
+pub fn write_plots(
+    dir: &Path,
+    h: &[HistorySample],
+    arrival: Option<Arrival>,
+    ata_s: f64,
+) -> Result<Vec<Figure>, CliError> {
     let d = |s: &HistorySample| m_to_nmi(s.distance_to_go_m);
     let mut arrival_pts = Vec::new();
-    if let Some(a) = run.arrival {
+    if let Some(a) = arrival {
         arrival_pts.push((0.0, a.arrival_time_s / 60.0));
     }
     let d0 = h.first().map(d).unwrap_or(m_to_nmi(nmi_to_m(100.0)));
