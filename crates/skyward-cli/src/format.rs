@@ -39,6 +39,17 @@ pub fn fixed(value: f64, decimals: usize) -> String {
     }
 }
 
+/// [`fixed`] with an explicit sign (`+0.000`, `-1.250`): an error or a miss, where the sign
+/// says late or early; a negative value that rounds to zero prints as `+0…`, never `-0…`.
+pub fn signed(value: f64, decimals: usize) -> String {
+    let text = fixed(value, decimals);
+    if text.starts_with('-') || value.is_nan() {
+        text
+    } else {
+        format!("+{text}")
+    }
+}
+
 /// `1.500000` → `1.5`, `2.000` → `2`, `300` → `300`.
 fn trim_zeros(text: &str) -> &str {
     if text.contains('.') {
@@ -50,7 +61,7 @@ fn trim_zeros(text: &str) -> &str {
 
 #[cfg(test)]
 mod tests {
-    use super::{fixed, num};
+    use super::{fixed, num, signed};
 
     #[test]
     fn short_forms() {
@@ -72,6 +83,15 @@ mod tests {
         ] {
             assert_eq!(num(v), s, "{v:e}");
         }
+    }
+
+    #[test]
+    fn signed_has_its_sign_and_never_minus_zero() {
+        assert_eq!(signed(-0.0004, 3), "+0.000");
+        assert_eq!(signed(0.0, 3), "+0.000");
+        assert_eq!(signed(-1.25, 2), "-1.25");
+        assert_eq!(signed(5.0, 1), "+5.0");
+        assert_eq!(signed(f64::NAN, 1), "NaN");
     }
 
     #[test]

@@ -17,6 +17,7 @@ use skyward_studies::sink::RunEnd;
 use crate::commands::common::nav_run::{fly_scenario, history_stream, write_plots, NavRunReport};
 use crate::commands::common::paths::prepare_output_dir;
 use crate::error::{CliError, RunError};
+use crate::format::{fixed, signed};
 use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::NAV_RUNS;
@@ -123,13 +124,13 @@ fn print_run_summary(out: &mut Stdout, v: &NavRunReport) -> Result<(), CliError>
     match v.arrival_time_s {
         None => out.line("did not reach the waypoint")?,
         Some(arrival_time_s) => out.line(&format!(
-            "arrival {:.2} s, error {:+.3} s; {:.1} KCAS (error {:+.2} kt), altitude {:.0} ft, cross-track {:.0} ft",
-            arrival_time_s,
-            v.arrival_error_s.unwrap_or(nan),
-            v.arrival_cas_kt.unwrap_or(nan),
-            v.airspeed_error_kt.unwrap_or(nan),
-            v.arrival_altitude_ft.unwrap_or(nan),
-            v.cross_track_ft.unwrap_or(nan),
+            "arrival {} s, error {} s; {} KCAS (error {} kt), altitude {} ft, cross-track {} ft",
+            fixed(arrival_time_s, 2),
+            signed(v.arrival_error_s.unwrap_or(nan), 3),
+            fixed(v.arrival_cas_kt.unwrap_or(nan), 1),
+            signed(v.airspeed_error_kt.unwrap_or(nan), 2),
+            fixed(v.arrival_altitude_ft.unwrap_or(nan), 0),
+            fixed(v.cross_track_ft.unwrap_or(nan), 0),
         ))?,
     }
     Ok(())
