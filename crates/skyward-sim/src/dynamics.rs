@@ -14,7 +14,8 @@ use crate::error::SimError;
 /// without allocator bounds).
 ///
 /// The configuration (model, mass, environment, settings) belongs to the implementor and is
-/// immutable once built; everything that changes during a run is in [`crate::Simulation`].
+/// immutable once built; everything that changes during a run is in [`crate::Simulation`]:
+/// the state, and the scratch the derivative is handed ([`Dynamics::Scratch`]).
 pub trait Dynamics {
     /// The state the integrators advance (a struct; [`OdeState`] gives `x + h·ẋ`).
     type State: OdeState + Copy + core::fmt::Debug;
@@ -24,6 +25,10 @@ pub trait Dynamics {
     type Held: Copy;
     /// History the seed scheme keeps between steps (previous rates), if any.
     type SeedHistory: Copy + Default + core::fmt::Debug;
+    /// Working memory of the derivative (memos such as [`crate::six_dof::AirMemo`]), kept by
+    /// [`crate::Simulation`] between calls. It may save work but never changes a result: a
+    /// fresh (`Default`) scratch gives the same values bit for bit.
+    type Scratch: Copy + Default + core::fmt::Debug;
 
     /// Stage 1: the controls applied over the next step of `dt_s` (s) from the command, the
     /// controls applied over the last step and the cockpit calibrated airspeed `cas_m_s` (m/s).
@@ -45,6 +50,7 @@ pub trait Dynamics {
     /// The first stage that fails (atmosphere out of range, a non-finite value).
     fn derivative(
         &self,
+        scratch: &mut Self::Scratch,
         t_s: f64,
         x: &Self::State,
         held: &Self::Held,
@@ -59,6 +65,7 @@ pub trait Dynamics {
     fn seed000_step(
         &self,
         history: &mut Self::SeedHistory,
+        scratch: &mut Self::Scratch,
         t_s: f64,
         x: &Self::State,
         held: &Self::Held,

@@ -8,6 +8,7 @@ use crate::environment::Environment;
 use crate::error::SimError;
 use crate::model::{AircraftModel, FlightEnvelope};
 use crate::six_dof::derivative::with_air;
+use crate::six_dof::AirMemo;
 use crate::state::AircraftState;
 
 /// What the cockpit shows (and the autopilot and the writers use), SI, derived from a state.
@@ -66,7 +67,7 @@ impl Measurements {
         // matched first: with the seed's fits and the seed's linear law only the density and
         // the speed of sound are read, so the optimiser drops the pressure's `powf` and the
         // viscosity's square root.
-        Self::from_state_for::<M, true>(model, env, law, x, t_s)
+        Self::from_state_for::<M, true>(model, env, law, &mut AirMemo::default(), x, t_s)
     }
 
     /// The quantities an autopilot flies by: [`Measurements::from_state`] without the ones
@@ -82,24 +83,26 @@ impl Measurements {
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        Self::from_state_for::<M, false>(model, env, law, x, t_s)
+        Self::from_state_for::<M, false>(model, env, law, &mut AirMemo::default(), x, t_s)
     }
 
-    /// [`Measurements::from_state`] (`FULL`) or [`Measurements::for_control_from_state`].
+    /// [`Measurements::from_state`] (`FULL`) or [`Measurements::for_control_from_state`],
+    /// the air data through `memo` (a simulation's scratch; the same values).
     #[inline(always)]
-    fn from_state_for<M: AircraftModel, const FULL: bool>(
+    pub(crate) fn from_state_for<M: AircraftModel, const FULL: bool>(
         model: &M,
         env: &Environment,
         law: AirspeedLaw,
+        memo: &mut AirMemo,
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
         match law {
             AirspeedLaw::Seed000Linear => {
-                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Seed000Linear, x, t_s)
+                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Seed000Linear, memo, x, t_s)
             }
             AirspeedLaw::Exact => {
-                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Exact, x, t_s)
+                Self::from_state_in::<M, FULL>(model, env, AirspeedLaw::Exact, memo, x, t_s)
             }
         }
     }
@@ -110,10 +113,11 @@ impl Measurements {
         model: &M,
         env: &Environment,
         law: AirspeedLaw,
+        memo: &mut AirMemo,
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        with_air!(env.atmosphere, x.altitude_m(), t_s, |air| {
+        with_air!(env.atmosphere, memo, x.altitude_m(), t_s, |air| {
             Self::from_state_with_air::<M, FULL>(model, env, law, x, t_s, air)
         })
     }

@@ -13,7 +13,7 @@ use crate::error::{finite, SimError, Stage};
 use crate::loads::BodyLoads;
 use crate::model::AircraftModel;
 use crate::rigid_body::{angular_accel_rad_s2, translational_accel_inv_mass_m_s2};
-use crate::six_dof::{DerivativeContext, Evaluation};
+use crate::six_dof::{AirMemo, DerivativeContext, Evaluation};
 use crate::state::{AircraftState, StateDerivative};
 
 /// Stage 2: binds the air data at `$altitude_m` to `$air` and evaluates `$then` with it, with
@@ -22,10 +22,12 @@ use crate::state::{AircraftState, StateDerivative};
 /// one shared copy would take the air data through memory. A macro, not a function taking a
 /// closure: a closure called from two arms is not inlined, and the copy per model is the point
 /// (measured: the 6-DOF RK4 step 2.4× slower with a closure). Used by the derivative and by
-/// the measurements. Evaluates to `Result<_, SimError>`: [`SimError::Atmosphere`] at `$t_s`
-/// if the model rejects the altitude, else `$then`.
+/// the measurements. The other models (US 1976) go through `$memo`, an
+/// [`crate::six_dof::AirMemo`] (the seed's fits cost less than a memo's copy through memory).
+/// Evaluates to `Result<_, SimError>`: [`SimError::Atmosphere`] at `$t_s` if the model rejects
+/// the altitude, else `$then`.
 macro_rules! with_air {
-    ($atmosphere:expr, $altitude_m:expr, $t_s:expr, |$air:ident| $then:expr) => {
+    ($atmosphere:expr, $memo:expr, $altitude_m:expr, $t_s:expr, |$air:ident| $then:expr) => {
         match $atmosphere {
             skyward_atmos::AtmosphereModel::Seed000Fast => {
                 match skyward_atmos::seed000::seed000_fast($altitude_m) {
@@ -33,7 +35,7 @@ macro_rules! with_air {
                     Err(source) => Err($crate::error::SimError::Atmosphere { t_s: $t_s, source }),
                 }
             }
-            ref other => match other.at($altitude_m) {
+            ref other => match $memo.at(other, $altitude_m) {
                 Ok($air) => $then,
                 Err(source) => Err($crate::error::SimError::Atmosphere { t_s: $t_s, source }),
             },
@@ -49,21 +51,24 @@ pub fn evaluate<M: AircraftModel>(
     u: &M::Controls,
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
-    evaluate_inlined(ctx, x, &ctx.model.hold_controls(u), t_s)
+    let mut memo = AirMemo::default();
+    evaluate_inlined(ctx, &mut memo, x, &ctx.model.hold_controls(u), t_s)
 }
 
 /// [`evaluate`], always inlined: the integrators call it at every stage and keep only the
 /// derivative, so inlining lets the optimiser drop what the derivative does not use (for the
-/// seed atmosphere: the pressure, temperature and viscosity of [`AirData`]).
+/// seed atmosphere: the pressure, temperature and viscosity of [`AirData`]). Stage 2 reads and
+/// fills `memo` (the simulation's scratch; no effect on any value).
 #[inline(always)]
 pub(crate) fn evaluate_inlined<M: AircraftModel>(
     ctx: &DerivativeContext<'_, M>,
+    memo: &mut AirMemo,
     x: &AircraftState,
     u: &M::HeldControls,
     t_s: f64,
 ) -> Result<Evaluation, SimError> {
     // 2 atmosphere
-    with_air!(ctx.env.atmosphere, x.altitude_m(), t_s, |air| {
+    with_air!(ctx.env.atmosphere, memo, x.altitude_m(), t_s, |air| {
         evaluate_with_air(ctx, x, u, t_s, air)
     })
 }

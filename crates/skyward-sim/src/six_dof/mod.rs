@@ -4,9 +4,11 @@
 //! changes, so nothing derived can go stale.
 //!
 //! * [`derivative`] — stages 2–5 (atmosphere → airflow → loads → rigid body).
+//! * [`air_memo`] — the one-entry memo of stage 2 a running simulation keeps as scratch.
 //! * [`seed_scheme`] — stage 6 by the seed's own scheme (eqs A-1-1, A-1-2).
 //! * stage 7 — [`crate::step::checks`].
 
+pub mod air_memo;
 pub mod derivative;
 pub mod seed_scheme;
 
@@ -22,6 +24,7 @@ use crate::rigid_body::{MassProperties, MomentEquations};
 use crate::state::{AircraftState, StateDerivative};
 use crate::step::checks::{check_six_dof_state, AlphaCheck};
 
+pub use air_memo::AirMemo;
 pub use derivative::evaluate;
 pub use seed_scheme::SeedHistory;
 
@@ -125,6 +128,7 @@ impl<M: AircraftModel> Dynamics for SixDof<M> {
     type Controls = M::Controls;
     type Held = M::HeldControls;
     type SeedHistory = SeedHistory;
+    type Scratch = AirMemo;
 
     #[inline]
     fn process_controls(
@@ -145,23 +149,25 @@ impl<M: AircraftModel> Dynamics for SixDof<M> {
     #[inline(always)]
     fn derivative(
         &self,
+        scratch: &mut AirMemo,
         t_s: f64,
         x: &AircraftState,
         held: &M::HeldControls,
     ) -> Result<StateDerivative, SimError> {
-        Ok(derivative::evaluate_inlined(&self.context(), x, held, t_s)?.derivative)
+        Ok(derivative::evaluate_inlined(&self.context(), scratch, x, held, t_s)?.derivative)
     }
 
     #[inline(always)]
     fn seed000_step(
         &self,
         history: &mut SeedHistory,
+        scratch: &mut AirMemo,
         t_s: f64,
         x: &AircraftState,
         held: &M::HeldControls,
         dt_s: f64,
     ) -> Result<AircraftState, SimError> {
-        seed_scheme::step(&self.context(), history, t_s, x, held, dt_s)
+        seed_scheme::step(&self.context(), history, scratch, t_s, x, held, dt_s)
     }
 
     #[inline(always)]

@@ -12,6 +12,7 @@ use skyward_core::quaternion::quat_step_exact;
 use crate::error::SimError;
 use crate::model::AircraftModel;
 use crate::six_dof::derivative::evaluate_inlined;
+use crate::six_dof::AirMemo;
 use crate::six_dof::DerivativeContext;
 use crate::state::AircraftState;
 
@@ -31,12 +32,13 @@ pub struct SeedHistory {
 pub(crate) fn step<M: AircraftModel>(
     ctx: &DerivativeContext<'_, M>,
     history: &mut SeedHistory,
+    memo: &mut AirMemo,
     t_s: f64,
     x: &AircraftState,
     held: &M::HeldControls,
     dt_s: f64,
 ) -> Result<AircraftState, SimError> {
-    let d = evaluate_inlined(ctx, x, held, t_s)?.derivative;
+    let d = evaluate_inlined(ctx, memo, x, held, t_s)?.derivative;
     let (v_prev, w_prev) = history
         .previous
         .unwrap_or((d.accel_body_m_s2, d.omega_dot_body_rad_s2));

@@ -36,6 +36,7 @@ pub(crate) fn integrate<D: Dynamics>(
     dynamics: &D,
     scheme: StepScheme,
     seed: &mut D::SeedHistory,
+    scratch: &mut D::Scratch,
     t_s: f64,
     x: &D::State,
     held: &D::Held,
@@ -45,9 +46,14 @@ pub(crate) fn integrate<D: Dynamics>(
     // step; Euler (a rarely used option) runs out of line, so its copy of the derivative does
     // not sit between the hot code of the RK4 step (measured: 8 % slower with all inline).
     match scheme {
-        StepScheme::Rk4 => RungeKutta4.step(|t, x| dynamics.derivative(t, x, held), t_s, x, dt_s),
-        StepScheme::Euler => euler(dynamics, t_s, x, held, dt_s),
-        StepScheme::Seed000 => dynamics.seed000_step(seed, t_s, x, held, dt_s),
+        StepScheme::Rk4 => RungeKutta4.step(
+            |t, x| dynamics.derivative(scratch, t, x, held),
+            t_s,
+            x,
+            dt_s,
+        ),
+        StepScheme::Euler => euler(dynamics, scratch, t_s, x, held, dt_s),
+        StepScheme::Seed000 => dynamics.seed000_step(seed, scratch, t_s, x, held, dt_s),
     }
 }
 
@@ -55,10 +61,16 @@ pub(crate) fn integrate<D: Dynamics>(
 #[inline(never)]
 fn euler<D: Dynamics>(
     dynamics: &D,
+    scratch: &mut D::Scratch,
     t_s: f64,
     x: &D::State,
     held: &D::Held,
     dt_s: f64,
 ) -> Result<D::State, SimError> {
-    Euler.step(|t, x| dynamics.derivative(t, x, held), t_s, x, dt_s)
+    Euler.step(
+        |t, x| dynamics.derivative(scratch, t, x, held),
+        t_s,
+        x,
+        dt_s,
+    )
 }

@@ -26,11 +26,14 @@
 //!
 //! Configuration and state are split: [`SimSetup`] (the dynamics with its model, mass and
 //! environment, and the [`SimSettings`]) is immutable and shared (an [`Arc`]); a
-//! [`Simulation`] is the running state, time, last controls and the seed scheme's history.
+//! [`Simulation`] is the running state, time, last controls and the seed scheme's history,
+//! plus the derivative's scratch ([`Dynamics::Scratch`]; for the 6-DOF a one-entry memo of the
+//! air data, [`crate::six_dof::AirMemo`]), which saves work but never changes a value.
 
 pub mod checks;
 pub mod integrate;
 
+use std::cell::Cell;
 use std::sync::Arc;
 
 use skyward_atmos::{AirData, AirspeedLaw, AtmosphereModel};
@@ -110,7 +113,12 @@ impl<D> SimSetup<D> {
 }
 
 /// A running simulation: shared setup plus current state, time, the controls applied over the
-/// last step and the seed scheme's history. [`Simulation::step`] allocates nothing.
+/// last step and the seed scheme's history, and scratch. [`Simulation::step`] allocates nothing.
+///
+/// The scratch is in a [`Cell`] so that the measurements (`&self`) fill it as well: a step's
+/// first RK stage then finds the air data the measurement before it computed at the same
+/// state. It is a memo only: a clone, or a fresh simulation at the same state, gives the same
+/// values bit for bit.
 #[derive(Debug, Clone)]
 pub struct Simulation<D: Dynamics> {
     setup: Arc<SimSetup<D>>,
@@ -122,6 +130,7 @@ pub struct Simulation<D: Dynamics> {
     /// controls given to the constructor.
     pub applied_controls: D::Controls,
     seed: D::SeedHistory,
+    scratch: Cell<D::Scratch>,
 }
 
 impl<D: Dynamics> Simulation<D> {
@@ -133,6 +142,7 @@ impl<D: Dynamics> Simulation<D> {
             t_s: 0.0,
             applied_controls: controls,
             seed: D::SeedHistory::default(),
+            scratch: Cell::default(),
         }
     }
 
@@ -169,16 +179,21 @@ impl<D: Dynamics> Simulation<D> {
         let u = d.process_controls(command, &self.applied_controls, cas_m_s, dt_s);
         let held = d.hold(&u);
         // 2–5 inside, at every stage; 6 integrate (the seed scheme's history is updated
-        // once its derivative succeeded, before the checks, as the listing keeps it).
+        // once its derivative succeeded, before the checks, as the listing keeps it). The
+        // scratch holds only correct values, so it is kept on error too.
+        let mut scratch = self.scratch.get();
         let next = integrate::integrate(
             d,
             setup.settings.integrator,
             &mut self.seed,
+            &mut scratch,
             t_s,
             &self.state,
             &held,
             dt_s,
-        )?;
+        );
+        self.scratch.set(scratch);
+        let next = next?;
         let t1 = t_s + dt_s;
         // 7 checks
         let next = d.check(t1, next)?;
@@ -231,25 +246,29 @@ impl<M: AircraftModel> Simulation<SixDof<M>> {
 
     /// Cockpit quantities of the current state.
     pub fn measurements(&self) -> Result<Measurements, SimError> {
-        Measurements::from_state(
-            self.model(),
-            self.env(),
-            self.settings().airspeed_law,
-            &self.state,
-            self.t_s,
-        )
+        self.measure::<true>()
     }
 
     /// [`Simulation::measurements`] for an autopilot: see
     /// [`Measurements::for_control_from_state`] (reports-only fields left NaN).
     pub fn control_measurements(&self) -> Result<Measurements, SimError> {
-        Measurements::for_control_from_state(
+        self.measure::<false>()
+    }
+
+    /// The full (`FULL`) or the control measurements, the air data through the scratch memo.
+    #[inline(always)]
+    fn measure<const FULL: bool>(&self) -> Result<Measurements, SimError> {
+        let mut memo = self.scratch.get();
+        let m = Measurements::from_state_for::<M, FULL>(
             self.model(),
             self.env(),
             self.settings().airspeed_law,
+            &mut memo,
             &self.state,
             self.t_s,
-        )
+        );
+        self.scratch.set(memo);
+        m
     }
 
     /// Derivative (and stage outputs) at the current state with controls `u`.
