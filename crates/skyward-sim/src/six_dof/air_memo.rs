@@ -58,14 +58,16 @@ mod tests {
         let std_day = AtmosphereModel::Us1976 { isa_dev_k: 0.0 };
         let hot_day = AtmosphereModel::Us1976 { isa_dev_k: 10.0 };
         let mut memo = AirMemo::default();
-        // FL350 on a standard day: US 1976 table, 10 668 m: 218.8 K, 23 842 Pa (±1 Pa).
+        // 10 668 m geometric, standard day, by US 1976 eqs 18, 23 and 33a in the first layer:
+        // H = r0·h/(r0 + h) = 10 650.127 m, T = 288.15 − 0.0065·H = 218.924 K,
+        // p = 101 325·(T/288.15)^(g0·M0/(R*·L)) = 23 908.9 Pa.
         let a = memo.at(&std_day, 10_668.0).unwrap();
         assert!(
-            (a.temperature_k - 218.81).abs() < 0.01,
+            (a.temperature_k - 218.924).abs() < 1e-3,
             "{}",
             a.temperature_k
         );
-        assert!((a.pressure_pa - 23_842.0).abs() < 5.0, "{}", a.pressure_pa);
+        assert!((a.pressure_pa - 23_908.9).abs() < 0.5, "{}", a.pressure_pa);
         assert_eq!(memo.at(&std_day, 10_668.0).unwrap(), a);
         // One ulp higher: recomputed, equal to the model's own value.
         let h = f64::from_bits(10_668.0_f64.to_bits() + 1);
