@@ -36,6 +36,9 @@ pub enum CliError {
         /// Output rows written before the failure (and kept), when the command writes any.
         kept: Option<Kept>,
     },
+    /// The run was stopped by SIGINT/SIGTERM; the message says how far it got.
+    #[error("interrupted {0}")]
+    Interrupted(String),
     /// Writing output (stdout, CSV, SVG) failed.
     #[error("cannot write {path}: {source}")]
     Output {
@@ -58,6 +61,25 @@ pub enum RunError {
     /// The atmosphere model failed on an altitude the run reached.
     #[error(transparent)]
     Atmos(#[from] AtmosError),
+    /// The SIGINT/SIGTERM handler could not be installed.
+    #[error("cannot install the SIGINT/SIGTERM handler: {0}")]
+    SignalHandler(ctrlc::Error),
+    /// Runs of a Monte Carlo batch failed (the report listing them was printed).
+    #[error("{failed} of {requested} runs failed (listed in the report)")]
+    BatchFailures {
+        /// Failed runs.
+        failed: usize,
+        /// Runs asked for.
+        requested: usize,
+    },
+    /// One run of a batch, replayed alone, failed.
+    #[error("run {index}: {source}")]
+    Replay {
+        /// Run index.
+        index: usize,
+        /// Why.
+        source: Box<ClosedLoopError>,
+    },
     /// V_max: the max-thrust trim failed for another reason than a lack of thrust (issue 9
     /// item 12), reported in the user's units with the flag to change.
     #[error("no level-flight maximum speed at {} ft for a weight of {} lb: the max-thrust trim at Mach {mach:.2} fails ({source}); the weight (--weight-lb) is outside what the model can trim at this altitude", num(*alt_ft), num(*weight_lb))]
@@ -92,11 +114,13 @@ fn kept_suffix(kept: Option<Kept>) -> String {
 }
 
 impl CliError {
-    /// Process exit code: 2 for bad input, 1 for a failed run or failed output.
+    /// Process exit code: 2 for bad input, 1 for a failed run or failed output, 130 for an
+    /// interrupted run (128 + SIGINT, as a shell reports it).
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::BadArgument { .. } | CliError::Data(_) => 2,
             CliError::RunFailed { .. } | CliError::Output { .. } => 1,
+            CliError::Interrupted(_) => 130,
         }
     }
 
@@ -161,7 +185,15 @@ impl From<ClosedLoopError> for CliError {
         match e {
             ClosedLoopError::Data(d) => CliError::Data(d),
             ClosedLoopError::Sim(SimError::Data(d)) => CliError::Data(d),
-            ClosedLoopError::InvalidSetting { .. } => CliError::BadArgument {
+            ClosedLoopError::InvalidSetting { .. }
+            | ClosedLoopError::TooManySamples { .. }
+            | ClosedLoopError::RandomInput {
+                source:
+                    skyward_batch::BatchError::LikelyOutOfRange { .. }
+                    | skyward_batch::BatchError::BadNormal { .. }
+                    | skyward_batch::BatchError::BadUniform { .. },
+                ..
+            } => CliError::BadArgument {
                 argument: "scenario".into(),
                 reason: e.to_string(),
             },

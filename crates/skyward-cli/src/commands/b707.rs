@@ -21,16 +21,18 @@ use skyward_studies::seed000::climb::{
 use skyward_studies::seed000::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
 use skyward_studies::seed000::fly::{fly, Sample, Scenario};
 use skyward_studies::seed000::vmax::level_max_speed;
+use skyward_studies::sink::RunEnd;
 
 use crate::args::{finite_f64, AtmosphereArg, IntegratorArg};
 use crate::error::{CliError, RunError};
-use crate::format::num;
+use crate::format::{fixed, num};
+use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::{
     B707_ALT_FT, B707_DT_S, B707_FROM_KT, B707_TO_KT, B707_WEIGHT_LB, TRIM_BANK_DEG, TRIM_CAS_KT,
     TRIM_GAMMA_DEG, TRIM_MACH, TRIM_TAS_KT,
 };
-use crate::writers::{Columns, RecordCsv};
+use crate::writers::{Columns, CsvStream};
 
 /// `skyward b707 …` subcommands.
 #[derive(Debug, Subcommand)]
@@ -612,27 +614,29 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
     let scenario = Scenario::load(&a.scenario)?;
     let dir = a.scenario.parent().unwrap_or(Path::new("."));
     let model = scenario.load_aircraft(dir)?;
-    let csv = match &a.csv {
-        // A path that cannot be created is a bad argument (exit 2), found before the run.
-        Some(p) => Some(
-            RecordCsv::create(p, FLY_COLUMNS).map_err(|e| CliError::bad_argument("--csv", e))?,
-        ),
-        None => None,
+    // Rows stream to the file as they are computed (a bad path is exit 2, found first).
+    let mut stream = CsvStream::new(a.csv.as_deref(), FLY_COLUMNS, Interrupt::install()?)?;
+    let run = fly(&model, &scenario, &mut stream)?;
+    let interrupted = stream.interrupted();
+    let (rows, _) = stream.finish()?;
+    let last = run.last.as_ref();
+    let stopped_at = match run.outcome {
+        Ok(RunEnd::Stopped { t_s }) => Some(t_s),
+        _ => None,
     };
-    let run = fly(&model, &scenario)?;
-    if let Some(w) = csv {
-        w.write_all_and_finish(&run.samples)?;
-    }
-    let last = run.samples.last();
     let report = FlyReport {
-        samples: run.samples.len(),
+        samples: run.samples,
         final_time_s: last.map(|s| s.t_s),
         final_altitude_ft: last.map(|s| m_to_ft(s.altitude_m)),
         final_cas_kt: last.map(|s| m_s_to_kt(s.cas_m_s)),
         final_mach: last.map(|s| s.mach),
         final_climb_rate_ft_min: last.map(|s| m_s_to_ft_min(s.climb_rate_m_s)),
-        completed: run.outcome.is_ok(),
-        error: run.outcome.as_ref().err().map(|e| e.to_string()),
+        completed: run.completed(),
+        error: match (&run.outcome, stopped_at) {
+            (Err(e), _) => Some(e.to_string()),
+            (_, Some(t_s)) => Some(format!("interrupted at t = {t_s:.1} s")),
+            _ => None,
+        },
     };
     if a.json {
         print_json(&report)?;
@@ -640,26 +644,30 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
         let nan = f64::NAN;
         let mut out = Stdout::new();
         out.line(&format!(
-            "{}: {} samples to t = {:.1} s; final altitude {:.0} ft, CAS {:.1} kt, Mach {:.3}, vertical speed {:.0} ft/min",
+            "{}: {} samples to t = {} s; final altitude {} ft, CAS {} kt, Mach {}, vertical speed {} ft/min",
             a.scenario.display(),
             report.samples,
-            report.final_time_s.unwrap_or(nan),
-            report.final_altitude_ft.unwrap_or(nan),
-            report.final_cas_kt.unwrap_or(nan),
-            report.final_mach.unwrap_or(nan),
-            report.final_climb_rate_ft_min.unwrap_or(nan),
+            fixed(report.final_time_s.unwrap_or(nan), 1),
+            fixed(report.final_altitude_ft.unwrap_or(nan), 0),
+            fixed(report.final_cas_kt.unwrap_or(nan), 1),
+            fixed(report.final_mach.unwrap_or(nan), 3),
+            fixed(report.final_climb_rate_ft_min.unwrap_or(nan), 0),
         ))?;
         if let Some(p) = &a.csv {
             out.line(&format!("time history written to {}", p.display()))?;
         }
         out.finish()?;
     }
-    match run.outcome {
-        Ok(()) => Ok(()),
-        Err(e) => Err(CliError::run_failed_keeping(
-            e,
-            run.samples.len(),
-            "samples",
-        )),
+    match (run.outcome, stopped_at) {
+        (Err(e), _) => Err(CliError::run_failed_keeping(e, run.samples, "samples")),
+        (_, Some(t_s)) if interrupted => Err(CliError::Interrupted(format!(
+            "at t = {t_s:.1} s of {} s ({})",
+            scenario.duration_s,
+            match &a.csv {
+                Some(p) => format!("{rows} rows kept in {}", p.display()),
+                None => format!("{} samples", run.samples),
+            }
+        ))),
+        _ => Ok(()),
     }
 }

@@ -11,12 +11,14 @@ use skyward_sim::{
 use skyward_studies::seed000::closed_loop::scenario::TEST_1A_TOML;
 use skyward_studies::seed000::closed_loop::NavScenario;
 use skyward_studies::seed000::decel::table_5_1;
+use skyward_studies::sink::RunEnd;
 
 use crate::args::DemoArgs;
 use crate::commands::common::atmosphere::air_at;
-use crate::commands::common::nav_run::{fly_scenario, open_history, write_plots, NavRunReport};
+use crate::commands::common::nav_run::{fly_scenario, history_stream, write_plots, NavRunReport};
 use crate::commands::common::paths::prepare_output_dir;
 use crate::error::{CliError, RunError};
+use crate::interrupt::Interrupt;
 use crate::output::Stdout;
 use crate::writers::{write_index, write_svg, Figure, LegendCorner, LineChart, SeriesStyle};
 
@@ -117,8 +119,9 @@ fn b707_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
 /// The 4-D navigation part: thesis test 1A in closed loop, with its plots and history.
 fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
     let scenario = NavScenario::parse(TEST_1A_TOML, "examples/nav/test-1a.toml")?;
-    let history = open_history(&dir.join("test-1a.csv"))?;
-    let mut run = fly_scenario(&scenario, Path::new("."))?;
+    let mut stream =
+        history_stream(Some(&dir.join("test-1a.csv")), Interrupt::never())?.keep_samples();
+    let mut run = fly_scenario(&scenario, Path::new("."), &mut stream)?;
     let ata_s = scenario.waypoint.assigned_time_s;
     let v = NavRunReport::new(&run, ata_s);
     out.line("")?;
@@ -134,15 +137,11 @@ fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
         v.arrival_cas_kt.unwrap_or(nan),
         v.arrival_altitude_ft.unwrap_or(nan)
     ))?;
-    history.write_all_and_finish(&run.history)?;
-    if let Err(e) = std::mem::replace(&mut run.outcome, Ok(())) {
-        return Err(CliError::run_failed_keeping(
-            e,
-            run.history.len(),
-            "history rows",
-        ));
+    let (_, history) = stream.finish()?;
+    if let Err(e) = std::mem::replace(&mut run.outcome, Ok(RunEnd::Completed)) {
+        return Err(CliError::run_failed_keeping(e, run.samples, "history rows"));
     }
-    write_plots(dir, &run, ata_s)
+    write_plots(dir, &history, run.arrival, ata_s)
 }
 
 /// Sections 1 and 2: atmosphere and airspeeds.

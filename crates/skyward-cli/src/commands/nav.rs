@@ -5,17 +5,19 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args, Subcommand};
 use serde::Serialize;
-use skyward_batch::Summary;
+use skyward_batch::{BatchError, FailureGroup, Summary};
 use skyward_core::units::m_to_nmi;
+use skyward_studies::seed000::closed_loop::feasibility::is_lost;
 use skyward_studies::seed000::closed_loop::{
-    run_monte_carlo, table_5_3_closed_loop, NavScenario, Table53ClosedLoopRow, Table53Options,
+    replay_run, run_monte_carlo, table_5_3_closed_loop, ClosedLoopError, ClosedLoopSetup,
+    DrawnInputs, NavScenario, Table53ClosedLoopRow, Table53Options,
 };
+use skyward_studies::sink::RunEnd;
 
-use crate::commands::common::nav_run::{
-    first_infeasible, fly_scenario, open_history, write_plots, NavRunReport,
-};
+use crate::commands::common::nav_run::{fly_scenario, history_stream, write_plots, NavRunReport};
 use crate::commands::common::paths::prepare_output_dir;
-use crate::error::CliError;
+use crate::error::{CliError, RunError};
+use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::NAV_RUNS;
 use crate::writers::Progress;
@@ -77,6 +79,10 @@ pub struct BatchArgs {
     /// No progress bar (it is also hidden when stderr is not a terminal).
     #[arg(long)]
     quiet: bool,
+    /// Fly only run INDEX of the batch (same seed ⇒ the same draws), printing the inputs it
+    /// drew: to look into one failure of the batch summary.
+    #[arg(long, value_name = "INDEX")]
+    replay: Option<usize>,
 }
 
 /// Run `skyward nav …`.
@@ -129,23 +135,44 @@ fn print_run_summary(out: &mut Stdout, v: &NavRunReport) -> Result<(), CliError>
     Ok(())
 }
 
+/// The late or early arrival of a run whose ATA was not achievable at the start (issue 9
+/// item 5: the run completes saturated on the fastest or slowest schedule and says so).
+fn saturated_arrival_line(v: &NavRunReport) -> Option<String> {
+    let error_s = v.arrival_error_s?;
+    if v.feasible || !is_lost(error_s) {
+        return None;
+    }
+    let (side, bound, schedule) = if error_s > 0.0 {
+        ("late", format!("EPTA {:.0} s > ATA", v.epta_s), "fastest")
+    } else {
+        ("early", format!("LPTA {:.0} s < ATA", v.lpta_s), "slowest")
+    };
+    Some(format!(
+        "arrived {:.1} s {side}: the ATA was not achievable at the start ({bound} {:.0} s), so the {schedule} schedule was flown",
+        error_s.abs(),
+        v.ata_s
+    ))
+}
+
 fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
     let scenario = NavScenario::load(&a.scenario)?;
-    // Every output path is checked before the run (exit 2, naming the flag).
-    let csv = match &a.csv {
-        Some(p) => Some(open_history(p).map_err(|e| CliError::bad_argument("--csv", e))?),
-        None => None,
-    };
+    // Every output path is checked before the run (exit 2, naming the flag); the rows then
+    // stream to the file as they are computed.
+    let mut stream = history_stream(a.csv.as_deref(), Interrupt::install()?)?;
     if let Some(dir) = &a.svg {
         prepare_output_dir("--svg", dir)?;
+        stream = stream.keep_samples();
     }
     let ata_s = scenario.waypoint.assigned_time_s;
-    let run = fly_scenario(&scenario, a.scenario.parent().unwrap_or(Path::new(".")))?;
-    if let Some(w) = csv {
-        w.write_all_and_finish(&run.history)?;
-    }
+    let run = fly_scenario(
+        &scenario,
+        a.scenario.parent().unwrap_or(Path::new(".")),
+        &mut stream,
+    )?;
+    let interrupted = stream.interrupted();
+    let (rows, history) = stream.finish()?;
     if let Some(dir) = &a.svg {
-        write_plots(dir, &run, ata_s)?;
+        write_plots(dir, &history, run.arrival, ata_s)?;
     }
     let report = NavRunReport::new(&run, ata_s);
     if a.json {
@@ -154,6 +181,9 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
         let mut out = Stdout::new();
         out.line(&format!("{}", a.scenario.display()))?;
         print_run_summary(&mut out, &report)?;
+        if let Some(line) = saturated_arrival_line(&report) {
+            out.line(&line)?;
+        }
         if let Some(h_ft) = report.arrival_altitude_ft {
             let miss_ft = h_ft - scenario.waypoint.altitude_ft;
             if miss_ft.abs() > ALTITUDE_MISS_WARN_FT {
@@ -163,7 +193,7 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
                 ))?;
             }
         }
-        if let Some(h) = first_infeasible(&run.history) {
+        if let Some(h) = run.feasibility.became_lost() {
             out.line(&format!(
                 "the ATA became NOT achievable at t = {:.0} s ({:.1} nmi to go): predicted miss {:+.1} s then, {:+.1} s at the last recorded cycle (+ late)",
                 h.t_s,
@@ -184,12 +214,17 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
         out.finish()?;
     }
     match run.outcome {
-        Ok(()) => Ok(()),
-        Err(e) => Err(CliError::run_failed_keeping(
-            e,
-            run.history.len(),
-            "history rows",
-        )),
+        Ok(RunEnd::Completed) => Ok(()),
+        Ok(RunEnd::Stopped { t_s }) if interrupted => Err(CliError::Interrupted(format!(
+            "at t = {t_s:.1} s, {:.1} nmi before the waypoint ({})",
+            run.last.map_or(f64::NAN, |h| m_to_nmi(h.distance_to_go_m)),
+            match &a.csv {
+                Some(p) => format!("{rows} history rows kept in {}", p.display()),
+                None => format!("{} history samples", run.samples),
+            }
+        ))),
+        Ok(RunEnd::Stopped { t_s }) => Err(ClosedLoopError::Stopped { t_s }.into()),
+        Err(e) => Err(CliError::run_failed_keeping(e, run.samples, "history rows")),
     }
 }
 
@@ -284,19 +319,40 @@ fn table_cmd(a: &Table53Args) -> Result<(), CliError> {
     out.finish()
 }
 
-/// `nav batch --json`: the Monte Carlo summary. Errors s.
+/// `nav batch --json`: the Monte Carlo summary. Errors s (over the completed runs; `null`
+/// when none completed).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 struct BatchReport {
-    /// Runs that reached the waypoint (summarised).
+    /// Runs that reached the waypoint (summarised); = `completed_runs`.
     runs: usize,
+    /// Runs asked for.
+    requested_runs: usize,
+    /// Runs that reached the waypoint.
+    completed_runs: usize,
     /// Runs that failed (not summarised).
     failed_runs: usize,
+    /// The failures grouped by reason, with their run indices (`--replay INDEX`).
+    failures: Vec<FailureGroup>,
     /// The batch seed.
     seed: u64,
-    mean_error_s: f64,
-    sd_error_s: f64,
-    worst_error_s: f64,
-    within_10s_fraction: f64,
+    mean_error_s: Option<f64>,
+    sd_error_s: Option<f64>,
+    worst_error_s: Option<f64>,
+    within_10s_fraction: Option<f64>,
+}
+
+/// `nav batch --replay INDEX --json`: one run of a batch, alone.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct ReplayReport {
+    /// Run index.
+    run: usize,
+    /// The batch seed.
+    seed: u64,
+    /// What the run drew.
+    inputs: DrawnInputs,
+    /// The run, as `nav run --json` reports it.
+    #[serde(flatten)]
+    report: NavRunReport,
 }
 
 fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
@@ -311,13 +367,19 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
     NAV_RUNS.check(runs as f64)?;
     let seed = a.seed.or(scenario.random.seed).unwrap_or(0);
     let setup = scenario.setup(a.scenario.parent().unwrap_or(Path::new(".")))?;
+    if let Some(index) = a.replay {
+        return replay_cmd(a, &scenario, &setup, seed, index);
+    }
     let progress = Progress::new(runs as u64, a.quiet || a.json);
     let callback = progress.callback();
     let s = run_monte_carlo(&setup, &scenario.random, runs, seed, Some(&callback))?;
     progress.finish();
     let report = BatchReport {
         runs: s.runs,
+        requested_runs: s.requested_runs,
+        completed_runs: s.completed_runs,
         failed_runs: s.failed_runs,
+        failures: s.failures,
         seed,
         mean_error_s: s.mean_error_s,
         sd_error_s: s.sd_error_s,
@@ -325,21 +387,105 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
         within_10s_fraction: s.within_10s_fraction,
     };
     if a.json {
-        return print_json(&report);
+        print_json(&report)?;
+    } else {
+        let mut out = Stdout::new();
+        out.line(&format!(
+            "{}: {} runs requested (seed {seed}), {} completed, {} failed",
+            a.scenario.display(),
+            report.requested_runs,
+            report.completed_runs,
+            report.failed_runs
+        ))?;
+        match (
+            report.mean_error_s,
+            report.sd_error_s,
+            report.worst_error_s,
+            report.within_10s_fraction,
+        ) {
+            (Some(mean), Some(sd), Some(worst), Some(within)) => out.line(&format!(
+                "arrival error over the {} completed runs: mean {mean:+.2} s, sd {sd:.2} s, worst {worst:.2} s; within ±10 s: {:.1} %",
+                report.completed_runs,
+                100.0 * within
+            ))?,
+            _ => out.line("arrival error: no run completed")?,
+        }
+        for g in &report.failures {
+            let list: Vec<String> = g.runs.iter().map(usize::to_string).collect();
+            out.line(&format!(
+                "failed, {} run{}: {} (runs {}; e.g. {})",
+                g.runs.len(),
+                if g.runs.len() == 1 { "" } else { "s" },
+                g.reason,
+                list.join(", "),
+                g.example
+            ))?;
+        }
+        if let Some(g) = report.failures.first() {
+            out.line(&format!(
+                "replay one alone: skyward nav batch {} --seed {seed} --replay {}",
+                a.scenario.display(),
+                g.runs[0]
+            ))?;
+        }
+        out.finish()?;
     }
-    let mut out = Stdout::new();
-    out.line(&format!(
-        "{}: {} runs (seed {seed}), {} failed",
-        a.scenario.display(),
-        report.runs + report.failed_runs,
-        report.failed_runs
-    ))?;
-    out.line(&format!(
-        "arrival error: mean {:+.2} s, sd {:.2} s, worst {:.2} s; within ±10 s: {:.1} %",
-        report.mean_error_s,
-        report.sd_error_s,
-        report.worst_error_s,
-        100.0 * report.within_10s_fraction
-    ))?;
-    out.finish()
+    if report.failed_runs > 0 {
+        return Err(RunError::BatchFailures {
+            failed: report.failed_runs,
+            requested: report.requested_runs,
+        }
+        .into());
+    }
+    Ok(())
+}
+
+/// `nav batch --replay INDEX`: run `INDEX` of the batch alone, with its draws.
+fn replay_cmd(
+    a: &BatchArgs,
+    scenario: &NavScenario,
+    setup: &ClosedLoopSetup,
+    seed: u64,
+    index: usize,
+) -> Result<(), CliError> {
+    let (inputs, run) =
+        replay_run(setup, &scenario.random, seed, index, ()).map_err(|e| match e {
+            // A draw outside its range is this run's failure, not bad input.
+            e @ ClosedLoopError::RandomInput {
+                source: BatchError::DrawOutOfRange { .. },
+                ..
+            } => CliError::from(RunError::from(e)),
+            e => CliError::from(e),
+        })?;
+    let report = ReplayReport {
+        run: index,
+        seed,
+        inputs,
+        report: NavRunReport::new(&run, scenario.waypoint.assigned_time_s),
+    };
+    if a.json {
+        print_json(&report)?;
+    } else {
+        let mut out = Stdout::new();
+        let show =
+            |x: Option<f64>, unit: &str| x.map_or("-".to_string(), |x| format!("{x} {unit}"));
+        out.line(&format!(
+            "{} run {index} (seed {seed}): wind error {}, pilot delay {}, weight {}, noise seed {}",
+            a.scenario.display(),
+            show(inputs.wind_error_kt, "kt"),
+            show(inputs.pilot_delay_s, "s"),
+            show(inputs.weight_lb, "lb"),
+            inputs.noise_seed
+        ))?;
+        print_run_summary(&mut out, &report.report)?;
+        out.finish()?;
+    }
+    match run.outcome {
+        Ok(_) => Ok(()),
+        Err(e) => Err(RunError::Replay {
+            index,
+            source: Box::new(e),
+        }
+        .into()),
+    }
 }

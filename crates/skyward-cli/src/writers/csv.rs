@@ -52,11 +52,18 @@ impl<T: 'static> RecordCsv<T> {
         self.csv.row(&self.values)
     }
 
-    /// Write every record of `records`, flush, and report any error.
-    pub fn write_all_and_finish(mut self, records: &[T]) -> Result<(), CliError> {
-        for r in records {
-            self.record(r)?;
-        }
+    /// Rows written so far (the header not counted).
+    pub fn rows_written(&self) -> usize {
+        self.csv.rows
+    }
+
+    /// Flush buffered rows to the file, reporting any error.
+    pub fn flush(&mut self) -> Result<(), CliError> {
+        self.csv.flush()
+    }
+
+    /// Flush and close, reporting any error; call once at the end.
+    pub fn finish(self) -> Result<(), CliError> {
         self.csv.finish().map(drop)
     }
 }
@@ -250,15 +257,18 @@ mod tests {
     fn records_are_written_through_their_column_list() {
         let dir = test_dir("csv-records");
         let path = dir.join("points.csv");
-        let w = RecordCsv::create(&path, POINT_COLUMNS).unwrap();
-        w.write_all_and_finish(&[
+        let mut w = RecordCsv::create(&path, POINT_COLUMNS).unwrap();
+        for p in [
             Point {
                 t_s: 0.0,
                 h_m: 3048.0,
             },
             Point { t_s: 0.5, h_m: 0.0 },
-        ])
-        .unwrap();
+        ] {
+            w.record(&p).unwrap();
+        }
+        assert_eq!(w.rows_written(), 2);
+        w.finish().unwrap();
         assert_eq!(
             std::fs::read_to_string(&path).unwrap(),
             "time_s,altitude_ft\n0,10000\n0.5,0\n"
