@@ -118,7 +118,7 @@ impl Measurements {
         t_s: f64,
     ) -> Result<Self, SimError> {
         with_air!(env.atmosphere, memo, x.altitude_m(), t_s, |air| {
-            Self::from_state_with_air::<M, FULL>(model, env, law, x, t_s, air)
+            Self::from_state_with_air::<M, FULL>(model, env, law, memo, x, t_s, air)
         })
     }
 
@@ -128,6 +128,7 @@ impl Measurements {
         model: &M,
         env: &Environment,
         law: AirspeedLaw,
+        memo: &mut AirMemo,
         x: &AircraftState,
         t_s: f64,
         air: AirData,
@@ -158,7 +159,7 @@ impl Measurements {
             AirspeedLaw::Seed000Linear => {
                 skyward_atmos::seed000::seed000_cas_from_mach_linear(mach, air.altitude_m)
             }
-            AirspeedLaw::Exact => law.cas_from_mach_m_s(mach, &air),
+            AirspeedLaw::Exact => memo.cas_exact_m_s(mach, &air),
         };
         let wind_ned = env.wind.velocity_ned_m_s(x.altitude_m(), t_s);
         let v_ned = v_air_ned + wind_ned;
