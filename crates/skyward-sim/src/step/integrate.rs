@@ -7,6 +7,7 @@ use skyward_core::integrator::{Euler, FixedStep, RungeKutta4};
 
 use crate::dynamics::Dynamics;
 use crate::error::SimError;
+use crate::step::SimSettings;
 
 /// Integration scheme of a run, e.g. from a scenario file (`"rk4"`, `"euler"`, `"seed000"`).
 ///
@@ -27,25 +28,26 @@ pub enum StepScheme {
     Seed000,
 }
 
-/// The state after one step of `scheme` from `(t_s, x)` over `dt_s`, held controls `held`.
+/// The state after one step of `settings.integrator` from `(t_s, x)` over `settings.dt_s`,
+/// held controls `held`.
 ///
 /// # Errors
 /// The first derivative evaluation that fails (`seed` is then left unchanged).
 #[inline(always)]
 pub(crate) fn integrate<D: Dynamics>(
     dynamics: &D,
-    scheme: StepScheme,
+    settings: &SimSettings,
     seed: &mut D::SeedHistory,
     scratch: &mut D::Scratch,
     t_s: f64,
     x: &D::State,
     held: &D::Held,
-    dt_s: f64,
 ) -> Result<D::State, SimError> {
+    let dt_s = settings.dt_s;
     // The RK4 closure is the derivative's only call site there, so it is inlined into the
     // step; Euler (a rarely used option) runs out of line, so its copy of the derivative does
     // not sit between the hot code of the RK4 step (measured: 8 % slower with all inline).
-    match scheme {
+    match settings.integrator {
         StepScheme::Rk4 => RungeKutta4.step(
             |t, x| dynamics.derivative(scratch, t, x, held),
             t_s,

@@ -184,13 +184,12 @@ impl<D: Dynamics> Simulation<D> {
         let mut scratch = self.scratch.get();
         let next = integrate::integrate(
             d,
-            setup.settings.integrator,
+            &setup.settings,
             &mut self.seed,
             &mut scratch,
             t_s,
             &self.state,
             &held,
-            dt_s,
         );
         self.scratch.set(scratch);
         let next = next?;
