@@ -23,7 +23,7 @@ fn cruise(c: &mut Criterion) {
             duration_s: 3600.0 * hours,
             ..one_hour.clone()
         };
-        let steps = (scenario.duration_s / scenario.dt_s).round() as u64;
+        let steps = (scenario.duration_s / scenario.settings().dt_s).round() as u64;
         g.throughput(Throughput::Elements(steps));
         g.measurement_time(Duration::from_secs(budget_s));
         g.bench_function(name, |b| {

@@ -147,6 +147,107 @@ fn every_table_ata_is_feasible_at_the_start() {
 
 mod closed_loop {
     use skyward_core::units::{kt_to_m_s, m_s_to_kt};
+
+    /// Bad numbers and impossible combinations in a nav file are refused at load, each at
+    /// its own line and column, with the range and its unit.
+    #[test]
+    fn regress_issue_9_nav_file_numbers_are_refused_at_their_line() {
+        let base = scenario::TEST_1A_TOML;
+        let line_of =
+            |text: &str, needle: &str| text.lines().position(|l| l.contains(needle)).unwrap() + 1;
+        for (from, to, field, expected) in [
+            (
+                "heading_deg = 53.1",
+                "heading_deg = nan",
+                "initial.heading_deg",
+                "a value in [-360, 360] deg",
+            ),
+            (
+                "weight_lb = 225000.0",
+                "weight_lb = 1e308",
+                "aircraft.weight_lb",
+                "a value in [50000, 400000] lb",
+            ),
+            (
+                "cas_kt = 250.0",
+                "cas_kt = -300.0",
+                "waypoint.cas_kt",
+                "a value in [100, 399] kt",
+            ),
+            (
+                "profile = \"table-calibrated\"",
+                "profile = \"table-calibrated\"\nlookahead_s = 1e308",
+                "controller.lookahead_s",
+                "a value in [1, 600] s",
+            ),
+            (
+                "[controller]",
+                "[sim]\natmosphere = { model = \"us1976\", isa_dev_k = 200 }\n[controller]",
+                "sim.atmosphere.isa_dev_k",
+                "a value in [-80, 60] K",
+            ),
+        ] {
+            let text = base.replace(from, to);
+            assert_ne!(text, base, "{from}");
+            let Err(ClosedLoopError::Data(skyward_aircraft::DataError::Invalid { report, .. })) =
+                NavScenario::parse(&text, "t.toml")
+            else {
+                panic!("{to}: expected a validation error");
+            };
+            let p = report
+                .problems()
+                .iter()
+                .find(|p| p.field == field)
+                .unwrap_or_else(|| panic!("{to}: {report}"));
+            assert_eq!(p.expected, expected);
+            let key = field.rsplit('.').next().unwrap();
+            let needle = to.lines().find(|l| l.contains(key)).unwrap();
+            assert_eq!(
+                p.location.map(|l| l.0),
+                Some(line_of(&text, needle)),
+                "{p:?}"
+            );
+        }
+        // Inline tables deny unknown fields and the seed atmosphere's deviation.
+        for (bad, says) in [
+            (
+                "{ model = \"us1976\", isa_dev = 15 }",
+                "unknown field `isa_dev`",
+            ),
+            (
+                "{ model = \"seed000-fast\", isa_dev_k = 15 }",
+                "needs model = \"us1976\"",
+            ),
+        ] {
+            let text = base.replace(
+                "[controller]",
+                &format!("[sim]\natmosphere = {bad}\n[controller]"),
+            );
+            let err = NavScenario::parse(&text, "t.toml").unwrap_err().to_string();
+            let line = line_of(&text, "atmosphere =");
+            assert!(
+                err.contains(says) && err.contains(&format!("t.toml:{line}:")),
+                "{err}"
+            );
+        }
+        // Wind layers out of order: located at the offending layer.
+        let text = scenario::TEST_1A_TOML.replace(
+            "[controller]",
+            "[wind]\nlayers = [\n  { altitude_ft = 20000.0, speed_kt = 20.0, from_deg = 260.0 },\n  { altitude_ft = 10000.0, speed_kt = 50.0, from_deg = 270.0 },\n]\n[controller]",
+        );
+        let Err(ClosedLoopError::Data(skyward_aircraft::DataError::Invalid { report, .. })) =
+            NavScenario::parse(&text, "t.toml")
+        else {
+            panic!("expected a validation error");
+        };
+        let p = &report.problems()[0];
+        assert_eq!(p.field, "wind.layers[1].altitude_ft");
+        assert_eq!(p.found, "10000 after 20000");
+        assert_eq!(
+            p.location.map(|l| l.0),
+            Some(line_of(&text, "altitude_ft = 10000.0, speed_kt = 50.0"))
+        );
+    }
     use skyward_studies::seed000::closed_loop::table::table_5_3_setup;
     use skyward_studies::seed000::closed_loop::*;
     use skyward_studies::seed000::table_5_3::table_5_3;
@@ -697,7 +798,8 @@ mod seed000_runs {
     /// allocation) is refused at load, naming the field; memory no longer depends on it.
     #[test]
     fn regress_issue_9_output_over_the_sample_limit_is_refused_at_load() {
-        let text = "duration_s = 1000000.0\ndt_s = 0.0001\noutput_interval_s = 0.0001\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
+        // The smallest step and interval the ranges allow (1 ms), for a million seconds.
+        let text = "duration_s = 1000000.0\ndt_s = 0.001\noutput_interval_s = 0.001\n[aircraft]\nfile = \"x\"\n[initial]\naltitude_ft = 3000.0\ncas_kt = 250.0\n[autopilot]\ncas_kt = 250.0\naltitude_ft = 3000.0\n";
         let e = skyward_aircraft::parse_toml::<fly::Scenario>(text, "huge.toml")
             .unwrap_err()
             .to_string();
@@ -705,8 +807,8 @@ mod seed000_runs {
             e.contains("output_interval_s") && e.contains("10000000"),
             "{e}"
         );
-        // At the limit exactly it loads: 1e7 - 1 intervals + the t = 0 sample.
-        let ok = text.replace("duration_s = 1000000.0", "duration_s = 999.9999");
+        // At the limit it loads: 1e7 - 1 intervals + the t = 0 sample.
+        let ok = text.replace("duration_s = 1000000.0", "duration_s = 9999.999");
         skyward_aircraft::parse_toml::<fly::Scenario>(&ok, "ok.toml").unwrap();
     }
 
@@ -769,7 +871,11 @@ mod seed000_runs {
     fn bundled_cruise_1h_scenario_holds_mach_and_altitude() {
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/b707");
         let scenario = fly::Scenario::load(&dir.join("cruise-1h.toml")).unwrap();
-        assert_eq!(scenario.dt_s, 1.0 / 120.0);
+        assert_eq!(scenario.settings().dt_s, 1.0 / 120.0);
+        assert_eq!(
+            scenario.environment().atmosphere,
+            skyward_atmos::AtmosphereModel::Us1976 { isa_dev_k: 0.0 }
+        );
         let ac = scenario.load_aircraft(&dir).unwrap();
         let mut samples = Vec::new();
         let run = fly::fly(&ac, &scenario, &mut samples).unwrap();
@@ -856,3 +962,5 @@ mod seed000_runs {
         assert_eq!(report.len(), 1, "only [initial] is wrong: {err}");
     }
 }
+
+mod fuzz;

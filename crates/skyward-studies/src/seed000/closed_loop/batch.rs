@@ -34,7 +34,11 @@ pub const WIND_ERROR_RANGE_KT: (f64, f64) = (-300.0, 300.0);
 /// Physical range of a drawn pilot reaction delay, s (`[pilot] reaction_delay_s`).
 pub const PILOT_DELAY_RANGE_S: (f64, f64) = (0.0, 5.0);
 /// Physical range of a drawn gross weight, lb (`[aircraft] weight_lb` of a nav scenario).
-pub const WEIGHT_RANGE_LB: (f64, f64) = (50_000.0, 400_000.0);
+/// The same range as every scenario's fixed weight ([`crate::scenario::ranges::WEIGHT_LB`]).
+pub const WEIGHT_RANGE_LB: (f64, f64) = (
+    crate::scenario::ranges::WEIGHT_LB.min,
+    crate::scenario::ranges::WEIGHT_LB.max,
+);
 
 /// What a batch did: requested, completed and failed runs, the arrival-error statistics of
 /// the completed runs, and the failures grouped by reason with their run indices.
