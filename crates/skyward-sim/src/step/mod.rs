@@ -258,8 +258,7 @@ impl<M: AircraftModel> Simulation<SixDof<M>> {
     #[inline(always)]
     fn measure<const FULL: bool>(&self) -> Result<Measurements, SimError> {
         let mut memo = self.scratch.get();
-        let m = Measurements::from_state_for::<M, FULL>(
-            self.model(),
+        let m = Measurements::from_state_for::<FULL>(
             self.env(),
             self.settings().airspeed_law,
             &mut memo,
