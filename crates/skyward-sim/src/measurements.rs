@@ -7,6 +7,7 @@ use crate::airflow::Airflow;
 use crate::environment::Environment;
 use crate::error::SimError;
 use crate::six_dof::derivative::with_air;
+use crate::six_dof::AirMemo;
 use crate::state::AircraftState;
 
 /// What the cockpit shows (and the autopilot and the writers use), SI, derived from a state.
@@ -67,7 +68,7 @@ impl Measurements {
         // matched first: with the seed's fits and the seed's linear law only the density and
         // the speed of sound are read, so the optimiser drops the pressure's `powf` and the
         // viscosity's square root.
-        Self::from_state_for::<true>(env, law, x, t_s)
+        Self::from_state_for::<true>(env, law, &mut AirMemo::default(), x, t_s)
     }
 
     /// The quantities an autopilot flies by: [`Measurements::from_state`] without the ones
@@ -82,22 +83,26 @@ impl Measurements {
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        Self::from_state_for::<false>(env, law, x, t_s)
+        Self::from_state_for::<false>(env, law, &mut AirMemo::default(), x, t_s)
     }
 
-    /// [`Measurements::from_state`] (`FULL`) or [`Measurements::for_control_from_state`].
+    /// [`Measurements::from_state`] (`FULL`) or [`Measurements::for_control_from_state`],
+    /// the air data through `memo` (a simulation's scratch; the same values).
     #[inline(always)]
-    fn from_state_for<const FULL: bool>(
+    pub(crate) fn from_state_for<const FULL: bool>(
         env: &Environment,
         law: AirspeedLaw,
+        memo: &mut AirMemo,
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
         match law {
             AirspeedLaw::Seed000Linear => {
-                Self::from_state_in::<FULL>(env, AirspeedLaw::Seed000Linear, x, t_s)
+                Self::from_state_in::<FULL>(env, AirspeedLaw::Seed000Linear, memo, x, t_s)
             }
-            AirspeedLaw::Exact => Self::from_state_in::<FULL>(env, AirspeedLaw::Exact, x, t_s),
+            AirspeedLaw::Exact => {
+                Self::from_state_in::<FULL>(env, AirspeedLaw::Exact, memo, x, t_s)
+            }
         }
     }
 
@@ -106,11 +111,12 @@ impl Measurements {
     fn from_state_in<const FULL: bool>(
         env: &Environment,
         law: AirspeedLaw,
+        memo: &mut AirMemo,
         x: &AircraftState,
         t_s: f64,
     ) -> Result<Self, SimError> {
-        with_air!(env.atmosphere, x.altitude_m(), t_s, |air| {
-            Self::from_state_with_air::<FULL>(env, law, x, t_s, air)
+        with_air!(env.atmosphere, memo, x.altitude_m(), t_s, |air| {
+            Self::from_state_with_air::<FULL>(env, law, memo, x, t_s, air)
         })
     }
 
@@ -119,6 +125,7 @@ impl Measurements {
     fn from_state_with_air<const FULL: bool>(
         env: &Environment,
         law: AirspeedLaw,
+        memo: &mut AirMemo,
         x: &AircraftState,
         t_s: f64,
         air: AirData,
@@ -149,7 +156,7 @@ impl Measurements {
             AirspeedLaw::Seed000Linear => {
                 skyward_atmos::seed000::seed000_cas_from_mach_linear(mach, air.altitude_m)
             }
-            AirspeedLaw::Exact => law.cas_from_mach_m_s(mach, &air),
+            AirspeedLaw::Exact => memo.cas_exact_m_s(mach, &air),
         };
         let wind_ned = env.wind.velocity_ned_m_s(x.altitude_m(), t_s);
         let v_ned = v_air_ned + wind_ned;

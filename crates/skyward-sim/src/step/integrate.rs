@@ -7,6 +7,7 @@ use skyward_core::integrator::{Euler, FixedStep, RungeKutta4};
 
 use crate::dynamics::Dynamics;
 use crate::error::SimError;
+use crate::step::SimSettings;
 
 /// Integration scheme of a run, e.g. from a scenario file (`"rk4"`, `"euler"`, `"seed000"`).
 ///
@@ -27,27 +28,34 @@ pub enum StepScheme {
     Seed000,
 }
 
-/// The state after one step of `scheme` from `(t_s, x)` over `dt_s`, held controls `held`.
+/// The state after one step of `settings.integrator` from `(t_s, x)` over `settings.dt_s`,
+/// held controls `held`.
 ///
 /// # Errors
 /// The first derivative evaluation that fails (`seed` is then left unchanged).
 #[inline(always)]
 pub(crate) fn integrate<D: Dynamics>(
     dynamics: &D,
-    scheme: StepScheme,
+    settings: &SimSettings,
     seed: &mut D::SeedHistory,
+    scratch: &mut D::Scratch,
     t_s: f64,
     x: &D::State,
     held: &D::Held,
-    dt_s: f64,
 ) -> Result<D::State, SimError> {
+    let dt_s = settings.dt_s;
     // The RK4 closure is the derivative's only call site there, so it is inlined into the
     // step; Euler (a rarely used option) runs out of line, so its copy of the derivative does
     // not sit between the hot code of the RK4 step (measured: 8 % slower with all inline).
-    match scheme {
-        StepScheme::Rk4 => RungeKutta4.step(|t, x| dynamics.derivative(t, x, held), t_s, x, dt_s),
-        StepScheme::Euler => euler(dynamics, t_s, x, held, dt_s),
-        StepScheme::Seed000 => dynamics.seed000_step(seed, t_s, x, held, dt_s),
+    match settings.integrator {
+        StepScheme::Rk4 => RungeKutta4.step(
+            |t, x| dynamics.derivative(scratch, t, x, held),
+            t_s,
+            x,
+            dt_s,
+        ),
+        StepScheme::Euler => euler(dynamics, scratch, t_s, x, held, dt_s),
+        StepScheme::Seed000 => dynamics.seed000_step(seed, scratch, t_s, x, held, dt_s),
     }
 }
 
@@ -55,10 +63,16 @@ pub(crate) fn integrate<D: Dynamics>(
 #[inline(never)]
 fn euler<D: Dynamics>(
     dynamics: &D,
+    scratch: &mut D::Scratch,
     t_s: f64,
     x: &D::State,
     held: &D::Held,
     dt_s: f64,
 ) -> Result<D::State, SimError> {
-    Euler.step(|t, x| dynamics.derivative(t, x, held), t_s, x, dt_s)
+    Euler.step(
+        |t, x| dynamics.derivative(scratch, t, x, held),
+        t_s,
+        x,
+        dt_s,
+    )
 }
