@@ -5,11 +5,13 @@
 //! |---|---|---|
 //! | `point_mass` | [`PointMassAircraft`] | point-mass performance |
 //! | `jet_transport_seed000` | [`crate::jet_transport::JetTransportFile`] | 6-DOF (seed 000 model form) |
+//! | `fighter_tvc_simple` | [`crate::fighter_tvc::FighterTvcSimpleFile`] | point performance with thrust vectoring (seed 001 simple model) |
 
 use std::path::Path;
 
 use serde::Deserialize;
 
+use crate::fighter_tvc::simple::{self, FighterTvcSimple, FighterTvcSimpleFile};
 use crate::jet_transport::{self, JetTransport};
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
 use skyward_data::error::DataError;
@@ -27,6 +29,11 @@ pub const BUNDLED: &[(&str, &str, &str)] = &[
         "data/aircraft/example-glider.toml",
         EXAMPLE_GLIDER_TOML,
     ),
+    (
+        "f15-stol-simple",
+        simple::F15_STOL_SIMPLE_FILE,
+        simple::F15_STOL_SIMPLE_TOML,
+    ),
 ];
 
 /// A loaded aircraft of any model form.
@@ -36,6 +43,8 @@ pub enum Aircraft {
     PointMass(Box<PointMassAircraft>),
     /// A jet transport in the seed-000 6-DOF model form (the 707-320B).
     JetTransport(Box<JetTransport>),
+    /// A fighter with thrust-vector control in the seed-001 simple model form.
+    FighterTvcSimple(Box<FighterTvcSimple>),
 }
 
 impl Aircraft {
@@ -44,6 +53,7 @@ impl Aircraft {
         match self {
             Aircraft::PointMass(a) => &a.aircraft.name,
             Aircraft::JetTransport(a) => &a.name,
+            Aircraft::FighterTvcSimple(a) => &a.name,
         }
     }
 
@@ -52,6 +62,7 @@ impl Aircraft {
         match self {
             Aircraft::PointMass(_) => point_mass::MODEL_FORM,
             Aircraft::JetTransport(_) => jet_transport::MODEL_FORM,
+            Aircraft::FighterTvcSimple(_) => simple::MODEL_FORM,
         }
     }
 }
@@ -95,6 +106,9 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
         jet_transport::MODEL_FORM => Ok(Aircraft::JetTransport(Box::new(JetTransport::from_toml(
             text, file,
         )?))),
+        simple::MODEL_FORM => Ok(Aircraft::FighterTvcSimple(Box::new(
+            parse_toml::<FighterTvcSimpleFile>(text, file)?.to_si(),
+        ))),
         other => {
             let (line, column) =
                 skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
@@ -104,9 +118,10 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
                 column,
                 field: "aircraft.model".into(),
                 message: format!(
-                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\"",
+                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\"",
                     point_mass::MODEL_FORM,
-                    jet_transport::MODEL_FORM
+                    jet_transport::MODEL_FORM,
+                    simple::MODEL_FORM
                 ),
             })
         }
@@ -158,6 +173,9 @@ mod tests {
         let glider = load_aircraft("example-glider").unwrap();
         assert_eq!(glider.name(), "Example 15 m glider");
         assert_eq!(glider.model_form(), "point_mass");
+        let f15 = load_aircraft("f15-stol-simple").unwrap();
+        assert_eq!(f15.model_form(), "fighter_tvc_simple");
+        assert_eq!(f15.name(), "F-15 STOL/MTD simple model");
     }
 
     #[test]

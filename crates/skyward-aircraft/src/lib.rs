@@ -1,6 +1,6 @@
 //! # skyward-aircraft
 //!
-//! Aircraft data model forms (`point_mass`, `jet_transport_seed000`, …) and the TOML schema
+//! Aircraft data model forms (`point_mass`, `jet_transport_seed000`, `fighter_tvc_simple`, …) and the TOML schema
 //! building blocks they share ([`schema`]), loaded and validated through `skyward-data`
 //! (errors that name file, line, column and field; the all-at-once validation report; both
 //! re-exported here for convenience). Files use unit-suffixed field names (`wing_area_ft2`,
@@ -40,11 +40,14 @@
 
 pub mod autopilot_gains;
 pub mod catalog;
+pub mod fighter_tvc;
 pub mod jet_transport;
+pub mod performance;
 pub mod point_mass;
 pub mod schema;
 
 pub use catalog::{load_aircraft, load_jet_transport, parse_aircraft, Aircraft};
+pub use performance::{PerformanceLimits, PointPerformance, PowerSetting, Thrust};
 pub use point_mass::{PointMassAircraft, EXAMPLE_GLIDER_TOML};
 pub use skyward_data::{load_toml, parse_toml, parse_toml_unvalidated, DataError};
 pub use skyward_data::{Problem, Validate, ValidationReport};

@@ -2,7 +2,7 @@
 
 use skyward_aircraft::catalog::BUNDLED;
 use skyward_aircraft::{load_aircraft, Aircraft};
-use skyward_core::units::{kg_to_lb, m_to_ft};
+use skyward_core::units::{kg_to_lb, m_to_ft, N_PER_LBF};
 
 use crate::args::AircraftCommand;
 use crate::error::CliError;
@@ -40,6 +40,15 @@ pub fn run(cmd: &AircraftCommand) -> Result<(), CliError> {
                         m_to_ft(a.geometry.span_m),
                         kg_to_lb(a.mass.mass_kg),
                         a.engines.count
+                    ))?;
+                }
+                Aircraft::FighterTvcSimple(a) => {
+                    out.line(&format!(
+                        "  wing area {:.2} m², weight {:.0} lb, thrust mil {:.0} / max A/B {:.0} lbf",
+                        a.wing_area_m2,
+                        a.weight_n / N_PER_LBF,
+                        a.thrust_mil_n / N_PER_LBF,
+                        a.thrust_max_ab_n / N_PER_LBF
                     ))?;
                 }
             }

@@ -1,0 +1,88 @@
+//! The point-performance interface (issue 10, "Where it goes"): what the performance code of
+//! `skyward-perf` needs from an aircraft, so that any model form implementing
+//! [`PointPerformance`] gets every performance quantity (specific excess power, turns, the
+//! thrust-vector optimum).
+//!
+//! Units are SI throughout (N, m², Pa, rad). Altitude is **pressure altitude** in metres
+//! (geopotential height in the standard atmosphere, the convention of performance charts and of
+//! seed 001 / spec perf-tvc §13.3, see its Errata).
+
+/// Engine power setting of a performance point (seed 001 spec §8: the military throttle
+/// π ∈ [0, 1]; the afterburner is never throttled, π = 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PowerSetting {
+    /// Military (maximum dry) power.
+    Military,
+    /// Maximum afterburner.
+    MaxAfterburner,
+}
+
+impl PowerSetting {
+    /// The name used in files, flags and JSON: `"mil"` or `"max-ab"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Military => "mil",
+            Self::MaxAfterburner => "max-ab",
+        }
+    }
+}
+
+/// The thrust of the engines at a point, N (seed 001 eqs 17, 81–87: the gross thrust F_g leaves
+/// the nozzle and is what the nozzle deflects; the net thrust F_N = F_g − ram drag).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Thrust {
+    /// Gross thrust F_g, N.
+    pub gross_n: f64,
+    /// Net thrust F_N, N.
+    pub net_n: f64,
+}
+
+/// The structural and envelope limits of a point-performance model (seed 001 spec §8).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PerformanceLimits {
+    /// Structural load-factor limit n_max (dimensionless; 9 for the F-15).
+    pub load_factor_max: f64,
+    /// Dynamic-pressure limit q_max, Pa (2131 lb/ft² for the F-15).
+    pub qbar_max_pa: f64,
+    /// Mach limit (2.5 for the F-15).
+    pub mach_max: f64,
+    /// Hardware nozzle-deflection limit |δN| ≤ this, rad (20° for the F-15/STOL), used when the
+    /// optimisation is constrained.
+    pub nozzle_max_rad: f64,
+}
+
+/// What point-performance code needs from an aircraft (issue 10): thrust at Mach, pressure
+/// altitude and power setting; drag at C_L and Mach; the lift curve and C_Lmax(M); the
+/// structural, q and Mach limits.
+///
+/// The aerodynamic coefficients are on [`PointPerformance::wing_area_m2`]; the lift coefficient
+/// is the *aerodynamic* one (no thrust lift), as spec §14 item 11 recommends for the C_Lmax
+/// limit.
+pub trait PointPerformance {
+    /// Display name.
+    fn name(&self) -> &str;
+    /// Reference wing area S, m².
+    fn wing_area_m2(&self) -> f64;
+    /// The reference (default) weight W, N.
+    fn weight_n(&self) -> f64;
+    /// Maximum thrust (π = 1) at `mach`, `pressure_altitude_m` and `power`.
+    fn thrust(&self, mach: f64, pressure_altitude_m: f64, power: PowerSetting) -> Thrust;
+    /// Fuel flow, kg/s, at net thrust `thrust_n` (N) and `power` (seed 001 eq 18).
+    fn fuel_flow_kg_s(&self, thrust_n: f64, power: PowerSetting) -> f64;
+    /// Thrust-line angle τ from the body reference (α datum) to the engine centreline, rad,
+    /// positive in the sense of α (seed 001 eq 19, spec §14 item 13).
+    fn thrust_angle_rad(&self) -> f64;
+    /// Aerodynamic lift coefficient at angle of attack `alpha_rad` and `mach` (eq 15).
+    fn lift_coefficient(&self, alpha_rad: f64, mach: f64) -> f64;
+    /// Angle of attack, rad, at which the aerodynamic lift coefficient is `cl` at `mach` (the
+    /// inverse of [`PointPerformance::lift_coefficient`]).
+    fn alpha_rad(&self, cl: f64, mach: f64) -> f64;
+    /// Lift-curve slope dC_L/dα at `alpha_rad`, `mach`, per rad (for the inner solve).
+    fn lift_slope_per_rad(&self, alpha_rad: f64, mach: f64) -> f64;
+    /// Drag coefficient at aerodynamic lift coefficient `cl` and `mach` (eq 16).
+    fn drag_coefficient(&self, cl: f64, mach: f64) -> f64;
+    /// Maximum aerodynamic lift coefficient C_Lmax at `mach`.
+    fn cl_max(&self, mach: f64) -> f64;
+    /// The structural, q, Mach and nozzle limits.
+    fn limits(&self) -> PerformanceLimits;
+}
