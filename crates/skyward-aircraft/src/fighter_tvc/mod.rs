@@ -9,4 +9,6 @@
 
 pub mod simple;
 
-pub use simple::{FighterTvcSimple, FighterTvcSimpleFile, F15_STOL_SIMPLE_FILE, F15_STOL_SIMPLE_TOML};
+pub use simple::{
+    FighterTvcSimple, FighterTvcSimpleFile, F15_STOL_SIMPLE_FILE, F15_STOL_SIMPLE_TOML,
+};

@@ -10,8 +10,8 @@
 use serde::{Deserialize, Serialize};
 
 use skyward_core::units::{deg_to_rad, KG_PER_LB, M2_PER_FT2, N_PER_LBF, PA_PER_PSF};
-use skyward_data::report::{Validate, ValidationReport};
 use skyward_data::check;
+use skyward_data::report::{Validate, ValidationReport};
 
 use crate::performance::{PerformanceLimits, PointPerformance, PowerSetting, Thrust};
 use crate::schema::AircraftId;
@@ -376,7 +376,11 @@ mod tests {
         assert!(!f.canard.trim);
         let m = f.to_si();
         // 608 ft² = 56.485 m²; 35,000 lb = 155,687 N.
-        assert!((m.wing_area_m2 - 56.4851).abs() < 1e-4, "{}", m.wing_area_m2);
+        assert!(
+            (m.wing_area_m2 - 56.4851).abs() < 1e-4,
+            "{}",
+            m.wing_area_m2
+        );
         assert!((m.weight_n / N_PER_LBF - 35_000.0).abs() < 1e-9);
         // α at C_L = 0.6 is (0.6 − 0.1)/0.05 = 10°.
         assert!((m.alpha_rad(0.6, 0.8) - deg_to_rad(10.0)).abs() < 1e-15);

@@ -1,0 +1,41 @@
+//! Errors of the performance computations.
+
+use skyward_atmos::AtmosError;
+use skyward_core::SolveError;
+
+use crate::case::Constraint;
+
+/// A performance computation that cannot be done, with the values that made it so.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum PerfError {
+    /// The point lies outside a limit of the aircraft (Mach or dynamic pressure).
+    #[error("{limit} limit: {value} exceeds the aircraft's {max} ({unit})")]
+    OutsideEnvelope {
+        /// Which limit.
+        limit: Constraint,
+        /// The point's value.
+        value: f64,
+        /// The limit's value.
+        max: f64,
+        /// Unit of both.
+        unit: &'static str,
+    },
+    /// A Mach number that is not positive and finite.
+    #[error("mach is {mach}: expected a finite value > 0")]
+    InvalidMach {
+        /// The value given.
+        mach: f64,
+    },
+    /// A load factor that is not positive and finite.
+    #[error("load factor is {load_factor}: expected a finite value > 0")]
+    InvalidLoadFactor {
+        /// The value given.
+        load_factor: f64,
+    },
+    /// The atmosphere rejected the altitude.
+    #[error(transparent)]
+    Atmos(#[from] AtmosError),
+    /// A solver failed (bounds, bracket, convergence).
+    #[error(transparent)]
+    Solve(#[from] SolveError),
+}

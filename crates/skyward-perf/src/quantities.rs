@@ -1,0 +1,254 @@
+//! Performance quantities at a flight point, for each Case (seed 001 §6.2, §6.7–6.10, §10):
+//! specific excess power at a load factor, sustained load factor and turn rate, instantaneous
+//! turn rate, the 1 g cruise throttle. Each Case-3 quantity carries its optimum nozzle angle and
+//! each result the constraint that limits it, by name.
+
+use skyward_aircraft::{PointPerformance, PowerSetting, Thrust};
+use skyward_core::solve::bisect::bisect;
+
+use crate::case::{Case, Constraint};
+use crate::equations::{balance, Balance};
+use crate::error::PerfError;
+use crate::optimise::{maximise, NozzleBounds, OptimiserSettings, UNCONSTRAINED_NOZZLE_DEG};
+use crate::point::FlightPoint;
+use crate::G_M_S2;
+
+/// Load-factor root tolerance of the sustained-turn solve.
+const LOAD_FACTOR_TOLERANCE: f64 = 1e-12;
+
+/// What every quantity is computed for: the aircraft at a point, power setting and weight.
+#[derive(Debug, Clone, Copy)]
+pub struct PerfPoint<'a, A: PointPerformance + ?Sized> {
+    /// The aircraft.
+    pub aircraft: &'a A,
+    /// The flight point.
+    pub point: FlightPoint,
+    /// Power setting (π = 1).
+    pub power: PowerSetting,
+    /// Weight W, N.
+    pub weight_n: f64,
+    /// How Case 3 optimises.
+    pub optimiser: OptimiserSettings,
+}
+
+/// Specific excess power at one load factor (§6.8: P_s = V·V̇/g = V·axial/W).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpecificExcessPower {
+    /// P_s, m/s.
+    pub ps_m_s: f64,
+    /// Nozzle deflection δN used, rad (0 in Cases 1–2; δN* in Case 3).
+    pub nozzle_rad: f64,
+    /// The force balance there.
+    pub balance: Balance,
+    /// [`Constraint::Nozzle`] when δN* sits on a bound of the search.
+    pub limited_by: Option<Constraint>,
+}
+
+/// The maximum sustained load factor and turn rate (§6.9, §6.10).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SustainedTurn {
+    /// Sustained load factor n; `None` when even level flight (n = 1) cannot be sustained.
+    pub load_factor: Option<f64>,
+    /// Turn rate χ̇ = g·√(n² − 1)/V, rad/s (0 for n ≤ 1).
+    pub turn_rate_rad_s: f64,
+    /// Nozzle deflection δN, rad (δN* in Case 3).
+    pub nozzle_rad: f64,
+    /// What limits n: thrust = drag, C_Lmax, the structural n_max, or the nozzle bound.
+    pub limited_by: Constraint,
+}
+
+/// The maximum instantaneous turn (§6.8): lift- or structure-limited.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InstantaneousTurn {
+    /// Load factor n.
+    pub load_factor: f64,
+    /// Turn rate, rad/s.
+    pub turn_rate_rad_s: f64,
+    /// Nozzle deflection δN, rad (δN* in Case 3).
+    pub nozzle_rad: f64,
+    /// [`Constraint::ClMax`] or [`Constraint::LoadFactor`].
+    pub limited_by: Constraint,
+}
+
+/// Level-turn rate χ̇ = g·√(n² − 1)/V, rad/s, at load factor `n` and TAS `tas_m_s` (§6.7; 0 for
+/// n ≤ 1).
+pub fn turn_rate_rad_s(load_factor: f64, tas_m_s: f64) -> f64 {
+    G_M_S2 * (load_factor * load_factor - 1.0).max(0.0).sqrt() / tas_m_s
+}
+
+impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
+    fn thrust(&self) -> Thrust {
+        self.aircraft
+            .thrust(self.point.mach, self.point.pressure_altitude_m, self.power)
+    }
+
+    /// The nozzle search range, rad.
+    pub fn nozzle_bounds_rad(&self) -> (f64, f64) {
+        let max = match self.optimiser.nozzle {
+            NozzleBounds::Unconstrained => UNCONSTRAINED_NOZZLE_DEG.to_radians(),
+            NozzleBounds::Hardware => self.aircraft.limits().nozzle_max_rad,
+        };
+        (-max, max)
+    }
+
+    /// The force balance at `load_factor`, `nozzle_rad` in `case`.
+    ///
+    /// # Errors
+    /// As [`balance`].
+    pub fn balance(
+        &self,
+        load_factor: f64,
+        nozzle_rad: f64,
+        case: Case,
+    ) -> Result<Balance, PerfError> {
+        balance(
+            self.aircraft,
+            &self.point,
+            self.thrust(),
+            self.weight_n,
+            load_factor,
+            nozzle_rad,
+            case,
+        )
+    }
+
+    /// P_s = V·axial/W at `load_factor` (§6.8), with δN* maximising it in Case 3.
+    ///
+    /// # Errors
+    /// [`PerfError::InvalidLoadFactor`], or a solver's error.
+    pub fn specific_excess_power(
+        &self,
+        load_factor: f64,
+        case: Case,
+    ) -> Result<SpecificExcessPower, PerfError> {
+        let ps = |nozzle_rad: f64| -> Result<f64, PerfError> {
+            let b = self.balance(load_factor, nozzle_rad, case)?;
+            Ok(self.point.tas_m_s * b.axial_n / self.weight_n)
+        };
+        let (nozzle_rad, limited_by) = match case {
+            Case::Traditional | Case::Complete => (0.0, None),
+            Case::Vectored => {
+                let (lo, hi) = self.nozzle_bounds_rad();
+                let best = maximise(self.optimiser.method, lo, hi, ps)?;
+                (best.x_rad, best.at_bound.then_some(Constraint::Nozzle))
+            }
+        };
+        let balance = self.balance(load_factor, nozzle_rad, case)?;
+        Ok(SpecificExcessPower {
+            ps_m_s: self.point.tas_m_s * balance.axial_n / self.weight_n,
+            nozzle_rad,
+            balance,
+            limited_by,
+        })
+    }
+
+    /// The sustained load factor at a fixed nozzle angle: the n of axial(n) = 0 on
+    /// [1, n_cap], where n_cap is the smaller of n_max and the n at C_Lmax.
+    fn sustained_at(
+        &self,
+        nozzle_rad: f64,
+        case: Case,
+    ) -> Result<(Option<f64>, Constraint), PerfError> {
+        let mach = self.point.mach;
+        let limits = self.aircraft.limits();
+        let cl_max = self.aircraft.cl_max(mach);
+        let n_max = limits.load_factor_max;
+        let (mut n_cap, mut cap) = (n_max, Constraint::LoadFactor);
+        if self.balance(n_max, nozzle_rad, case)?.cl_aero > cl_max {
+            let root = bisect(1e-6, n_max, LOAD_FACTOR_TOLERANCE, |n| {
+                Ok::<_, PerfError>(self.balance(n, nozzle_rad, case)?.cl_aero - cl_max)
+            })?;
+            (n_cap, cap) = (root.x, Constraint::ClMax);
+        }
+        if self.balance(n_cap, nozzle_rad, case)?.axial_n >= 0.0 {
+            return Ok((Some(n_cap), cap));
+        }
+        if n_cap <= 1.0 || self.balance(1.0, nozzle_rad, case)?.axial_n < 0.0 {
+            return Ok((None, Constraint::Thrust));
+        }
+        let root = bisect(1.0, n_cap, LOAD_FACTOR_TOLERANCE, |n| {
+            Ok::<_, PerfError>(self.balance(n, nozzle_rad, case)?.axial_n)
+        })?;
+        Ok((Some(root.x), Constraint::Thrust))
+    }
+
+    /// The maximum sustained load factor and turn rate (§6.9; §6.10 in Case 1), with δN*
+    /// maximising n in Case 3.
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn sustained_turn(&self, case: Case) -> Result<SustainedTurn, PerfError> {
+        let (nozzle_rad, at_bound) = match case {
+            Case::Traditional | Case::Complete => (0.0, false),
+            Case::Vectored => {
+                let (lo, hi) = self.nozzle_bounds_rad();
+                let best = maximise(self.optimiser.method, lo, hi, |d| {
+                    Ok(self.sustained_at(d, case)?.0.unwrap_or(0.0))
+                })?;
+                (best.x_rad, best.at_bound)
+            }
+        };
+        let (load_factor, mut limited_by) = self.sustained_at(nozzle_rad, case)?;
+        if at_bound && limited_by == Constraint::Thrust {
+            limited_by = Constraint::Nozzle;
+        }
+        Ok(SustainedTurn {
+            load_factor,
+            turn_rate_rad_s: load_factor.map_or(0.0, |n| turn_rate_rad_s(n, self.point.tas_m_s)),
+            nozzle_rad,
+            limited_by,
+        })
+    }
+
+    /// The maximum instantaneous turn (§6.8): the load factor at C_Lmax (Cases 2–3 with the
+    /// thrust lift F_g sin ε), capped at n_max; Case 3 maximises it over δN.
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn instantaneous_turn(&self, case: Case) -> Result<InstantaneousTurn, PerfError> {
+        let mach = self.point.mach;
+        let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
+        let cl_max = self.aircraft.cl_max(mach);
+        let thrust = self.thrust();
+        let tau = self.aircraft.thrust_angle_rad();
+        let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
+        let lift_limited_n = |nozzle_rad: f64| -> f64 {
+            let thrust_lift = match case {
+                Case::Traditional => 0.0,
+                _ => thrust.gross_n * (nozzle_rad + tau + alpha_max).sin(),
+            };
+            (qs * cl_max + thrust_lift) / self.weight_n
+        };
+        let nozzle_rad = match case {
+            Case::Traditional | Case::Complete => 0.0,
+            Case::Vectored => {
+                let (lo, hi) = self.nozzle_bounds_rad();
+                maximise(self.optimiser.method, lo, hi, |d| Ok(lift_limited_n(d)))?.x_rad
+            }
+        };
+        let n_lift = lift_limited_n(nozzle_rad);
+        let n_max = self.aircraft.limits().load_factor_max;
+        let (load_factor, limited_by) = if n_lift >= n_max {
+            (n_max, Constraint::LoadFactor)
+        } else {
+            (n_lift, Constraint::ClMax)
+        };
+        Ok(InstantaneousTurn {
+            load_factor,
+            turn_rate_rad_s: turn_rate_rad_s(load_factor, self.point.tas_m_s),
+            nozzle_rad,
+            limited_by,
+        })
+    }
+
+    /// The 1 g level-cruise throttle of Case 1 (§6.3): π = D(C_L = W/(q̄S)) / F_N (military
+    /// power; the afterburner is never throttled, spec §8). May exceed 1 where the thrust does
+    /// not suffice.
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn cruise_throttle_traditional(&self) -> Result<f64, PerfError> {
+        let b = self.balance(1.0, 0.0, Case::Traditional)?;
+        Ok(b.drag_n / self.thrust().net_n)
+    }
+}
