@@ -397,7 +397,7 @@ fn val_perf_identities_ps_1g_and_sustained_turn_rate() {
 /// model's §13.3 values themselves differ by 2.6 ft/s at max A/B, checked above), and
 /// the instantaneous turn is lift-limited at M 0.8 / 30,000 ft (n = 1.6·q·S/W = 7.825 < 9).
 #[test]
-fn case_ordering_1g_agreement_and_instantaneous_limit() {
+fn case_ordering_and_instantaneous_limit() {
     let a = f15();
     for power in [PowerSetting::Military, PowerSetting::MaxAfterburner] {
         let p = perf(&a, power, Method::Brent);
