@@ -200,19 +200,19 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         })
     }
 
-    /// The maximum instantaneous turn (§6.8): the load factor at C_Lmax (Cases 2–3 with the
-    /// thrust lift F_g sin ε), capped at n_max; Case 3 maximises it over δN.
+    /// The lift-limited load factor (C_Lmax; Cases 2–3 plus the thrust lift F_g sin ε at the
+    /// α of C_Lmax), uncapped, and the nozzle angle (Case 3 maximises n over δN).
     ///
     /// # Errors
     /// A solver's error.
-    pub fn instantaneous_turn(&self, case: Case) -> Result<InstantaneousTurn, PerfError> {
+    pub fn lift_limited_load_factor(&self, case: Case) -> Result<(f64, f64), PerfError> {
         let mach = self.point.mach;
         let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
         let cl_max = self.aircraft.cl_max(mach);
         let thrust = self.thrust();
         let tau = self.aircraft.thrust_angle_rad();
         let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
-        let lift_limited_n = |nozzle_rad: f64| -> f64 {
+        let n_of = |nozzle_rad: f64| -> f64 {
             let thrust_lift = match case {
                 Case::Traditional => 0.0,
                 _ => thrust.gross_n * (nozzle_rad + tau + alpha_max).sin(),
@@ -223,10 +223,19 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Case::Traditional | Case::Complete => 0.0,
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
-                maximise(self.optimiser.method, lo, hi, |d| Ok(lift_limited_n(d)))?.x_rad
+                maximise(self.optimiser.method, lo, hi, |d| Ok(n_of(d)))?.x_rad
             }
         };
-        let n_lift = lift_limited_n(nozzle_rad);
+        Ok((n_of(nozzle_rad), nozzle_rad))
+    }
+
+    /// The maximum instantaneous turn (§6.8): the lift-limited load factor
+    /// ([`Self::lift_limited_load_factor`]) capped at n_max.
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn instantaneous_turn(&self, case: Case) -> Result<InstantaneousTurn, PerfError> {
+        let (n_lift, nozzle_rad) = self.lift_limited_load_factor(case)?;
         let n_max = self.aircraft.limits().load_factor_max;
         let (load_factor, limited_by) = if n_lift >= n_max {
             (n_max, Constraint::LoadFactor)
@@ -239,6 +248,80 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             nozzle_rad,
             limited_by,
         })
+    }
+
+    /// The corner speed at this pressure altitude (§8): the TAS, m/s, where the lift-limited
+    /// load factor reaches n_max, found by bisection on Mach over (0, M_max]; `None` when the
+    /// lift limit stays below n_max up to M_max.
+    ///
+    /// # Errors
+    /// A solver's or the atmosphere's error.
+    pub fn corner_speed_m_s(&self, case: Case) -> Result<Option<f64>, PerfError> {
+        let limits = self.aircraft.limits();
+        let at_mach = |mach: f64| -> Result<f64, PerfError> {
+            let p = PerfPoint {
+                point: FlightPoint::new(mach, self.point.pressure_altitude_m)?,
+                ..*self
+            };
+            Ok(p.lift_limited_load_factor(case)?.0 - limits.load_factor_max)
+        };
+        if at_mach(limits.mach_max)? < 0.0 {
+            return Ok(None);
+        }
+        let root = bisect(1e-3, limits.mach_max, 1e-10, at_mach)?;
+        Ok(Some(
+            FlightPoint::new(root.x, self.point.pressure_altitude_m)?.tas_m_s,
+        ))
+    }
+
+    /// The throttle π needed for a sustained level turn at `load_factor` (§6.9, "minimum
+    /// throttle"), at military power (π ∈ [0, 1]; spec §8: the afterburner is never throttled).
+    /// Case 3 minimises π over δN. `None` when the turn cannot be sustained at π = 1.
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn throttle_required(
+        &self,
+        load_factor: f64,
+        case: Case,
+    ) -> Result<Option<f64>, PerfError> {
+        let at_nozzle = |nozzle_rad: f64| -> Result<Option<f64>, PerfError> {
+            let full = self.thrust();
+            let axial = |throttle: f64| -> Result<f64, PerfError> {
+                let thrust = Thrust {
+                    gross_n: throttle * full.gross_n,
+                    net_n: throttle * full.net_n,
+                };
+                let b = balance(
+                    self.aircraft,
+                    &self.point,
+                    thrust,
+                    self.weight_n,
+                    load_factor,
+                    nozzle_rad,
+                    case,
+                )?;
+                Ok(b.axial_n)
+            };
+            if axial(1.0)? < 0.0 {
+                return Ok(None);
+            }
+            if axial(0.0)? >= 0.0 {
+                return Ok(Some(0.0));
+            }
+            Ok(Some(bisect(0.0, 1.0, 1e-12, axial)?.x))
+        };
+        match case {
+            Case::Traditional | Case::Complete => at_nozzle(0.0),
+            Case::Vectored => {
+                let (lo, hi) = self.nozzle_bounds_rad();
+                // Infeasible angles score below every feasible throttle (−π ≥ −1).
+                let best = maximise(self.optimiser.method, lo, hi, |d| {
+                    Ok(at_nozzle(d)?.map_or(-2.0, |t| -t))
+                })?;
+                Ok((best.value >= -1.0).then_some(-best.value))
+            }
+        }
     }
 
     /// The 1 g level-cruise throttle of Case 1 (§6.3): π = D(C_L = W/(q̄S)) / F_N (military

@@ -440,3 +440,29 @@ fn point_outside_the_mach_or_q_limit_names_the_limit() {
         .check_envelope(&a.limits())
         .is_ok());
 }
+
+/// Corner speed: q_c = n_max·W/(C_Lmax·S) (Case 1), M_c = √(q_c/(0.7·p)), V_c = M_c·a, with p and
+/// a from the independent atmosphere; throttle required for a 1 g cruise equals the §13.3 cruise
+/// throttle (Case 1) and Case 3 needs no more than Case 2.
+#[test]
+fn corner_speed_and_throttle_required_independent() {
+    let a = f15();
+    let p = perf(&a, PowerSetting::Military, Method::Brent);
+    let (v_ft_s, q_psf) = independent_v_q();
+    let pressure_psf = q_psf / (0.7 * 0.64);
+    let a_ft_s = v_ft_s / 0.8;
+    let q_corner = 9.0 * 35_000.0 / (1.6 * 608.0);
+    let v_corner = (q_corner / (0.7 * pressure_psf)).sqrt() * a_ft_s;
+    let ours = p.corner_speed_m_s(Case::Traditional).unwrap().unwrap() * FT_S_PER_M_S;
+    close("corner speed case 1 ft/s", ours, v_corner, 1e-4);
+    let c1 = p
+        .throttle_required(1.0, Case::Traditional)
+        .unwrap()
+        .unwrap();
+    close("throttle required 1 g case 1", c1, 0.4782, REL);
+    let c2 = p.throttle_required(1.5, Case::Complete).unwrap().unwrap();
+    let c3 = p.throttle_required(1.5, Case::Vectored).unwrap().unwrap();
+    assert!(c3 <= c2 && c2 < 1.0, "{c2} {c3}");
+    // 3 g cannot be sustained at military power here (P_s at 3 g is −196 ft/s).
+    assert_eq!(p.throttle_required(3.0, Case::Vectored).unwrap(), None);
+}
