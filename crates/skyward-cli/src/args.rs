@@ -44,6 +44,10 @@ pub enum Command {
     /// Aircraft data files: list the bundled ones, check (load and validate) any file.
     #[command(subcommand)]
     Aircraft(AircraftCommand),
+    /// Point performance with thrust-vector control (seed 001): specific excess power,
+    /// sustained and instantaneous turns, the optimum nozzle angle.
+    #[command(subcommand)]
+    Perf(crate::commands::perf::PerfCommand),
     /// The main job on the bundled defaults: atmosphere and airspeeds, the 707 against the
     /// thesis' Table 5-1, thesis test 1A in closed loop; writes plots and index.html to --out.
     Demo(DemoArgs),

@@ -93,6 +93,9 @@ pub enum RunError {
         /// The trim failure.
         source: Box<skyward_sim::TrimFailure>,
     },
+    /// A point-performance computation failed.
+    #[error(transparent)]
+    Perf(skyward_perf::PerfError),
     /// A report could not be serialised as JSON.
     #[error("JSON: {0}")]
     Json(#[from] serde_json::Error),

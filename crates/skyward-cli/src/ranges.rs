@@ -168,3 +168,9 @@ mod tests {
         assert_eq!(B707_TO_KT.describe(), "0 < v ≤ 700 kt");
     }
 }
+
+/// `perf point --alt-ft`: pressure altitude, −1,000…100,000 ft (the span of fighter performance
+/// charts, well inside the US 1976 range).
+pub const PERF_ALT_FT: FlagRange = FlagRange::closed("--alt-ft", -1_000.0, 100_000.0, "ft");
+/// `perf point --weight-lb`: the fighter form's weight range.
+pub const PERF_WEIGHT_LB: FlagRange = FlagRange::closed("--weight-lb", 1_000.0, 500_000.0, "lb");

@@ -1689,6 +1689,132 @@ fn architecture_lists_every_workspace_crate() {
     }
 }
 
+/// `skyward perf point` (issue 10 item 5, first slice): the JSON contract keys with spec
+/// perf-tvc §13.3's reference values for the simple model, and exit 2 naming the flag.
+mod perf {
+    use super::*;
+
+    fn point_json(args: &[&str]) -> Value {
+        let mut all = vec![
+            "perf", "point", "--mach", "0.8", "--alt-ft", "30000", "--json",
+        ];
+        all.extend_from_slice(args);
+        let (stdout, _) = run(&all, 0);
+        serde_json::from_str(&stdout).unwrap()
+    }
+
+    fn near(v: &Value, reference: f64) {
+        let x = v.as_f64().unwrap_or_else(|| panic!("{v} is not a number"));
+        assert!(
+            ((x - reference) / reference).abs() < 5e-4,
+            "{x} vs {reference}"
+        );
+    }
+
+    #[test]
+    fn point_json_keys_and_spec_13_3_values() {
+        let j = point_json(&["--power", "mil"]);
+        for key in [
+            "mach",
+            "altitude_ft",
+            "power",
+            "case",
+            "ps_fps",
+            "sustained_load_factor",
+            "sustained_turn_rate_dps",
+            "instantaneous_turn_rate_dps",
+            "corner_speed_kt",
+            "thrust_required_pct_3g",
+            "nozzle_deg",
+            "limited_by",
+        ] {
+            assert!(j.get(key).is_some(), "missing key {key}: {j}");
+        }
+        assert_eq!(j["power"], "mil");
+        assert_eq!(j["case"], 3);
+        near(&j["ps_fps"]["1"], 130.56);
+        near(&j["ps_fps"]["3"], -185.04);
+        near(&j["ps_fps"]["5"], -817.21);
+        // 9 g needs C_L 1.84 > C_Lmax 1.6 here: not attainable.
+        assert!(j["ps_fps"]["9"].is_null(), "{j}");
+        near(&j["sustained_load_factor"], 2.0762);
+        near(&j["sustained_turn_rate_dps"], 4.215);
+        assert_eq!(j["limited_by"], "thrust");
+        // A 3 g turn cannot be sustained at military power (P_s(3 g) < 0).
+        assert!(j["thrust_required_pct_3g"].is_null());
+        let j = point_json(&["--power", "max-ab", "--case", "1"]);
+        near(&j["ps_fps"]["1"], 403.67);
+        near(&j["ps_fps"]["3"], 78.27);
+        near(&j["sustained_load_factor"], 3.3052);
+        near(&j["sustained_turn_rate_dps"], 7.298);
+        assert_eq!(j["nozzle_deg"], 0.0);
+        assert_eq!(j["instantaneous_limited_by"], "cl_max");
+    }
+
+    #[test]
+    fn bad_input_exits_2_naming_the_argument() {
+        let base = ["perf", "point", "--alt-ft", "30000", "--power", "mil"];
+        for (extra, needle) in [
+            (&["--mach", "2.6"][..], "--mach"),
+            (&["--mach", "0"][..], "--mach"),
+            (&["--mach", "2.0", "--alt-ft", "0"][..], "dynamic pressure"),
+            (&["--mach", "0.8", "--case", "4"][..], "--case"),
+            (&["--mach", "0.8", "--weight-lb", "-5"][..], "--weight-lb"),
+            (
+                &["--mach", "0.8", "--aircraft", "b707-320b"][..],
+                "--aircraft",
+            ),
+            (
+                &["--mach", "0.8", "--aircraft", "no-such-fighter"][..],
+                "no-such-fighter",
+            ),
+        ] {
+            let mut args: Vec<&str> = base.to_vec();
+            if extra.contains(&"--alt-ft") {
+                args.truncate(2);
+                args.extend_from_slice(&["--power", "mil"]);
+            }
+            args.extend_from_slice(extra);
+            let (_, stderr) = run(&args, 2);
+            assert!(stderr.contains(needle), "{args:?}: {stderr}");
+        }
+        let (_, stderr) = run(
+            &[
+                "perf", "point", "--mach", "0.8", "--alt-ft", "200000", "--power", "mil",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("--alt-ft") && stderr.contains("100000"),
+            "{stderr}"
+        );
+        let (_, stderr) = run(
+            &[
+                "perf", "point", "--mach", "0.8", "--alt-ft", "1", "--power", "full",
+            ],
+            2,
+        );
+        assert!(stderr.contains("--power"), "{stderr}");
+    }
+
+    #[test]
+    fn text_output_names_the_limits() {
+        let (stdout, _) = run(
+            &[
+                "perf", "point", "--mach", "0.8", "--alt-ft", "30000", "--power", "mil",
+            ],
+            0,
+        );
+        assert!(
+            stdout.contains("limited by thrust") && stdout.contains("limited by cl_max"),
+            "{stdout}"
+        );
+        assert!(stdout.contains("130.56"), "{stdout}");
+        let (stdout, _) = run(&["aircraft", "list"], 0);
+        assert!(stdout.contains("f15-stol-simple"), "{stdout}");
+    }
+}
+
 /// Issue 8 item 7: every figure the project printed before the one-engine restructuring is
 /// unchanged, bit for bit. The fixtures under `tests/fixtures/figures-before-issue-8/` were
 /// written by the landed binary before the change (commit 963526c) with the arguments below.

@@ -40,7 +40,9 @@ pub struct SpecificExcessPower {
     pub nozzle_rad: f64,
     /// The force balance there.
     pub balance: Balance,
-    /// [`Constraint::Nozzle`] when δN* sits on a bound of the search.
+    /// [`Constraint::ClMax`] when the load factor needs more than C_Lmax,
+    /// [`Constraint::LoadFactor`] when it exceeds n_max (P_s is then computed but not
+    /// attainable), [`Constraint::Nozzle`] when δN* sits on a bound of the search.
     pub limited_by: Option<Constraint>,
 }
 
@@ -134,6 +136,13 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             }
         };
         let balance = self.balance(load_factor, nozzle_rad, case)?;
+        let limited_by = if balance.cl_aero > self.aircraft.cl_max(self.point.mach) {
+            Some(Constraint::ClMax)
+        } else if load_factor > self.aircraft.limits().load_factor_max {
+            Some(Constraint::LoadFactor)
+        } else {
+            limited_by
+        };
         Ok(SpecificExcessPower {
             ps_m_s: self.point.tas_m_s * balance.axial_n / self.weight_n,
             nozzle_rad,

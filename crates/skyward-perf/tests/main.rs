@@ -412,6 +412,15 @@ fn case_ordering_and_instantaneous_limit() {
         let n_indep = 1.6 * q_psf * 608.0 / 35_000.0;
         close("instantaneous n case 1", i1.load_factor, n_indep, 1e-4);
         assert_eq!(i1.limited_by, Constraint::ClMax);
+        // 9 g needs C_L = 9·W/(q·S) = 1.84 > 1.6: computed, flagged as not attainable.
+        let ps9 = p.specific_excess_power(9.0, Case::Traditional).unwrap();
+        assert_eq!(ps9.limited_by, Some(Constraint::ClMax));
+        assert_eq!(
+            p.specific_excess_power(5.0, Case::Traditional)
+                .unwrap()
+                .limited_by,
+            None
+        );
         let rate = 32.174 * (n_indep * n_indep - 1.0).sqrt() / v_ft_s;
         close("instantaneous rate case 1", i1.turn_rate_rad_s, rate, 1e-4);
         let i3 = p.instantaneous_turn(Case::Vectored).unwrap();

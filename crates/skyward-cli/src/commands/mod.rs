@@ -9,3 +9,4 @@ pub mod b707;
 pub mod common;
 pub mod demo;
 pub mod nav;
+pub mod perf;

@@ -1,0 +1,254 @@
+//! `skyward perf point`: every point-performance quantity of `skyward-perf` at one Mach
+//! number, pressure altitude and power setting, for one Case (default 3, the optimum nozzle
+//! angle), as text or JSON (issue 10 item 5; the JSON keys are a contract).
+//!
+//! Inputs are checked before anything is computed: `--mach` on 0 < M ≤ the aircraft's Mach
+//! limit, `--alt-ft` on [`ranges::PERF_ALT_FT`], `--weight-lb` on [`ranges::PERF_WEIGHT_LB`],
+//! the point against the aircraft's q limit (exit 2 naming the flags), `--case` 1…3 by clap.
+
+use std::collections::BTreeMap;
+
+use clap::{Args, Subcommand, ValueEnum};
+use serde::Serialize;
+use skyward_aircraft::{load_aircraft, Aircraft, PointPerformance, PowerSetting};
+use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF, PA_PER_PSF};
+use skyward_perf::quantities::PerfPoint;
+use skyward_perf::{Case, Constraint, FlightPoint, OptimiserSettings, PerfError};
+
+use crate::error::{CliError, RunError};
+use crate::format::num;
+use crate::output::{print_json, Stdout};
+use crate::ranges::{self, FlagRange};
+
+/// Load factors of the `ps_fps` object.
+const PS_LOAD_FACTORS: [u8; 4] = [1, 3, 5, 9];
+/// Load factor of `thrust_required_pct_3g`.
+const THRUST_REQUIRED_LOAD_FACTOR: f64 = 3.0;
+
+/// `skyward perf …`.
+#[derive(Debug, Subcommand)]
+pub enum PerfCommand {
+    /// Every performance quantity at one point: P_s at 1, 3, 5, 9 g, sustained load factor and
+    /// turn rate, instantaneous turn rate, corner speed, thrust required for a 3 g sustained
+    /// turn, the optimum nozzle angle and the limiting constraint.
+    Point(PointArgs),
+}
+
+/// Power setting flag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PowerArg {
+    /// Military (maximum dry) power.
+    Mil,
+    /// Maximum afterburner.
+    MaxAb,
+}
+
+/// `skyward perf point`.
+#[derive(Debug, Args)]
+pub struct PointArgs {
+    /// Aircraft: a bundled name (`f15-stol-simple`) or a `fighter_tvc_simple` TOML file.
+    #[arg(long, default_value = "f15-stol-simple")]
+    pub aircraft: String,
+    /// Mach number, 0 < M ≤ the aircraft's Mach limit (2.5 for the F-15).
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub mach: f64,
+    /// Pressure altitude, ft, −1,000…100,000.
+    #[arg(long = "alt-ft", value_name = "FT", allow_hyphen_values = true)]
+    pub alt_ft: f64,
+    /// Power setting.
+    #[arg(long, value_enum)]
+    pub power: PowerArg,
+    /// Case: 1 traditional equations, 2 complete without vectoring, 3 optimum nozzle angle.
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=3))]
+    pub case: u8,
+    /// Weight, lb (default: the aircraft file's), 1,000…500,000.
+    #[arg(long = "weight-lb", value_name = "LB", allow_hyphen_values = true)]
+    pub weight_lb: Option<f64>,
+    /// Print one JSON object (keys: mach, altitude_ft, power, case, ps_fps, …).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The `perf point --json` report (issue 10 item 5). `null` marks a quantity that does not
+/// exist at the point (a turn that cannot be sustained, no corner speed below M_max).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+struct PointReport {
+    mach: f64,
+    /// Pressure altitude, ft.
+    altitude_ft: f64,
+    /// `mil` or `max-ab`.
+    power: &'static str,
+    case: u8,
+    /// P_s, ft/s, keyed by load factor `"1"`, `"3"`, `"5"`, `"9"`; `null` where the load
+    /// factor is not attainable (it needs more than C_Lmax, or exceeds n_max).
+    ps_fps: BTreeMap<String, Option<f64>>,
+    sustained_load_factor: Option<f64>,
+    sustained_turn_rate_dps: f64,
+    instantaneous_turn_rate_dps: f64,
+    corner_speed_kt: Option<f64>,
+    /// Military throttle, %, for a sustained 3 g turn (`null`: not sustainable at military).
+    thrust_required_pct_3g: Option<f64>,
+    /// Nozzle deflection of the sustained turn, deg (0 in Cases 1–2).
+    nozzle_deg: f64,
+    /// What limits the sustained turn: `thrust`, `cl_max`, `load_factor`, `nozzle`.
+    limited_by: &'static str,
+    /// What limits the instantaneous turn: `cl_max` or `load_factor`.
+    instantaneous_limited_by: &'static str,
+}
+
+/// Run `skyward perf …`.
+pub fn run(cmd: &PerfCommand) -> Result<(), CliError> {
+    match cmd {
+        PerfCommand::Point(args) => point(args),
+    }
+}
+
+fn perf_error(e: PerfError) -> CliError {
+    match e {
+        PerfError::OutsideEnvelope {
+            limit: Constraint::DynamicPressure,
+            value,
+            max,
+            ..
+        } => CliError::bad_argument(
+            "--mach/--alt-ft",
+            format!(
+                "dynamic pressure {} lb/ft² exceeds the aircraft's limit {} lb/ft²",
+                num((value / PA_PER_PSF).round()),
+                num((max / PA_PER_PSF).round())
+            ),
+        ),
+        PerfError::OutsideEnvelope { .. } => CliError::bad_argument("--mach", e.to_string()),
+        PerfError::InvalidMach { .. } => CliError::bad_argument("--mach", e.to_string()),
+        other => RunError::Perf(other).into(),
+    }
+}
+
+fn point(args: &PointArgs) -> Result<(), CliError> {
+    let aircraft = match load_aircraft(&args.aircraft)? {
+        Aircraft::FighterTvcSimple(a) => *a,
+        other => {
+            return Err(CliError::bad_argument(
+                "--aircraft",
+                format!(
+                    "\"{}\" is a {} aircraft; perf needs a fighter_tvc_simple one (e.g. f15-stol-simple)",
+                    args.aircraft,
+                    other.model_form()
+                ),
+            ))
+        }
+    };
+    let limits = aircraft.limits();
+    let mach_range = FlagRange {
+        min_open: true,
+        ..FlagRange::closed("--mach", 0.0, limits.mach_max, "")
+    };
+    let mach = mach_range.check(args.mach)?;
+    let alt_ft = ranges::PERF_ALT_FT.check(args.alt_ft)?;
+    let weight_n = match args.weight_lb {
+        Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
+        None => aircraft.weight_n(),
+    };
+    let flight_point = FlightPoint::new(mach, ft_to_m(alt_ft)).map_err(perf_error)?;
+    flight_point.check_envelope(&limits).map_err(perf_error)?;
+    let case = Case::from_number(args.case).unwrap_or(Case::Vectored);
+    let power = match args.power {
+        PowerArg::Mil => PowerSetting::Military,
+        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
+    };
+    let p = PerfPoint {
+        aircraft: &aircraft,
+        point: flight_point,
+        power,
+        weight_n,
+        optimiser: OptimiserSettings::default(),
+    };
+    let report = report(&p, alt_ft, args.case, case).map_err(perf_error)?;
+    if args.json {
+        return print_json(&report);
+    }
+    print_text(&report, aircraft.name())
+}
+
+fn report(
+    p: &PerfPoint<'_, skyward_aircraft::fighter_tvc::FighterTvcSimple>,
+    alt_ft: f64,
+    case_number: u8,
+    case: Case,
+) -> Result<PointReport, PerfError> {
+    let ft = |m: f64| m / M_PER_FT;
+    let mut ps_fps = BTreeMap::new();
+    for n in PS_LOAD_FACTORS {
+        let ps = p.specific_excess_power(f64::from(n), case)?;
+        let attainable = !matches!(
+            ps.limited_by,
+            Some(Constraint::ClMax | Constraint::LoadFactor)
+        );
+        ps_fps.insert(n.to_string(), attainable.then(|| ft(ps.ps_m_s)));
+    }
+    let sustained = p.sustained_turn(case)?;
+    let instantaneous = p.instantaneous_turn(case)?;
+    // The military throttle for a 3 g turn (spec §8: the afterburner is never throttled).
+    let mil = PerfPoint {
+        power: PowerSetting::Military,
+        ..*p
+    };
+    let thrust_required = mil.throttle_required(THRUST_REQUIRED_LOAD_FACTOR, case)?;
+    Ok(PointReport {
+        mach: p.point.mach,
+        altitude_ft: alt_ft,
+        power: p.power.as_str(),
+        case: case_number,
+        ps_fps,
+        sustained_load_factor: sustained.load_factor,
+        sustained_turn_rate_dps: sustained.turn_rate_rad_s.to_degrees(),
+        instantaneous_turn_rate_dps: instantaneous.turn_rate_rad_s.to_degrees(),
+        corner_speed_kt: p.corner_speed_m_s(case)?.map(m_s_to_kt),
+        thrust_required_pct_3g: thrust_required.map(|t| 100.0 * t),
+        nozzle_deg: sustained.nozzle_rad.to_degrees(),
+        limited_by: sustained.limited_by.as_str(),
+        instantaneous_limited_by: instantaneous.limited_by.as_str(),
+    })
+}
+
+fn print_text(r: &PointReport, name: &str) -> Result<(), CliError> {
+    let mut out = Stdout::new();
+    out.line(&format!(
+        "{name}: Mach {:.3} at {:.0} ft pressure altitude, power {}, case {}",
+        r.mach, r.altitude_ft, r.power, r.case
+    ))?;
+    let opt =
+        |v: Option<f64>, digits: usize| v.map_or("—".to_string(), |v| format!("{v:.digits$}"));
+    for (n, ps) in &r.ps_fps {
+        out.line(&format!(
+            "P_s at {n} g               {:>10} ft/s",
+            opt(*ps, 2)
+        ))?;
+    }
+    out.line(&format!(
+        "sustained load factor    {:>10} (limited by {})",
+        opt(r.sustained_load_factor, 4),
+        r.limited_by
+    ))?;
+    out.line(&format!(
+        "sustained turn rate      {:>10.3} deg/s",
+        r.sustained_turn_rate_dps
+    ))?;
+    out.line(&format!(
+        "instantaneous turn rate  {:>10.3} deg/s (limited by {})",
+        r.instantaneous_turn_rate_dps, r.instantaneous_limited_by
+    ))?;
+    out.line(&format!(
+        "corner speed             {:>10} kt",
+        opt(r.corner_speed_kt, 1)
+    ))?;
+    out.line(&format!(
+        "thrust required, 3 g     {:>10} % military",
+        opt(r.thrust_required_pct_3g, 1)
+    ))?;
+    out.line(&format!(
+        "nozzle angle (sustained) {:>10.3} deg",
+        r.nozzle_deg
+    ))?;
+    out.finish()
+}
