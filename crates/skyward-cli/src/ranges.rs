@@ -16,6 +16,8 @@
 //! - CAS, EAS, TAS 0…5,000 kt: a cap that bounds the arithmetic (no overflow to `inf`/NaN);
 //!   no speed at or below Mach 5 exceeds it anywhere in the altitude and ISA-deviation range,
 //!   so the binding limit is Mach 5, checked on the converted speed;
+//! - `perf point`: pressure altitude −1,000…100,000 ft (the span of fighter performance charts),
+//!   weight that of the fighter model form, Mach up to the aircraft's own limit;
 //! - the 707 flags keep the ranges of the 707 model and of the thesis' runs (see each one).
 
 use crate::error::CliError;
@@ -140,6 +142,12 @@ pub const TRIM_BANK_DEG: FlagRange = FlagRange::closed("--bank-deg", -60.0, 60.0
 /// `nav batch --runs`.
 pub const NAV_RUNS: FlagRange = FlagRange::closed("--runs", 1.0, 1_000_000.0, "");
 
+/// `perf point --alt-ft`: pressure altitude, −1,000…100,000 ft (the span of fighter performance
+/// charts, well inside the US 1976 range).
+pub const PERF_ALT_FT: FlagRange = FlagRange::closed("--alt-ft", -1_000.0, 100_000.0, "ft");
+/// `perf point --weight-lb`: the fighter form's weight range.
+pub const PERF_WEIGHT_LB: FlagRange = FlagRange::closed("--weight-lb", 1_000.0, 500_000.0, "lb");
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -168,9 +176,3 @@ mod tests {
         assert_eq!(B707_TO_KT.describe(), "0 < v ≤ 700 kt");
     }
 }
-
-/// `perf point --alt-ft`: pressure altitude, −1,000…100,000 ft (the span of fighter performance
-/// charts, well inside the US 1976 range).
-pub const PERF_ALT_FT: FlagRange = FlagRange::closed("--alt-ft", -1_000.0, 100_000.0, "ft");
-/// `perf point --weight-lb`: the fighter form's weight range.
-pub const PERF_WEIGHT_LB: FlagRange = FlagRange::closed("--weight-lb", 1_000.0, 500_000.0, "lb");
