@@ -1313,6 +1313,27 @@ mod issue_9 {
         )
     }
 
+    /// `skyward COMMAND SUBCOMMAND SCENARIO --csv CSV`, interrupted once rows stream: asserts
+    /// exit 130 and a complete CSV (`header_starts`, `columns`); returns (rows, stderr).
+    fn interrupted_rows(
+        command: [&str; 2],
+        scenario: &std::path::Path,
+        csv: &std::path::Path,
+        header_starts: &str,
+        columns: usize,
+    ) -> (usize, String) {
+        let args = [
+            command[0],
+            command[1],
+            scenario.to_str().unwrap(),
+            "--csv",
+            csv.to_str().unwrap(),
+        ];
+        let (code, stderr) = interrupt_after_first_rows(&args, csv);
+        assert_eq!(code, Some(130), "{stderr}");
+        (assert_complete_csv(csv, header_starts, columns), stderr)
+    }
+
     fn assert_complete_csv(csv: &std::path::Path, header_starts: &str, columns: usize) -> usize {
         let text = std::fs::read_to_string(csv).unwrap();
         assert!(text.ends_with('\n'), "last line incomplete");
@@ -1341,18 +1362,13 @@ mod issue_9 {
         );
         let csv = tmp("long.csv");
         std::fs::write(&csv, "what the file held before\n").unwrap();
-        let (code, stderr) = interrupt_after_first_rows(
-            &[
-                "b707",
-                "fly",
-                path.to_str().unwrap(),
-                "--csv",
-                csv.to_str().unwrap(),
-            ],
+        let (rows, stderr) = interrupted_rows(
+            ["b707", "fly"],
+            &path,
             &csv,
+            "time_s,north_m,east_m,altitude_ft",
+            18,
         );
-        assert_eq!(code, Some(130), "{stderr}");
-        let rows = assert_complete_csv(&csv, "time_s,north_m,east_m,altitude_ft", 18);
         assert!(
             stderr.contains("interrupted at t = ")
                 && stderr.contains("of 1000000 s")
@@ -1375,18 +1391,8 @@ mod issue_9 {
             ],
         );
         let csv = tmp("slow-nav.csv");
-        let (code, stderr) = interrupt_after_first_rows(
-            &[
-                "nav",
-                "run",
-                path.to_str().unwrap(),
-                "--csv",
-                csv.to_str().unwrap(),
-            ],
-            &csv,
-        );
-        assert_eq!(code, Some(130), "{stderr}");
-        let rows = assert_complete_csv(&csv, "time_s,distance_to_go_nmi", 22);
+        let (rows, stderr) =
+            interrupted_rows(["nav", "run"], &path, &csv, "time_s,distance_to_go_nmi", 22);
         assert!(
             stderr.contains("interrupted at t = ")
                 && stderr.contains("nmi before the waypoint")
