@@ -392,7 +392,8 @@ fn val_perf_identities_ps_1g_and_sustained_turn_rate() {
     }
 }
 
-/// The orderings the seed's tables show (spec §13.1 item 2) hold on the simple model, and
+/// The orderings the seed's tables show (spec §13.1 items 2 and 4: P_s and sustained turn
+/// rate Case 1 ≤ 2 ≤ 3, δN* growing with n) hold on the simple model, and
 /// (item 3, 1 g agreement within 1 ft/s, is a property of the trimmed tabular model: the simple
 /// model's §13.3 values themselves differ by 2.6 ft/s at max A/B, checked above), and
 /// the instantaneous turn is lift-limited at M 0.8 / 30,000 ft (n = 1.6·q·S/W = 7.825 < 9).
@@ -423,6 +424,23 @@ fn case_ordering_and_instantaneous_limit() {
         );
         let rate = 32.174 * (n_indep * n_indep - 1.0).sqrt() / v_ft_s;
         close("instantaneous rate case 1", i1.turn_rate_rad_s, rate, 1e-4);
+        // Spec §13.1 item 4: the optimum nozzle angle grows with the load factor.
+        let nozzle: Vec<f64> = [1.0, 3.0, 5.0]
+            .map(|n| {
+                p.specific_excess_power(n, Case::Vectored)
+                    .unwrap()
+                    .nozzle_rad
+            })
+            .to_vec();
+        assert!(nozzle[0] < nozzle[1] && nozzle[1] < nozzle[2], "{nozzle:?}");
+        // Sustained turn: Case 1 ≤ Case 2 ≤ Case 3.
+        let sustained: Vec<f64> = [Case::Traditional, Case::Complete, Case::Vectored]
+            .map(|c| p.sustained_turn(c).unwrap().turn_rate_rad_s)
+            .to_vec();
+        assert!(
+            sustained[0] <= sustained[1] && sustained[1] <= sustained[2],
+            "{sustained:?}"
+        );
         let i3 = p.instantaneous_turn(Case::Vectored).unwrap();
         assert!(i3.load_factor >= p.instantaneous_turn(Case::Complete).unwrap().load_factor);
     }
