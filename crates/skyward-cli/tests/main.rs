@@ -1755,6 +1755,15 @@ mod perf {
         near(&j["sustained_turn_rate_dps"], 7.298);
         assert_eq!(j["nozzle_deg"], 0.0);
         assert_eq!(j["instantaneous_limited_by"], "cl_max");
+        // The seed's optimiser reproduces §13.3 as well; the ±20° hardware range does not bind.
+        for extra in [&["--method", "seed"][..], &["--nozzle", "hardware"][..]] {
+            let mut args = vec!["--power", "max-ab"];
+            args.extend_from_slice(extra);
+            let j = point_json(&args);
+            near(&j["ps_fps"]["3"], 100.85);
+            near(&j["sustained_load_factor"], 3.4115);
+            near(&j["sustained_turn_rate_dps"], 7.556);
+        }
     }
 
     #[test]

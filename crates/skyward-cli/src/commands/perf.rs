@@ -13,7 +13,9 @@ use serde::Serialize;
 use skyward_aircraft::{load_aircraft, Aircraft, PointPerformance, PowerSetting};
 use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF, PA_PER_PSF};
 use skyward_perf::quantities::PerfPoint;
-use skyward_perf::{Case, Constraint, FlightPoint, OptimiserSettings, PerfError};
+use skyward_perf::{
+    Case, Constraint, FlightPoint, Method, NozzleBounds, OptimiserSettings, PerfError,
+};
 
 use crate::error::{CliError, RunError};
 use crate::format::num;
@@ -43,6 +45,24 @@ pub enum PowerArg {
     MaxAb,
 }
 
+/// Optimiser flag (`--method`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Brent's bounded minimiser (default).
+    Brent,
+    /// The seed's equal-interval search (2° step) with one three-point quadratic step.
+    Seed,
+}
+
+/// Nozzle range flag (`--nozzle`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum NozzleArg {
+    /// −60°…+60°, as the seed's Tables I–IX.
+    Unconstrained,
+    /// ± the aircraft's hardware limit (±20° for the F-15 STOL/MTD).
+    Hardware,
+}
+
 /// `skyward perf point`.
 #[derive(Debug, Args)]
 pub struct PointArgs {
@@ -64,6 +84,12 @@ pub struct PointArgs {
     /// Weight, lb (default: the aircraft file's), 1,000…500,000.
     #[arg(long = "weight-lb", value_name = "LB", allow_hyphen_values = true)]
     pub weight_lb: Option<f64>,
+    /// Case-3 optimiser of the nozzle angle.
+    #[arg(long, value_enum, default_value_t = MethodArg::Brent)]
+    pub method: MethodArg,
+    /// Nozzle-angle range of the Case-3 optimisation.
+    #[arg(long, value_enum, default_value_t = NozzleArg::Unconstrained)]
+    pub nozzle: NozzleArg,
     /// Print one JSON object (keys: mach, altitude_ft, power, case, ps_fps, …).
     #[arg(long)]
     pub json: bool,
@@ -161,7 +187,16 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
         point: flight_point,
         power,
         weight_n,
-        optimiser: OptimiserSettings::default(),
+        optimiser: OptimiserSettings {
+            method: match args.method {
+                MethodArg::Brent => Method::Brent,
+                MethodArg::Seed => Method::SeedSearch { step_deg: 2 },
+            },
+            nozzle: match args.nozzle {
+                NozzleArg::Unconstrained => NozzleBounds::Unconstrained,
+                NozzleArg::Hardware => NozzleBounds::Hardware,
+            },
+        },
     };
     let report = report(&p, alt_ft, args.case, case).map_err(perf_error)?;
     if args.json {
