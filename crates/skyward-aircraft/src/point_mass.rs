@@ -140,9 +140,9 @@ impl Validate for PointMassAero {
                 "cl_max",
                 format!(
                     "at least the largest lift.cl ({})",
-                    skyward_data::fmt_num(table_max)
+                    skyward_data::format::num(table_max)
                 ),
-                skyward_data::fmt_num(self.cl_max),
+                skyward_data::format::num(self.cl_max),
             );
         }
     }

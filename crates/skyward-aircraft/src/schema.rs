@@ -72,7 +72,8 @@ pub mod ranges {
 }
 
 use ranges::*;
-use skyward_data::{check, fmt_num};
+use skyward_data::check;
+use skyward_data::format::num;
 
 impl Validate for Geometry {
     fn validate(&self, r: &mut ValidationReport) {
@@ -155,8 +156,8 @@ impl Validate for MassProperties {
         if ixx * izz <= ixz * ixz {
             r.push(
                 "ixz_slug_ft2",
-                format!("|Ixz| < sqrt(Ixx·Izz) = {}", fmt_num((ixx * izz).sqrt())),
-                fmt_num(ixz),
+                format!("|Ixz| < sqrt(Ixx·Izz) = {}", num((ixx * izz).sqrt())),
+                num(ixz),
             );
         }
         for (field, this, a, b) in [
@@ -167,11 +168,8 @@ impl Validate for MassProperties {
             if this > a + b {
                 r.push(
                     field,
-                    format!(
-                        "at most the sum of the other two moments ({})",
-                        fmt_num(a + b)
-                    ),
-                    fmt_num(this),
+                    format!("at most the sum of the other two moments ({})", num(a + b)),
+                    num(this),
                 );
             }
         }

@@ -10,7 +10,7 @@ use skyward_sim::SimError;
 use skyward_studies::seed000::closed_loop::ClosedLoopError;
 use thiserror::Error;
 
-use crate::format::num;
+use skyward_data::format::num;
 
 /// Everything a command can fail with. [`CliError::exit_code`] maps bad input to 2 and failed
 /// runs to 1; [`CliError::is_broken_pipe`] marks a closed stdout, which `main` ends quietly

@@ -8,7 +8,6 @@
 mod args;
 mod commands;
 mod error;
-mod format;
 mod interrupt;
 mod output;
 mod ranges;

@@ -2,7 +2,7 @@
 //!
 //! Each [`FlagRange`] names its flag, unit and end points; [`FlagRange::check`] rejects a
 //! value outside it with exit 2, quoting value and range in the unit the user typed
-//! ([`crate::format::num`]). End points are accepted unless a range says `min_open`
+//! ([`skyward_data::format::num`]). End points are accepted unless a range says `min_open`
 //! (written `0 < v ≤ max`). The README's command sections list the same ranges.
 //!
 //! Why these ends:
@@ -21,7 +21,7 @@
 //! - the 707 flags keep the ranges of the 707 model and of the thesis' runs (see each one).
 
 use crate::error::CliError;
-use crate::format::num;
+use skyward_data::format::num;
 
 /// A closed (or left-open) interval for one flag, in the flag's unit.
 #[derive(Debug, Clone, Copy, PartialEq)]

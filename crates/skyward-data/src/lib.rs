@@ -62,6 +62,7 @@ macro_rules! check {
 }
 
 pub mod error;
+pub mod format;
 pub mod load;
 #[cfg(feature = "mutate")]
 pub mod mutate;
@@ -69,4 +70,4 @@ pub mod report;
 
 pub use error::DataError;
 pub use load::{load_toml, parse_toml, parse_toml_unvalidated};
-pub use report::{fmt_num, Problem, Range, Validate, ValidationReport};
+pub use report::{Problem, Range, Validate, ValidationReport};

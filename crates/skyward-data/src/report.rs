@@ -11,6 +11,7 @@
 use std::fmt;
 
 use crate::error::DataError;
+use crate::format::num;
 
 /// One physical problem in a data file: which field, what was expected, what was found.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,19 +48,6 @@ impl fmt::Display for Problem {
     }
 }
 
-/// A number as messages show it: Rust's shortest round-trip form, in exponent form outside
-/// 1e-4 ≤ |v| < 1e7 (never 300 digits), and `0` for both zeros (never `-0`).
-pub fn fmt_num(value: f64) -> String {
-    let a = value.abs();
-    if value == 0.0 {
-        "0".to_owned()
-    } else if a.is_finite() && !(1e-4..1e7).contains(&a) {
-        format!("{value:e}")
-    } else {
-        value.to_string()
-    }
-}
-
 /// A closed physical range with its unit, stated once and used by validation and docs
 /// (`Range::new(100.0, 45_000.0, "ft")` → "a value in [100, 45000] ft").
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,7 +74,7 @@ impl Range {
 
 impl fmt::Display for Range {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "[{}, {}]", fmt_num(self.min), fmt_num(self.max))?;
+        write!(f, "[{}, {}]", num(self.min), num(self.max))?;
         if !self.unit.is_empty() {
             write!(f, " {}", self.unit)?;
         }
@@ -208,28 +196,28 @@ impl ValidationReport {
     /// `value` must be finite and strictly greater than zero (masses, areas, lengths).
     pub fn positive(&mut self, field: &str, value: f64) {
         if !(value.is_finite() && value > 0.0) {
-            self.push(field, "a positive finite number", fmt_num(value));
+            self.push(field, "a positive finite number", num(value));
         }
     }
 
     /// `value` must be finite and zero or greater.
     pub fn non_negative(&mut self, field: &str, value: f64) {
         if !(value.is_finite() && value >= 0.0) {
-            self.push(field, "a non-negative finite number", fmt_num(value));
+            self.push(field, "a non-negative finite number", num(value));
         }
     }
 
     /// `value` must be finite (not NaN nor ±infinity).
     pub fn finite(&mut self, field: &str, value: f64) {
         if !value.is_finite() {
-            self.push(field, "a finite number", fmt_num(value));
+            self.push(field, "a finite number", num(value));
         }
     }
 
     /// Every element of `values` must be finite; reports the first offender as `field[i]`.
     pub fn all_finite(&mut self, field: &str, values: &[f64]) {
         if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            self.push(&format!("{field}[{i}]"), "a finite number", fmt_num(*v));
+            self.push(&format!("{field}[{i}]"), "a finite number", num(*v));
         }
     }
 
@@ -238,8 +226,8 @@ impl ValidationReport {
         if !(value >= min && value <= max) {
             self.push(
                 field,
-                format!("a value in [{}, {}]", fmt_num(min), fmt_num(max)),
-                fmt_num(value),
+                format!("a value in [{}, {}]", num(min), num(max)),
+                num(value),
             );
         }
     }
@@ -247,7 +235,7 @@ impl ValidationReport {
     /// `value` must lie in the physical `range`; the message states the range and its unit.
     pub fn within(&mut self, field: &str, value: f64, range: &Range) {
         if !range.contains(value) {
-            self.push(field, format!("a value in {range}"), fmt_num(value));
+            self.push(field, format!("a value in {range}"), num(value));
         }
     }
 
@@ -255,14 +243,14 @@ impl ValidationReport {
     /// offending index only: `field[3]: expected values increasing, found 4 after 5`.
     pub fn strictly_increasing(&mut self, field: &str, values: &[f64]) {
         if let Some((i, v)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            self.push(&format!("{field}[{i}]"), "a finite number", fmt_num(*v));
+            self.push(&format!("{field}[{i}]"), "a finite number", num(*v));
             return;
         }
         if let Some(i) = (1..values.len()).find(|&i| values[i] <= values[i - 1]) {
             self.push(
                 &format!("{field}[{i}]"),
                 "values increasing",
-                format!("{} after {}", fmt_num(values[i]), fmt_num(values[i - 1])),
+                format!("{} after {}", num(values[i]), num(values[i - 1])),
             );
         }
     }
@@ -382,13 +370,13 @@ mod tests {
 
     #[test]
     fn numbers_in_messages_are_short_and_never_minus_zero() {
-        assert_eq!(fmt_num(-0.0), "0");
-        assert_eq!(fmt_num(1e308), "1e308");
-        assert_eq!(fmt_num(-2.5e-9), "-2.5e-9");
-        assert_eq!(fmt_num(45_000.0), "45000");
-        assert_eq!(fmt_num(0.001), "0.001");
-        assert_eq!(fmt_num(f64::NAN), "NaN");
-        assert_eq!(fmt_num(f64::NEG_INFINITY), "-inf");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(num(1e308), "1e308");
+        assert_eq!(num(-2.5e-9), "-2.5e-9");
+        assert_eq!(num(45_000.0), "45000");
+        assert_eq!(num(0.001), "0.001");
+        assert_eq!(num(f64::NAN), "NaN");
+        assert_eq!(num(f64::NEG_INFINITY), "-inf");
         let mut r = ValidationReport::new();
         r.within("cas_kt", -300.0, &Range::new(60.0, 450.0, "kt"));
         r.within("mach", 1e300, &Range::new(0.1, 0.95, ""));

@@ -241,8 +241,8 @@ pub fn validate_output_interval(r: &mut ValidationReport, output_interval_s: f64
     if OUTPUT_INTERVAL_S.contains(output_interval_s) && output_interval_s < dt_s {
         r.push(
             "output_interval_s",
-            format!("at least sim.dt_s ({} s)", skyward_data::fmt_num(dt_s)),
-            skyward_data::fmt_num(output_interval_s),
+            format!("at least sim.dt_s ({} s)", skyward_data::format::num(dt_s)),
+            skyward_data::format::num(output_interval_s),
         );
     }
 }

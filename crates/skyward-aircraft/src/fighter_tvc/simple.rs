@@ -214,9 +214,9 @@ impl Validate for SimpleEngine {
                 "thrust_max_ab_lbf",
                 format!(
                     "at least thrust_mil_lbf ({})",
-                    skyward_data::fmt_num(self.thrust_mil_lbf)
+                    skyward_data::format::num(self.thrust_mil_lbf)
                 ),
-                skyward_data::fmt_num(self.thrust_max_ab_lbf),
+                skyward_data::format::num(self.thrust_max_ab_lbf),
             );
         }
         let slope = &ranges::FUEL_FLOW_SLOPE;

@@ -339,7 +339,8 @@ pub mod ranges {
 }
 
 use ranges::*;
-use skyward_data::{check, fmt_num};
+use skyward_data::check;
+use skyward_data::format::num;
 
 impl Validate for JetTransportFile {
     fn validate(&self, report: &mut ValidationReport) {
@@ -408,7 +409,7 @@ impl Validate for LiftFile {
                     format!(
                         "C_Lα(M) = c0 + c1·M + c2·M² in {CL_ALPHA_PER_RAD} for M in {MACH_DOMAIN}"
                     ),
-                    format!("C_Lα({}) = {}", fmt_num(m), fmt_num(at(m))),
+                    format!("C_Lα({}) = {}", num(m), num(at(m))),
                 );
             }
         }
@@ -426,9 +427,9 @@ impl Validate for LiftFile {
                 ),
                 format!(
                     "{} − {} = {}",
-                    fmt_num(self.stall_alpha0_deg),
-                    fmt_num(self.incidence_deg),
-                    fmt_num(stall_fuselage_deg)
+                    num(self.stall_alpha0_deg),
+                    num(self.incidence_deg),
+                    num(stall_fuselage_deg)
                 ),
             );
         }
@@ -457,7 +458,7 @@ fn validate_bands<B>(
             r.push(
                 &format!("{field}[{i}].{edge_name}"),
                 "band edges increasing",
-                format!("{} after {}", fmt_num(this), fmt_num(prev)),
+                format!("{} after {}", num(this), num(prev)),
             );
         }
     }
@@ -482,7 +483,7 @@ fn validate_bands<B>(
                 r.push(
                     &format!("{field}[{i}].offset"),
                     format!("the band's value in {value_range} over its part of {domain}"),
-                    format!("{} at {}", fmt_num(v), fmt_num(x)),
+                    format!("{} at {}", num(v), num(x)),
                 );
                 break;
             }
@@ -602,9 +603,9 @@ impl Validate for EnginesFile {
                 "max_thrust.thrust_static_sl_lbf",
                 format!(
                     "at least idle_thrust.thrust_static_sl_lbf ({} lbf)",
-                    fmt_num(self.idle_thrust.thrust_static_sl_lbf)
+                    num(self.idle_thrust.thrust_static_sl_lbf)
                 ),
-                fmt_num(self.max_thrust.thrust_static_sl_lbf),
+                num(self.max_thrust.thrust_static_sl_lbf),
             );
         }
     }
@@ -703,9 +704,9 @@ impl Validate for EnvelopeFile {
                 format!("0 < V_min(h) < V_max(h) for h in {ALTITUDE_DOMAIN_FT}"),
                 format!(
                     "V_min = {} kt, V_max = {} kt at {} ft",
-                    fmt_num(vmin(h)),
-                    fmt_num(vmax(h)),
-                    fmt_num(h)
+                    num(vmin(h)),
+                    num(vmax(h)),
+                    num(h)
                 ),
             );
         }

@@ -11,9 +11,9 @@ use skyward_core::units::{kt_to_m_s, m_s_to_kt, m_to_ft};
 use crate::args::{AirspeedArgs, SpeedArg};
 use crate::commands::common::atmosphere::{air_at, altitude_m_from_args};
 use crate::error::{CliError, RunError};
-use crate::format::num;
 use crate::output::{print_json, Stdout};
 use crate::ranges::{with_unit, FlagRange, CAS_KT, EAS_KT, ISA_DEV_K, MACH, TAS_KT};
+use skyward_data::format::num;
 
 /// Convert the one given speed flag into all airspeeds; exit 2 outside the flag's range or
 /// when the result is faster than Mach 5.

@@ -25,7 +25,6 @@ use skyward_studies::sink::RunEnd;
 
 use crate::args::{finite_f64, AtmosphereArg, IntegratorArg};
 use crate::error::{CliError, RunError};
-use crate::format::{fixed, num};
 use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::{
@@ -33,6 +32,7 @@ use crate::ranges::{
     TRIM_GAMMA_DEG, TRIM_MACH, TRIM_TAS_KT,
 };
 use crate::writers::{Columns, CsvStream};
+use skyward_data::format::{fixed, num};
 
 /// `skyward b707 …` subcommands.
 #[derive(Debug, Subcommand)]

@@ -17,11 +17,11 @@ use skyward_studies::sink::RunEnd;
 use crate::commands::common::nav_run::{fly_scenario, history_stream, write_plots, NavRunReport};
 use crate::commands::common::paths::prepare_output_dir;
 use crate::error::{CliError, RunError};
-use crate::format::{fixed, signed};
 use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::NAV_RUNS;
 use crate::writers::Progress;
+use skyward_data::format::{fixed, signed};
 
 /// `skyward nav …` subcommands.
 #[derive(Debug, Subcommand)]

@@ -18,9 +18,9 @@ use skyward_perf::{
 };
 
 use crate::error::{CliError, RunError};
-use crate::format::num;
 use crate::output::{print_json, Stdout};
 use crate::ranges::{self, FlagRange};
+use skyward_data::format::num;
 
 /// Load factors of the `ps_fps` object.
 const PS_LOAD_FACTORS: [u8; 4] = [1, 3, 5, 9];

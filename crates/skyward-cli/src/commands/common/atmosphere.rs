@@ -6,8 +6,8 @@ use skyward_core::units::{ft_to_m, m_to_ft};
 
 use crate::args::{AltitudeArg, AtmosphereArg};
 use crate::error::CliError;
-use crate::format::num;
 use crate::ranges::ISA_DEV_K;
+use skyward_data::format::num;
 
 /// Build the atmosphere model from `--model`/`--atmosphere` and `--isa-dev-k` (checked
 /// against its range, −100…+100 K).

@@ -36,7 +36,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 use skyward_aircraft::{Validate, ValidationReport};
-use skyward_data::{check, fmt_num, Range};
+use skyward_data::format::num;
+use skyward_data::{check, Range};
 
 use crate::scenario::{ranges, validate_initial_speed, validate_output_interval};
 
@@ -409,7 +410,7 @@ fn layers_problems(report: &mut ValidationReport, field: &str, layers: &[LayerSe
                 r.push(
                     &format!("[{i}].altitude_ft"),
                     "layer altitudes increasing",
-                    format!("{} after {}", fmt_num(this), fmt_num(prev)),
+                    format!("{} after {}", num(this), num(prev)),
                 );
             }
         }

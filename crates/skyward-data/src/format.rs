@@ -1,8 +1,10 @@
 //! Numbers in messages: short, exact enough to recognise what the user typed, never `-0`
 //! and never hundreds of digits.
 //!
-//! Every error message of the CLI that quotes a value or a range end formats it with [`num`],
-//! so `--weight-lb 1e300` is reported as `1e300`, not as 301 digits, and `--mach -0` as `0`.
+//! One formatter for every message of the project that quotes a value or a range end: data-file
+//! validation reports and the CLI's flag errors alike use [`num`], so `--weight-lb 1e300` or
+//! `weight_lb = 1e300` is reported as `1e300`, not as 301 digits, and `-0` as `0`. Report lines
+//! with fixed decimals use [`fixed`] and [`signed`].
 
 /// `value` for a message: up to 6 decimals with trailing zeros trimmed (`0.78`, `45000`,
 /// `-51.444444`); scientific with up to 6 significant digits for magnitudes from 1e9 up or
