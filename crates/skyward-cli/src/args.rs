@@ -78,15 +78,15 @@ pub enum AtmosphereArg {
 }
 
 /// Which integrator a 707 run uses (`b707 … --integrator`), mapped onto
-/// [`StepScheme`] (a foreign type cannot derive clap's `ValueEnum` here). `ab2` is the seed
-/// scheme ([`StepScheme::Seed000`]; `seed000` is accepted too).
+/// [`StepScheme`] (a foreign type cannot derive clap's `ValueEnum` here). `seed000` is the seed
+/// scheme ([`StepScheme::Seed000`]), as in scenario files; the old name `ab2` is accepted too.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum IntegratorArg {
     /// Classical Runge–Kutta, 4th order.
     Rk4,
     /// Seed 000: AB2 on accelerations, rectangular on positions.
-    #[value(alias = "seed000")]
-    Ab2,
+    #[value(name = "seed000", alias = "ab2")]
+    Seed000,
     /// Forward Euler.
     Euler,
 }
@@ -95,7 +95,7 @@ impl From<IntegratorArg> for StepScheme {
     fn from(arg: IntegratorArg) -> Self {
         match arg {
             IntegratorArg::Rk4 => StepScheme::Rk4,
-            IntegratorArg::Ab2 => StepScheme::Seed000,
+            IntegratorArg::Seed000 => StepScheme::Seed000,
             IntegratorArg::Euler => StepScheme::Euler,
         }
     }

@@ -522,6 +522,30 @@ mod aircraft_files {
 }
 
 mod b707 {
+    /// The seed scheme is `--integrator seed000`; the earlier name `ab2` still selects it
+    /// (the same Table 5-1 run bit for bit, and not RK4's).
+    #[test]
+    fn seed_scheme_is_seed000_and_ab2_still_selects_it() {
+        let decel = |integrator: &str| {
+            super::json(&[
+                "b707",
+                "decel",
+                "--alt-ft",
+                "10000",
+                "--from-kt",
+                "433",
+                "--to-kt",
+                "240",
+                "--integrator",
+                integrator,
+                "--json",
+            ])
+        };
+        let (seed, ab2, rk4) = (decel("seed000"), decel("ab2"), decel("rk4"));
+        assert_eq!(seed, ab2);
+        assert_ne!(seed, rk4);
+    }
+
     use super::*;
 
     /// Issue 9 item 12: a 1,000 lb 707 cannot be trimmed at max thrust (it would climb
