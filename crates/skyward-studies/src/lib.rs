@@ -13,6 +13,7 @@
 //! | 000 §7.2 | level V_max (thrust = drag) | [`seed000::vmax`] |
 //! | 000 (scenario) | free flight of a scenario file with the autopilot | [`seed000::fly`] |
 //! | 000 Chapter V, Table 5-3 | the 4-D controller flown by the 707 (closed loop), Table 5-3, Monte Carlo | [`seed000::closed_loop`], [`seed000::table_5_3`] |
+//! | 002 §7.3, §8 | AML engagement files, summaries, the Figure 11–13 printouts | [`seed002`] |
 //!
 //! Coming: `seed001` (thrust-vector point performance, Tables I–IX), `seed002` (AML
 //! engagements), `nesc` (the NASA check-cases).
@@ -20,4 +21,5 @@
 
 pub mod scenario;
 pub mod seed000;
+pub mod seed002;
 pub mod sink;
