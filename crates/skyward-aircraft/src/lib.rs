@@ -38,6 +38,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod aml_fighter;
 pub mod autopilot_gains;
 pub mod catalog;
 pub mod fighter_tvc;
