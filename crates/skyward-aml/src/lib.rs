@@ -10,3 +10,5 @@
 //!   FIRCON, MEINTL, THRTL, RADIFY and the REACT pipeline (spec §4–§6); pure.
 //!
 //! The modules are filled in by the issue-11 work.
+
+pub mod geometry;
