@@ -12,3 +12,4 @@
 //! The modules are filled in by the issue-11 work.
 
 pub mod geometry;
+pub mod tactics;

@@ -1,0 +1,62 @@
+//! What the tactics need of an aircraft: its limits at a flight condition, thrust and drag at
+//! a trial load factor, and its weapon envelopes. Implemented for the AML fighter form; any
+//! other model (another simulator, a learning agent's surrogate) can implement it too.
+
+use super::fircon::{WeaponEnvelope, WEAPON_COUNT};
+use super::thrtl::Throttle;
+
+/// A flight condition, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightCondition {
+    /// Mach number.
+    pub mach: f64,
+    /// Altitude H = −z_e, m.
+    pub altitude_m: f64,
+    /// True airspeed (= |v_e|, no wind), m/s.
+    pub tas_m_s: f64,
+    /// Dynamic pressure q̄ = ½ρV², Pa.
+    pub qbar_pa: f64,
+    /// Weight W = m g, N.
+    pub weight_n: f64,
+}
+
+/// Limits at a flight condition (AERF4 with |IFLG| = 3, spec §4.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AircraftLimits {
+    /// Maximum permissible load factor F4VG(M, H), g.
+    pub n_max: f64,
+    /// Sustained load factor F4SG(M, H), g.
+    pub n_sustained: f64,
+    /// Dive-recovery angle RECANG(M, H), rad; `None` where the table has no limit (above its
+    /// ceiling).
+    pub dive_recovery_rad: Option<f64>,
+    /// Minimum permissible Mach F4MMI(H).
+    pub mach_min: f64,
+}
+
+/// Thrust and drag at a load factor (spec §5.2 step 1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThrustDrag {
+    /// Total thrust at the throttle, N.
+    pub thrust_n: f64,
+    /// Drag at the load factor's C_L (clamped to C_Lmax), N (speed-brake drag at idle included).
+    pub drag_n: f64,
+}
+
+/// The aircraft data the tactical logic reads.
+pub trait TacticalAircraft {
+    /// Error of the table look-ups (e.g. a condition outside the data).
+    type Error;
+    /// Limits at `condition`.
+    fn limits(&self, condition: &FlightCondition) -> Result<AircraftLimits, Self::Error>;
+    /// Thrust at `throttle` and drag at load factor `load_factor` (negative for inverted
+    /// flight: drag at |C_L|).
+    fn thrust_and_drag(
+        &self,
+        condition: &FlightCondition,
+        load_factor: f64,
+        throttle: Throttle,
+    ) -> Result<ThrustDrag, Self::Error>;
+    /// The three FIRCON envelopes.
+    fn weapons(&self) -> &[WeaponEnvelope; WEAPON_COUNT];
+}

@@ -1,0 +1,477 @@
+//! The decision: per-trial evaluation, selection with the tie rule (REACT, spec aml-combat
+//! §4.16, §5.2–§5.3), and the pipeline that spreads a decision over three integration cycles
+//! or runs it at once (§5.1).
+//!
+//! [`decide`] is pure: own state, opponent observation, the opponent's extrapolated state and
+//! this decision's draws in; a [`Decision`] out (the chosen maneuver, the trial table for the
+//! Figure 13 printout and each trial's STATET answers for Figure 12). [`Tactician`] is the thin
+//! stateful wrapper a simulator steps: it keeps the opponent history, the next decision time
+//! and the pipeline stage. Nothing here allocates after construction.
+
+use super::aircraft::{AircraftLimits, FlightCondition, TacticalAircraft};
+use super::energy::{specific_energy_m, specific_excess_power_m_s};
+use super::extrt::{extrapolate, Extrapolated, OpponentHistory};
+use super::fircon::{WeaponEnvelope, WEAPON_COUNT};
+use super::predict::{predict_straight, predict_turn, turn_normal_acceleration_m_s2};
+use super::radify::RadifyCode;
+use super::settings::TacticsConfig;
+use super::statet::{evaluate, CellState, QuestionInputs, SideParams, SideView};
+use super::thrtl::Throttle;
+use super::trynxt::{
+    set_up_trials, BlackoutCheck, PresentManeuver, Trial, TrialClass, TrialInputs, TrialKind,
+    MAX_TRIALS,
+};
+use crate::geometry::{
+    relative_geometry, Kinematics, PathAngles, PreviousDeviation, RelativeGeometry,
+};
+use nalgebra::Vector3;
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+use skyward_core::rotation::EulerAngles;
+
+/// The own aircraft as the tactics see it at a decision.
+#[derive(Debug, Clone, Copy)]
+pub struct OwnState {
+    /// Position, velocity, body attitude.
+    pub kinematics: Kinematics,
+    /// Body Euler angles (roll chooses upright/inverted straight flight; yaw is the heading
+    /// fallback in vertical flight).
+    pub euler: EulerAngles,
+    /// Mach, altitude, TAS, q̄, weight.
+    pub condition: FlightCondition,
+    /// Throttle in use (trial thrust, spec §12 item 23: current throttle).
+    pub throttle: Throttle,
+    /// The maneuver being flown.
+    pub present: PresentManeuver,
+    /// Blackout level and HUBLO's rate K̇(n), when the blackout model is on.
+    pub blackout: Option<(f64, fn(f64) -> f64)>,
+}
+
+/// The opponent as observed (the same snapshot for both aircraft).
+#[derive(Debug, Clone, Copy)]
+pub struct OpponentState<'a> {
+    /// Observed position, velocity, attitude now.
+    pub kinematics: Kinematics,
+    /// Observed roll angle, rad (kept by EXTRT for straight samples).
+    pub roll_rad: f64,
+    /// Its flight condition (TAS and altitude give its specific energy).
+    pub condition: FlightCondition,
+    /// Its limits (n_max, n_sust for questions 10–12).
+    pub limits: AircraftLimits,
+    /// Its weapon envelopes (questions 6, 11, 12).
+    pub weapons: &'a [WeaponEnvelope; WEAPON_COUNT],
+}
+
+/// The draws of one decision (RADIFY DTPR, TIMEP, GLEVL, in this order).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DecisionDraws {
+    /// Decision interval until the next decision, s.
+    pub decision_interval_s: f64,
+    /// Prediction time T_p, s.
+    pub prediction_time_s: f64,
+    /// First trial's load-factor ratio.
+    pub first_trial_ratio: f64,
+}
+
+impl DecisionDraws {
+    /// Draw DTPR ×U(0.8, 1.2), TIMEP ×U(0.8, 1.2) and GLEVL ∈ the settings' range (nominal
+    /// = its upper end) for the codes enabled in `c` (Table I; spec §4.15 draw order).
+    pub fn draw<R: Rng + ?Sized>(c: &TacticsConfig, rng: &mut R) -> Self {
+        let r = c.randomized;
+        let (lo, hi) = c.first_trial_lf_ratio;
+        Self {
+            decision_interval_s: r.scale(RadifyCode::Dtpr, c.decision_interval_s, 0.8, 1.2, rng),
+            prediction_time_s: r.scale(RadifyCode::Timep, c.prediction_time_s, 0.8, 1.2, rng),
+            first_trial_ratio: r.radify(RadifyCode::Glevl, hi, lo, hi, rng),
+        }
+    }
+}
+
+/// One evaluated trial (a row of Figure 13's two tables).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrialOutcome {
+    /// The trial.
+    pub trial: Trial,
+    /// Specific excess power at the trial's load factor, m/s (`P SUB S`).
+    pub ps_m_s: f64,
+    /// Predicted geometry (own predicted state vs. the opponent's extrapolated one),
+    /// unperturbed.
+    pub geometry: RelativeGeometry,
+    /// Range as STATET used it (RANG-randomised), m (`RANGE`).
+    pub range_m: f64,
+    /// Range rate as STATET used it, m/s (`RATE`).
+    pub range_rate_m_s: f64,
+    /// STATET's answers, cell number and value.
+    pub cell: CellState,
+}
+
+/// The maneuver chosen, as the dynamics need it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChosenManeuver {
+    /// Type.
+    pub kind: TrialKind,
+    /// Plane rotation ρ, rad.
+    pub rho_rad: f64,
+    /// Δρ increments (`ICTRYT`).
+    pub increments: i32,
+    /// Plane normal a_n, NED.
+    pub normal_ned: Vector3<f64>,
+    /// Commanded load factor, g.
+    pub load_factor: f64,
+    /// Load-factor ratio n/n_max (the dynamics re-evaluate n = ratio·n_max every step).
+    pub load_factor_ratio: f64,
+}
+
+/// A decision: the trial table, the choice and what led to it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decision {
+    /// Time of the decision's first stage, s.
+    pub t_s: f64,
+    /// The draws.
+    pub draws: DecisionDraws,
+    /// The opponent's extrapolated state.
+    pub opponent: Extrapolated,
+    /// Class of the trial set.
+    pub class: TrialClass,
+    /// Priority trial index (`KROTST` − 1).
+    pub priority: usize,
+    /// ρ_s, rad (`ROTST`).
+    pub rho_s_rad: f64,
+    /// Own n_max at the decision, g.
+    pub n_max: f64,
+    outcomes: [TrialOutcome; MAX_TRIALS],
+    len: usize,
+    /// Index of the selected trial.
+    pub selected: usize,
+}
+
+impl Decision {
+    /// The evaluated trials (`NTRYT` rows).
+    pub fn outcomes(&self) -> &[TrialOutcome] {
+        &self.outcomes[..self.len]
+    }
+
+    /// The selected trial.
+    pub fn chosen(&self) -> &TrialOutcome {
+        &self.outcomes[self.selected]
+    }
+
+    /// The chosen maneuver.
+    pub fn maneuver(&self) -> ChosenManeuver {
+        let t = self.chosen().trial;
+        ChosenManeuver {
+            kind: t.kind,
+            rho_rad: t.rho_rad,
+            increments: t.increments,
+            normal_ned: t.normal_ned,
+            load_factor: t.load_factor,
+            load_factor_ratio: if self.n_max > 0.0 {
+                t.load_factor / self.n_max
+            } else {
+                0.0
+            },
+        }
+    }
+}
+
+/// Selection (spec §5.3): the highest cell value; among several at the top value the
+/// priority trial `KROTST` if it is one of them, else the lowest index.
+pub fn select(values: impl Iterator<Item = f64> + Clone, priority: usize) -> usize {
+    let best = values.clone().fold(f64::NEG_INFINITY, f64::max);
+    let mut first = None;
+    for (i, v) in values.enumerate() {
+        if v == best {
+            if i == priority {
+                return i;
+            }
+            first.get_or_insert(i);
+        }
+    }
+    first.unwrap_or(0)
+}
+
+/// Stages 2 and 3 of a decision (spec §5.2–§5.3): TRYNXT, then for each trial P_s, the
+/// prediction (PRESR/PRETNW), RELGN against the opponent's extrapolated state, RADIFY
+/// (RANG range, RANG rate, LOS angle, LOS rate, ENOP) and STATET; then the selection.
+#[allow(clippy::too_many_arguments)]
+pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
+    t_s: f64,
+    own: &OwnState,
+    opponent: &OpponentState,
+    extrapolated: &Extrapolated,
+    draws: &DecisionDraws,
+    aircraft: &A,
+    c: &TacticsConfig,
+    rng: &mut R,
+) -> Result<Decision, A::Error> {
+    let k = &own.kinematics;
+    let path = PathAngles::of_velocity(&k.velocity_ned_m_s, own.euler.yaw_rad);
+    let limits = aircraft.limits(&own.condition)?;
+    let ext = &extrapolated.kinematics;
+    let set = set_up_trials(
+        &TrialInputs {
+            velocity_ned_m_s: k.velocity_ned_m_s,
+            path,
+            body_roll_rad: own.euler.roll_rad,
+            present: own.present,
+            to_opponent_ned_m: ext.position_ned_m - k.position_ned_m,
+            limits,
+            mach: own.condition.mach,
+            altitude_m: own.condition.altitude_m,
+            first_trial_ratio: draws.first_trial_ratio,
+            blackout: own.blackout.map(|(level, rate_per_s)| BlackoutCheck {
+                level,
+                decision_interval_s: draws.decision_interval_s,
+                rate_per_s,
+            }),
+        },
+        c,
+    );
+    let tp = draws.prediction_time_s;
+    // λ_old = the current deviation angles, ΔT = T_p (spec §4.17 `[DESIGN PROPOSAL]`).
+    let now = relative_geometry(k, &opponent.kinematics, None);
+    let previous = PreviousDeviation {
+        first_rad: now.first.deviation_rad,
+        second_rad: now.second.deviation_rad,
+        interval_s: tp,
+    };
+    let own_params = SideParams {
+        tas_m_s: own.condition.tas_m_s,
+        n_max: limits.n_max,
+        n_sustained: limits.n_sustained,
+        weapons: aircraft.weapons(),
+    };
+    let opp_params = SideParams {
+        tas_m_s: ext.velocity_ned_m_s.norm(),
+        n_max: opponent.limits.n_max,
+        n_sustained: opponent.limits.n_sustained,
+        weapons: opponent.weapons,
+    };
+    let e_own = specific_energy_m(own.condition.altitude_m, own.condition.tas_m_s);
+    let e_opp = specific_energy_m(opponent.condition.altitude_m, opponent.condition.tas_m_s);
+    let r = c.randomized;
+
+    let mut eval = |trial: &Trial| -> Result<TrialOutcome, A::Error> {
+        let td = aircraft.thrust_and_drag(&own.condition, trial.load_factor, own.throttle)?;
+        let ps = specific_excess_power_m_s(
+            own.condition.tas_m_s,
+            td.thrust_n,
+            td.drag_n,
+            own.condition.weight_n,
+        );
+        let predicted = match trial.kind {
+            TrialKind::StraightUpright | TrialKind::StraightInverted => predict_straight(
+                &k.position_ned_m,
+                &k.velocity_ned_m_s,
+                &path,
+                trial.kind == TrialKind::StraightInverted,
+                tp,
+            ),
+            TrialKind::Turn => predict_turn(
+                &k.position_ned_m,
+                &k.velocity_ned_m_s,
+                &path,
+                trial.rho_rad,
+                turn_normal_acceleration_m_s2(trial.load_factor, path.path_rad, trial.rho_rad),
+                tp,
+            ),
+        };
+        let geometry = relative_geometry(&predicted, ext, Some(&previous));
+        let mut x = QuestionInputs::from_geometry(&geometry, &own_params, &opp_params, 0.0, tp);
+        x.range_m = r.scale(RadifyCode::Rang, geometry.range_m, 0.9, 1.1, rng);
+        x.range_rate_m_s = r.scale(RadifyCode::Rang, geometry.range_rate_m_s, 0.9, 1.1, rng);
+        x.own = SideView {
+            deviation_rad: r.scale(RadifyCode::Los, geometry.first.deviation_rad, 0.9, 1.1, rng),
+            deviation_rate_rad_s: r.scale(
+                RadifyCode::Los,
+                geometry.first.deviation_rate_rad_s,
+                0.9,
+                1.1,
+                rng,
+            ),
+            ..x.own
+        };
+        x.energy_difference_m = r.scale(RadifyCode::Enop, e_opp - (e_own + ps * tp), 0.9, 1.1, rng);
+        Ok(TrialOutcome {
+            trial: *trial,
+            ps_m_s: ps,
+            geometry,
+            range_m: x.range_m,
+            range_rate_m_s: x.range_rate_m_s,
+            cell: evaluate(&x, &c.questions, &c.weights),
+        })
+    };
+    // TRYNXT always returns at least one trial (a straight one when nothing else is feasible).
+    let trials = set.trials();
+    let len = trials.len();
+    let mut outcomes = [eval(&trials[0])?; MAX_TRIALS];
+    for (slot, trial) in outcomes[1..len].iter_mut().zip(&trials[1..]) {
+        *slot = eval(trial)?;
+    }
+    let selected = select(outcomes[..len].iter().map(|o| o.cell.value), set.priority);
+    Ok(Decision {
+        t_s,
+        draws: *draws,
+        opponent: *extrapolated,
+        class: set.class,
+        priority: set.priority,
+        rho_s_rad: set.rho_s_rad,
+        n_max: limits.n_max,
+        outcomes,
+        len,
+        selected,
+    })
+}
+
+/// How a decision is spread over integration cycles (spec §5.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Pipeline {
+    /// Cycle 1 extrapolates, cycle 2 sets up and evaluates the trials, cycle 3 selects and
+    /// installs the command (the source's real-time scheme).
+    #[default]
+    ThreeCycle,
+    /// All stages in one cycle (unit tests, learning agents).
+    Immediate,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Stage {
+    Waiting,
+    Extrapolated {
+        t_s: f64,
+        draws: DecisionDraws,
+        ext: Extrapolated,
+    },
+    Evaluated(Decision),
+}
+
+/// One aircraft's decision maker across steps: opponent history, schedule and pipeline.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tactician {
+    config: TacticsConfig,
+    pipeline: Pipeline,
+    history: OpponentHistory,
+    next_decision_s: f64,
+    stage: Stage,
+}
+
+impl Tactician {
+    /// A tactician for steps of `dt_s`, deciding first at `first_decision_s` (the history
+    /// is sized for the largest randomised spacing, allocated once here).
+    pub fn new(
+        config: TacticsConfig,
+        pipeline: Pipeline,
+        dt_s: f64,
+        first_decision_s: f64,
+    ) -> Self {
+        let spacing = config
+            .extrapolation_dt_s
+            .unwrap_or(1.2 * config.prediction_time_s);
+        Self {
+            config,
+            pipeline,
+            history: OpponentHistory::with_capacity(OpponentHistory::capacity_for(spacing, dt_s)),
+            next_decision_s: first_decision_s,
+            stage: Stage::Waiting,
+        }
+    }
+
+    /// The configuration.
+    pub fn config(&self) -> &TacticsConfig {
+        &self.config
+    }
+
+    /// Time of the next decision, s.
+    pub fn next_decision_s(&self) -> f64 {
+        self.next_decision_s
+    }
+
+    /// Record the opponent's observed position (call once per step, before [`Self::step`]).
+    pub fn observe(&mut self, t_s: f64, opponent: &Kinematics) {
+        self.history
+            .push(t_s, opponent.position_ned_m, opponent.velocity_ned_m_s);
+    }
+
+    /// Advance the pipeline by one integration cycle at `t_s`; returns the decision in the
+    /// cycle its command is to be installed (stage 3, or the same cycle when immediate).
+    pub fn step<A: TacticalAircraft, R: Rng + ?Sized>(
+        &mut self,
+        t_s: f64,
+        own: &OwnState,
+        opponent: &OpponentState,
+        aircraft: &A,
+        rng: &mut R,
+    ) -> Result<Option<Decision>, A::Error> {
+        match self.stage {
+            Stage::Waiting => {
+                if t_s < self.next_decision_s {
+                    return Ok(None);
+                }
+                let draws = DecisionDraws::draw(&self.config, rng);
+                self.next_decision_s = t_s + draws.decision_interval_s;
+                let spacing = self
+                    .config
+                    .extrapolation_dt_s
+                    .unwrap_or(draws.prediction_time_s);
+                let p0 = opponent.kinematics.position_ned_m;
+                let at = |dt: f64| {
+                    self.history
+                        .position_at(t_s - dt)
+                        .unwrap_or(p0 - dt * opponent.kinematics.velocity_ned_m_s)
+                };
+                let ext = extrapolate(
+                    &p0,
+                    &at(spacing),
+                    &at(2.0 * spacing),
+                    spacing,
+                    draws.prediction_time_s,
+                    opponent.roll_rad,
+                );
+                if self.pipeline == Pipeline::Immediate {
+                    return decide(
+                        t_s,
+                        own,
+                        opponent,
+                        &ext,
+                        &draws,
+                        aircraft,
+                        &self.config,
+                        rng,
+                    )
+                    .map(Some);
+                }
+                self.stage = Stage::Extrapolated { t_s, draws, ext };
+                Ok(None)
+            }
+            Stage::Extrapolated {
+                t_s: t0,
+                draws,
+                ext,
+            } => {
+                let d = decide(t0, own, opponent, &ext, &draws, aircraft, &self.config, rng)?;
+                self.stage = Stage::Evaluated(d);
+                Ok(None)
+            }
+            Stage::Evaluated(d) => {
+                self.stage = Stage::Waiting;
+                Ok(Some(d))
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tie_rule_prefers_the_priority_trial_else_the_lowest_index() {
+        // Figure 13: values 11, 9, 10, 10, 9, 11 with KROTST = 6 → trial 6.
+        let v = [11.0, 9.0, 10.0, 10.0, 9.0, 11.0];
+        assert_eq!(select(v.iter().copied(), 5), 5);
+        // KROTST not among the tied trials: the lowest index.
+        assert_eq!(select(v.iter().copied(), 2), 0);
+        assert_eq!(select([3.0, 7.0, 7.0].iter().copied(), 0), 1);
+    }
+}

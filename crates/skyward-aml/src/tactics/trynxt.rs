@@ -1,0 +1,432 @@
+//! Trial-maneuver set-up (TRYNXT, spec aml-combat §4.22, §5.4): dive recovery, else low-speed
+//! recovery, else the standard set with the intercept trial; then the blackout check and the
+//! feasibility test.
+//!
+//! The standard set and both recoveries are the spec's `[DESIGN PROPOSAL]`s (the report
+//! describes them in its missing Volume I); the standard set reproduces the structure of
+//! Figure 13. The set lives in a fixed-size array: no allocation on the decision path.
+
+use super::aircraft::AircraftLimits;
+use super::energy::G_SEED002_M_S2;
+use super::settings::{FeasibilityTest, InterceptAccept, StandardSet, TacticsConfig};
+use crate::geometry::{
+    angle_between_rad, nearest_plane, plane_normal, plane_roll_rad, plane_rotation_through,
+    PathAngles,
+};
+use nalgebra::Vector3;
+
+/// Largest number of trials a set can hold (the symmetric standard set has 7).
+pub const MAX_TRIALS: usize = 8;
+
+/// Load factor the blackout check reduces a trial to (spec §4.22: "below 5 g").
+pub const BLACKOUT_SAFE_G: f64 = 4.99;
+
+/// Blackout level above which HUBLO limits the load factor (spec §4.8).
+pub const BLACKOUT_LIMIT: f64 = 80.0;
+
+/// Trial type (Table II `ISTRYT`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrialKind {
+    /// Straight upright flight, n = cos θ_m (`ISTRYT` = 1).
+    StraightUpright,
+    /// Straight inverted flight, n = −cos θ_m (`ISTRYT` = −1).
+    StraightInverted,
+    /// Turn in a maneuver plane (`ISTRYT` = 0).
+    Turn,
+}
+
+impl TrialKind {
+    /// The printed type flag `ISTRYT`.
+    pub fn type_flag(self) -> i8 {
+        match self {
+            TrialKind::StraightUpright => 1,
+            TrialKind::StraightInverted => -1,
+            TrialKind::Turn => 0,
+        }
+    }
+}
+
+/// Which priority class built the set (spec §4.22).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrialClass {
+    /// Dive recovery: the single pull-up trial.
+    DiveRecovery,
+    /// Low-speed recovery.
+    LowSpeedRecovery,
+    /// The standard set.
+    Standard,
+}
+
+/// One trial maneuver (a row of the Figure 13 trial table).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trial {
+    /// Type.
+    pub kind: TrialKind,
+    /// Plane rotation ρ, rad (`ROTRYT`; 0/π for straight flight).
+    pub rho_rad: f64,
+    /// Δρ increments of the nearest discrete plane (`ICTRYT`; 0 for straight upright).
+    pub increments: i32,
+    /// Plane unit normal a_n in NED (`AN1TRT…AN3TRT`).
+    pub normal_ned: Vector3<f64>,
+    /// Load factor, g (`G S`; cos θ_m for straight upright, −cos θ_m inverted).
+    pub load_factor: f64,
+    /// `true` for the intercept trial.
+    pub intercept: bool,
+}
+
+impl Trial {
+    fn turn(path: &PathAngles, rho_rad: f64, increments: i32, load_factor: f64) -> Self {
+        Self {
+            kind: TrialKind::Turn,
+            rho_rad,
+            increments,
+            normal_ned: plane_normal(path, rho_rad),
+            load_factor,
+            intercept: false,
+        }
+    }
+
+    fn straight(path: &PathAngles, inverted: bool) -> Self {
+        let ct = path.path_rad.cos();
+        let (kind, rho, n, inc) = if inverted {
+            (TrialKind::StraightInverted, core::f64::consts::PI, -ct, 0)
+        } else {
+            (TrialKind::StraightUpright, 0.0, ct, 0)
+        };
+        Self {
+            kind,
+            rho_rad: rho,
+            increments: inc,
+            normal_ned: plane_normal(path, rho),
+            load_factor: n,
+            intercept: false,
+        }
+    }
+
+    fn same_as(&self, other: &Trial) -> bool {
+        self.kind == other.kind
+            && (self.rho_rad - other.rho_rad).abs() < 1e-9
+            && (self.load_factor - other.load_factor).abs() < 1e-9
+    }
+}
+
+/// The trial set TRYNXT returns (`NTRYT`, `KROTST`, `ROTST` and the trials).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrialSet {
+    trials: [Trial; MAX_TRIALS],
+    len: usize,
+    /// Index (0-based) of the priority trial for ties (`KROTST` − 1): the intercept trial when
+    /// present, else the first.
+    pub priority: usize,
+    /// Rotation ρ_s of the plane through the opponent's extrapolated position, rad (`ROTST`).
+    pub rho_s_rad: f64,
+    /// The class that built the set.
+    pub class: TrialClass,
+}
+
+impl TrialSet {
+    fn new(class: TrialClass, rho_s_rad: f64) -> Self {
+        Self {
+            trials: [Trial::straight(&PathAngles::default(), false); MAX_TRIALS],
+            len: 0,
+            priority: 0,
+            rho_s_rad,
+            class,
+        }
+    }
+
+    /// The trials (`NTRYT` = length).
+    pub fn trials(&self) -> &[Trial] {
+        &self.trials[..self.len]
+    }
+
+    /// Add a trial unless an identical one (type, plane, load factor) is already there.
+    fn push_unique(&mut self, t: Trial) {
+        if self.len < MAX_TRIALS && !self.trials().iter().any(|u| u.same_as(&t)) {
+            self.trials[self.len] = t;
+            self.len += 1;
+        }
+    }
+
+    /// Keep the trials for which `keep` holds.
+    fn retain(&mut self, mut keep: impl FnMut(&Trial) -> bool) {
+        let mut j = 0;
+        for i in 0..self.len {
+            if keep(&self.trials[i]) {
+                self.trials[j] = self.trials[i];
+                j += 1;
+            }
+        }
+        self.len = j;
+    }
+}
+
+/// The present maneuver (the command being flown).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PresentManeuver {
+    /// Straight upright (present plane ρ = 0).
+    StraightUpright,
+    /// Straight inverted (present plane ρ = 180°).
+    StraightInverted,
+    /// A turn in the plane with this fixed normal (present plane ρ = φ_m from it).
+    Turn {
+        /// The plane normal a_n, NED.
+        normal_ned: Vector3<f64>,
+    },
+}
+
+/// The blackout check's inputs (spec §4.22 `[DESIGN PROPOSAL]`: `K + K̇(n)·DTPR > 80` →
+/// 4.99 g). `rate_per_s` is HUBLO's K̇(n).
+#[derive(Debug, Clone, Copy)]
+pub struct BlackoutCheck {
+    /// Present blackout level K_BO.
+    pub level: f64,
+    /// The decision interval DTPR of this decision, s.
+    pub decision_interval_s: f64,
+    /// HUBLO's blackout rate K̇_BO(n), 1/s.
+    pub rate_per_s: fn(f64) -> f64,
+}
+
+/// TRYNXT's inputs: the own state, the vector to the opponent's extrapolated position, the
+/// limits and this decision's draws.
+#[derive(Debug, Clone, Copy)]
+pub struct TrialInputs {
+    /// Own inertial velocity, NED, m/s.
+    pub velocity_ned_m_s: Vector3<f64>,
+    /// Own path angles.
+    pub path: PathAngles,
+    /// Own body roll angle φ, rad (chooses upright or inverted straight flight).
+    pub body_roll_rad: f64,
+    /// The present maneuver.
+    pub present: PresentManeuver,
+    /// Vector from own position to the opponent's extrapolated position, NED, m.
+    pub to_opponent_ned_m: Vector3<f64>,
+    /// Own limits at the present condition.
+    pub limits: AircraftLimits,
+    /// Own Mach number.
+    pub mach: f64,
+    /// Own altitude, m.
+    pub altitude_m: f64,
+    /// Load-factor ratio of the first trial (GLEVL, drawn in the settings' range).
+    pub first_trial_ratio: f64,
+    /// Blackout check, when the blackout model is on.
+    pub blackout: Option<BlackoutCheck>,
+}
+
+/// Intercept load factors (spec §4.22): `n_req` from the arc through the point and `n_int =
+/// 1.1·n_req + 0.1` (a_act = 1.1 a_des + 0.1 g: turn "inside" the opponent).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InterceptLoad {
+    /// Required load factor, g.
+    pub n_req: f64,
+    /// Load factor flown, g.
+    pub n_int: f64,
+}
+
+/// The intercept load factor for the plane `(ψ_m, θ_m, ρ_s)` (spec §4.22):
+///
+/// ```text
+/// z_A = −(D̄ t)_z, Dst = |t|, a_geom = 2 V² z_A/Dst², a_I = a_geom + g d̄33, a_II = g |d̄23|
+/// n_req = √(a_I² + a_II²)/g
+/// ```
+pub fn intercept_load(
+    path: &PathAngles,
+    rho_s_rad: f64,
+    speed_m_s: f64,
+    to_point_ned_m: &Vector3<f64>,
+) -> InterceptLoad {
+    let g = G_SEED002_M_S2;
+    let d = path.plane_dcm(rho_s_rad);
+    let tm = d * to_point_ned_m;
+    let z_a = (-tm.z).max(0.0);
+    let dst2 = to_point_ned_m.norm_squared();
+    let a_geom = if dst2 > 0.0 {
+        2.0 * speed_m_s * speed_m_s * z_a / dst2
+    } else {
+        0.0
+    };
+    let a_i = a_geom + g * d[(2, 2)];
+    let a_ii = g * d[(1, 2)].abs();
+    let n_req = a_i.hypot(a_ii) / g;
+    InterceptLoad {
+        n_req,
+        n_int: 1.1 * n_req + 0.1,
+    }
+}
+
+/// `true` when lift can hold the trial's plane and bend the path toward `−z_m` (spec §4.22).
+pub fn feasible(trial: &Trial, path: &PathAngles, test: FeasibilityTest) -> bool {
+    if trial.kind != TrialKind::Turn {
+        return true;
+    }
+    let ct = path.path_rad.cos();
+    match test {
+        FeasibilityTest::Printed => trial.load_factor >= ct.abs(),
+        FeasibilityTest::Exact => {
+            let d23 = ct * trial.rho_rad.sin();
+            let d33 = ct * trial.rho_rad.cos();
+            let n2 = trial.load_factor * trial.load_factor - d23 * d23;
+            n2 >= 0.0 && n2.sqrt() > d33
+        }
+    }
+}
+
+/// Wrap a plane increment count into (−n_half, n_half] (plane angles in (−180°, 180°]).
+fn wrap_increments(n: i32, n_half: i32) -> i32 {
+    (n + n_half - 1).rem_euclid(2 * n_half) - n_half + 1
+}
+
+/// TRYNXT: the trial set for this decision (spec §4.22, §5.4).
+///
+/// 1. Dive recovery (altitude ≤ the RECANG ceiling and dive angle −θ_m ≥ RECANG(M, H), or
+///    descending below `min_altitude`): one turn in the pull-up plane ρ = 0 at n_max.
+/// 2. Low-speed recovery (n_max < `lowspeed_nmax_g`, or M < F4MMI(H) when enabled): straight
+///    flight and, climbing, a turn in the plane ρ = 180° at `min(n_max, 1.1|cos θ_m| + 0.1)`.
+/// 3. The standard set: T1 present plane at GLEVL·n_max; T2 its discrete plane at n_max; T3 the
+///    neighbour one increment away from the opponent's plane (or both, `symmetric`); T4
+///    straight (upright if |φ| ≤ 90°); T5 the opponent's discrete plane at n_max; T6 the
+///    intercept (own deviation below 90°, n_int ≤ n_max).
+///
+/// Duplicates are dropped keeping the first, then the blackout check and the feasibility test
+/// run. `priority` is the intercept trial when present, else the first.
+#[doc(alias = "TRYNXT")]
+pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
+    let path = &x.path;
+    let n_max = x.limits.n_max;
+    let rho_s = plane_rotation_through(&x.velocity_ned_m_s, &x.to_opponent_ned_m);
+    let ct = path.path_rad.cos();
+    let rec = &c.recovery;
+
+    let dive_angle = -path.path_rad;
+    let dive_table = x.altitude_m <= rec.dive_recovery_ceiling_m
+        && x.limits.dive_recovery_rad.is_some_and(|a| dive_angle >= a);
+    let floor = rec.min_altitude_m > 0.0 && x.altitude_m < rec.min_altitude_m && dive_angle > 0.0;
+    let low_speed = n_max < rec.lowspeed_nmax_g || (rec.use_mach_min && x.mach < x.limits.mach_min);
+
+    let mut set;
+    if dive_table || floor {
+        set = TrialSet::new(TrialClass::DiveRecovery, rho_s);
+        set.push_unique(Trial::turn(path, 0.0, 0, n_max));
+    } else if low_speed {
+        set = TrialSet::new(TrialClass::LowSpeedRecovery, rho_s);
+        set.push_unique(Trial::straight(
+            path,
+            x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2,
+        ));
+        if path.path_rad > 0.0 {
+            let n_half = (core::f64::consts::PI / c.plane_increment_rad).round() as i32;
+            let n = n_max.min(1.1 * ct.abs() + 0.1);
+            set.push_unique(Trial::turn(path, core::f64::consts::PI, n_half, n));
+        }
+    } else {
+        set = standard_set(x, c, rho_s);
+    }
+
+    if let Some(b) = x.blackout {
+        for t in set.trials[..set.len].iter_mut() {
+            if t.kind == TrialKind::Turn
+                && b.level + (b.rate_per_s)(t.load_factor) * b.decision_interval_s > BLACKOUT_LIMIT
+            {
+                t.load_factor = t.load_factor.min(BLACKOUT_SAFE_G);
+            }
+        }
+    }
+    set.retain(|t| feasible(t, path, c.feasibility));
+    if set.len == 0 {
+        set.push_unique(Trial::straight(
+            path,
+            x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2,
+        ));
+    }
+    set.priority = set.trials().iter().position(|t| t.intercept).unwrap_or(0);
+    set
+}
+
+/// The standard set (spec §5.4 `[DESIGN PROPOSAL]`, the structure of Figure 13).
+fn standard_set(x: &TrialInputs, c: &TacticsConfig, rho_s: f64) -> TrialSet {
+    let path = &x.path;
+    let n_max = x.limits.n_max;
+    let drho = c.plane_increment_rad;
+    let n_half = (core::f64::consts::PI / drho).round() as i32;
+    let disc = |n: i32| -> (f64, i32) {
+        let n = wrap_increments(n, n_half);
+        (f64::from(n) * drho, n)
+    };
+    let rho_cur = match x.present {
+        PresentManeuver::StraightUpright => 0.0,
+        PresentManeuver::StraightInverted => core::f64::consts::PI,
+        PresentManeuver::Turn { normal_ned } => plane_roll_rad(path, &normal_ned),
+    };
+    let n_cur = nearest_plane(rho_cur, drho).increments;
+    let n_s = nearest_plane(rho_s, drho).increments;
+    // Away from the opponent's plane, measured the short way round.
+    let diff = wrap_increments(n_cur - n_s, n_half);
+    let s = if diff >= 0 { 1 } else { -1 };
+
+    let mut set = TrialSet::new(TrialClass::Standard, rho_s);
+    set.push_unique(Trial::turn(
+        path,
+        rho_cur,
+        n_cur,
+        x.first_trial_ratio * n_max,
+    ));
+    let (r2, k2) = disc(n_cur);
+    set.push_unique(Trial::turn(path, r2, k2, n_max));
+    let (r3, k3) = disc(n_cur + s);
+    set.push_unique(Trial::turn(path, r3, k3, n_max));
+    if c.standard_set == StandardSet::Symmetric {
+        let (r3b, k3b) = disc(n_cur - s);
+        set.push_unique(Trial::turn(path, r3b, k3b, n_max));
+    }
+    set.push_unique(Trial::straight(
+        path,
+        x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2,
+    ));
+    let (r5, k5) = disc(n_s);
+    set.push_unique(Trial::turn(path, r5, k5, n_max));
+
+    let deviation = angle_between_rad(&x.velocity_ned_m_s, &x.to_opponent_ned_m);
+    if deviation < c.intercept_max_deviation_rad {
+        let load = intercept_load(path, rho_s, x.velocity_ned_m_s.norm(), &x.to_opponent_ned_m);
+        let accepted = match c.intercept_accept {
+            InterceptAccept::NInt => load.n_int <= n_max,
+            InterceptAccept::NReq => load.n_req <= n_max,
+        };
+        if accepted {
+            let mut t = Trial::turn(path, r5, k5, load.n_int.min(n_max));
+            t.intercept = true;
+            set.push_unique(t);
+        }
+    }
+    set
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn increments_wrap_into_the_half_open_circle() {
+        assert_eq!(wrap_increments(18, 18), 18);
+        assert_eq!(wrap_increments(-18, 18), 18);
+        assert_eq!(wrap_increments(19, 18), -17);
+        assert_eq!(wrap_increments(-19, 18), 17);
+        assert_eq!(wrap_increments(0, 18), 0);
+    }
+
+    #[test]
+    fn printed_feasibility_is_n_at_least_cos_theta() {
+        let path = PathAngles {
+            heading_rad: 0.0,
+            path_rad: 0.5,
+        };
+        let mut t = Trial::turn(&path, 2.0, 0, 0.5f64.cos() - 1e-9);
+        assert!(!feasible(&t, &path, FeasibilityTest::Printed));
+        t.load_factor = 0.5f64.cos();
+        assert!(feasible(&t, &path, FeasibilityTest::Printed));
+        // The exact test accepts a plane with the concave side down at lower n.
+        let down = Trial::turn(&path, core::f64::consts::PI, 0, 0.2);
+        assert!(!feasible(&down, &path, FeasibilityTest::Printed));
+        assert!(feasible(&down, &path, FeasibilityTest::Exact));
+    }
+}
