@@ -15,6 +15,8 @@
 pub mod command;
 pub mod dynamics;
 pub mod error;
+pub mod geometry;
 pub mod state;
+pub mod tactics;
 
 pub use error::AmlError;
