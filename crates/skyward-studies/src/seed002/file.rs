@@ -35,7 +35,9 @@
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
-use skyward_data::{check, DataError, Range, Validate, ValidationReport};
+use skyward_aml::tactics::settings::{QuestionsTable, RecoveryTable, TacticsTable};
+use skyward_aml::tactics::Pipeline;
+use skyward_data::{check, DataError, Validate, ValidationReport};
 
 /// The physical ranges of the engagement fields, stated once (README "Engagement files").
 pub mod ranges {
@@ -63,32 +65,6 @@ pub mod ranges {
     pub const T_END_S: Range = Range::new(0.0, 100_000.0, "s");
     /// Steps between printouts or time-history records.
     pub const EVERY_STEPS: Range = Range::new(1.0, 1_000_000.0, "steps");
-    /// Load-factor ratio n / n_max.
-    pub const LOAD_FACTOR_RATIO: Range = Range::new(0.0, 1.0, "");
-    /// Decision interval.
-    pub const DECISION_INTERVAL_S: Range = Range::new(0.05, 60.0, "s");
-    /// Prediction time.
-    pub const PREDICTION_TIME_S: Range = Range::new(0.1, 60.0, "s");
-    /// Maneuver-plane resolution N (Δρ = 90°/(N + 1)).
-    pub const RHO_RESOLUTION_N: Range = Range::new(0.0, 89.0, "");
-    /// A state-question weight.
-    pub const WEIGHT: Range = Range::new(-1_000.0, 1_000.0, "");
-    /// Angle thresholds of the questions.
-    pub const THRESHOLD_DEG: Range = Range::new(0.0, 180.0, "deg");
-    /// Range thresholds.
-    pub const RANGE_FT: Range = Range::new(0.0, 1_000_000.0, "ft");
-    /// Closure-rate thresholds.
-    pub const RATE_FPS: Range = Range::new(0.0, 10_000.0, "ft/s");
-    /// Time thresholds.
-    pub const TIME_S: Range = Range::new(0.0, 60.0, "s");
-    /// Angular-rate thresholds.
-    pub const RATE_DPS: Range = Range::new(0.0, 360.0, "deg/s");
-    /// Energy-advantage threshold.
-    pub const ENERGY_FT: Range = Range::new(-100_000.0, 100_000.0, "ft");
-    /// Low-speed recovery trigger.
-    pub const LOWSPEED_NMAX_G: Range = Range::new(0.0, 10.0, "g");
-    /// Recovery floor.
-    pub const MIN_ALTITUDE_FT: Range = Range::new(0.0, 60_000.0, "ft");
     /// ISA temperature deviation.
     pub const ISA_DEV_K: Range = Range::new(-80.0, 60.0, "K");
 }
@@ -98,9 +74,6 @@ use ranges::*;
 /// Default integration step, s: 1/16 s, the step every accumulated time of the sample
 /// printout is a multiple of (spec §1.3; the errata: 1/32 s fits equally, keep it an input).
 pub const DEFAULT_DT_S: f64 = 0.0625;
-
-/// The RADIFY code families of Table I (spec §4.15), without the attacker/target suffix.
-pub const RANDOMIZED_CODES: [&str; 6] = ["DTPR", "TIMEP", "GLEVL", "RANG", "LOS", "ENOP"];
 
 /// An engagement file (spec §7.3).
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
@@ -158,17 +131,6 @@ impl Default for AtmosphereSection {
     }
 }
 
-/// How the decision stages are spread over the integration cycles (spec §5.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PipelineChoice {
-    /// Extrapolate, evaluate, install on three successive cycles (the report's).
-    #[default]
-    ThreeCycle,
-    /// All stages in one cycle.
-    Immediate,
-}
-
 /// Translational integration (spec §3.3 step 7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -215,7 +177,7 @@ pub struct RunSection {
     pub plot_every_steps: u64,
     /// Decision stages over three cycles or one.
     #[serde(default)]
-    pub pipeline: PipelineChoice,
+    pub pipeline: Pipeline,
     /// Translational integration.
     #[serde(default)]
     pub integrator: TranslationIntegrator,
@@ -248,15 +210,15 @@ pub struct SideSection {
     pub blackout_model: bool,
     /// Initial condition.
     pub initial: InitialSection,
-    /// Tactics (cards 4–5).
+    /// Tactics (cards 4–5; skyward-aml's table, spec defaults).
     #[serde(default)]
-    pub tactics: TacticsSection,
+    pub tactics: TacticsTable,
     /// Question thresholds (spec §6).
     #[serde(default)]
-    pub questions: QuestionsSection,
+    pub questions: QuestionsTable,
     /// Recovery triggers (spec §5.4).
     #[serde(default)]
-    pub recovery: RecoverySection,
+    pub recovery: RecoveryTable,
 }
 
 /// `[*.initial]`.
@@ -294,177 +256,6 @@ pub struct SpeedSection {
     /// True airspeed, kt.
     #[serde(default)]
     pub tas_kt: Option<f64>,
-}
-
-/// The initial maneuver (card 4, value 1): 1.0 straight upright, −1.0 inverted, 0.0 turn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum InitialManeuver {
-    /// Straight flight, upright.
-    #[default]
-    StraightUpright,
-    /// Straight flight, inverted.
-    StraightInverted,
-    /// Turn in the plane `initial_rho_deg` at `initial_load_factor_ratio`·n_max.
-    Turn,
-}
-
-/// Throttle position (0 idle, 1 military, 2 afterburner).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ThrottleChoice {
-    /// Idle (speed brakes out to their permissible deflection).
-    Idle,
-    /// Military power.
-    Mil,
-    /// Afterburner.
-    #[default]
-    Ab,
-}
-
-/// `extrapolation_dt_s = "prediction_time"` or a number of seconds (spec §1.3: ΔT of EXTRT).
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(untagged)]
-pub enum ExtrapolationSpacing {
-    /// A fixed spacing, s.
-    Seconds(f64),
-    /// `"prediction_time"`: ΔT = T_p of each decision (the spec's proposal).
-    Named(ExtrapolationName),
-}
-
-/// The one named extrapolation spacing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ExtrapolationName {
-    /// ΔT = the decision's prediction time.
-    PredictionTime,
-}
-
-impl Default for ExtrapolationSpacing {
-    fn default() -> Self {
-        ExtrapolationSpacing::Named(ExtrapolationName::PredictionTime)
-    }
-}
-
-/// Which standard trial set TRYNXT builds (spec §5.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StandardSetChoice {
-    /// The six trials of Figure 13.
-    #[default]
-    Sample6,
-    /// Both neighbouring planes N_cur ± 1.
-    Symmetric,
-}
-
-/// `[*.tactics]` (cards 4–5 and the spec's proposals).
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct TacticsSection {
-    /// Maneuver flown until the first decision.
-    pub initial_maneuver: InitialManeuver,
-    /// Plane of an initial turn, deg.
-    pub initial_rho_deg: f64,
-    /// Load-factor ratio of an initial turn.
-    pub initial_load_factor_ratio: f64,
-    /// Throttle until the first THRTL.
-    pub initial_throttle: ThrottleChoice,
-    /// Nominal decision interval DTPR, s.
-    pub decision_interval_s: f64,
-    /// Nominal prediction time TIMEP, s.
-    pub prediction_time_s: f64,
-    /// Spacing of the three opponent samples EXTRT fits.
-    pub extrapolation_dt_s: ExtrapolationSpacing,
-    /// Plane resolution N: Δρ = 90°/(N + 1) (8 → 10°).
-    pub rho_resolution_n: u32,
-    /// The 15 question weights.
-    pub weights: [f64; 15],
-    /// Standard trial set.
-    pub standard_set: StandardSetChoice,
-    /// Enabled RADIFY families (Table I): any of DTPR, TIMEP, GLEVL, RANG, LOS, ENOP.
-    pub randomized: Vec<String>,
-    /// Range of the first trial's load factor as a fraction of n_max, `[low, high]`
-    /// (GLEVL; the sample fits [0.25, 0.5], a literal reading of Table I note 3 gives
-    /// [0.125, 0.25]: the errata keep it an input).
-    pub first_trial_load_factor_range: [f64; 2],
-}
-
-impl Default for TacticsSection {
-    fn default() -> Self {
-        Self {
-            initial_maneuver: InitialManeuver::StraightUpright,
-            initial_rho_deg: 0.0,
-            initial_load_factor_ratio: 0.5,
-            initial_throttle: ThrottleChoice::Ab,
-            decision_interval_s: 1.0,
-            prediction_time_s: 3.0,
-            extrapolation_dt_s: ExtrapolationSpacing::default(),
-            rho_resolution_n: 8,
-            weights: [1.0; 15],
-            standard_set: StandardSetChoice::Sample6,
-            randomized: RANDOMIZED_CODES.iter().map(|c| c.to_string()).collect(),
-            first_trial_load_factor_range: [0.25, 0.5],
-        }
-    }
-}
-
-/// `[*.questions]`: the §6 thresholds.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct QuestionsSection {
-    /// Q3/Q4 visibility limit, deg.
-    pub vis_max_deg: f64,
-    /// Q7/Q8/Q11 cone, deg.
-    pub cone_deg: f64,
-    /// Q9 desired range, ft.
-    pub r_des_ft: f64,
-    /// Q9 largest favourable closure rate, ft/s.
-    pub close_max_fps: f64,
-    /// Q10/Q12 stay time, s.
-    pub t_stay_s: f64,
-    /// Q13 deviation-angle limit, deg.
-    pub los_lim_deg: f64,
-    /// Q14 deviation-rate limit, deg/s.
-    pub losrate_lim_dps: f64,
-    /// Q15 energy advantage, ft.
-    pub de_min_ft: f64,
-}
-
-impl Default for QuestionsSection {
-    fn default() -> Self {
-        Self {
-            vis_max_deg: 135.0,
-            cone_deg: 60.0,
-            r_des_ft: 3000.0,
-            close_max_fps: 300.0,
-            t_stay_s: 2.0,
-            los_lim_deg: 30.0,
-            losrate_lim_dps: 10.0,
-            de_min_ft: 500.0,
-        }
-    }
-}
-
-/// `[*.recovery]`: the recovery triggers of spec §5.4.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Serialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct RecoverySection {
-    /// Low-speed recovery when n_max(M, H) falls below this, g.
-    pub lowspeed_nmax_g: f64,
-    /// Also trigger it below the minimum-Mach table.
-    pub use_mach_min: bool,
-    /// Dive recovery also below this altitude, ft (0: none).
-    pub min_altitude_ft: f64,
-}
-
-impl Default for RecoverySection {
-    fn default() -> Self {
-        Self {
-            lowspeed_nmax_g: 2.0,
-            use_mach_min: false,
-            min_altitude_ft: 0.0,
-        }
-    }
 }
 
 impl Validate for EngagementFile {
@@ -518,13 +309,6 @@ impl Validate for RunSection {
         ] {
             r.within(name, v as f64, &EVERY_STEPS);
         }
-        if self.integrator != TranslationIntegrator::Taylor2 {
-            r.push(
-                "integrator",
-                "\"taylor2\" (adams_bashforth3 is not implemented)",
-                "\"adams_bashforth3\"",
-            );
-        }
     }
 }
 
@@ -575,71 +359,6 @@ impl Validate for SpeedSection {
                 r.within(name, v, range);
             }
         }
-    }
-}
-
-impl Validate for TacticsSection {
-    fn validate(&self, r: &mut ValidationReport) {
-        check!(r, within, self.initial_rho_deg, &ANGLE_DEG);
-        check!(
-            r,
-            within,
-            self.initial_load_factor_ratio,
-            &LOAD_FACTOR_RATIO
-        );
-        check!(r, within, self.decision_interval_s, &DECISION_INTERVAL_S);
-        check!(r, within, self.prediction_time_s, &PREDICTION_TIME_S);
-        if let ExtrapolationSpacing::Seconds(s) = self.extrapolation_dt_s {
-            r.within("extrapolation_dt_s", s, &PREDICTION_TIME_S);
-        }
-        r.within(
-            "rho_resolution_n",
-            f64::from(self.rho_resolution_n),
-            &RHO_RESOLUTION_N,
-        );
-        for (i, w) in self.weights.iter().enumerate() {
-            r.within(&format!("weights[{i}]"), *w, &WEIGHT);
-        }
-        for (i, code) in self.randomized.iter().enumerate() {
-            if !RANDOMIZED_CODES.contains(&code.as_str()) {
-                r.push(
-                    &format!("randomized[{i}]"),
-                    format!("one of {}", RANDOMIZED_CODES.join(", ")),
-                    format!("{code:?}"),
-                );
-            }
-        }
-        let [lo, hi] = self.first_trial_load_factor_range;
-        let ratio = Range::new(0.0, 1.0, "");
-        r.within("first_trial_load_factor_range[0]", lo, &ratio);
-        r.within("first_trial_load_factor_range[1]", hi, &ratio);
-        if ratio.contains(lo) && ratio.contains(hi) && hi < lo {
-            r.push(
-                "first_trial_load_factor_range[1]",
-                format!("at least the low end {}", skyward_data::format::num(lo)),
-                skyward_data::format::num(hi),
-            );
-        }
-    }
-}
-
-impl Validate for QuestionsSection {
-    fn validate(&self, r: &mut ValidationReport) {
-        check!(r, within, self.vis_max_deg, &THRESHOLD_DEG);
-        check!(r, within, self.cone_deg, &THRESHOLD_DEG);
-        check!(r, within, self.r_des_ft, &RANGE_FT);
-        check!(r, within, self.close_max_fps, &RATE_FPS);
-        check!(r, within, self.t_stay_s, &TIME_S);
-        check!(r, within, self.los_lim_deg, &THRESHOLD_DEG);
-        check!(r, within, self.losrate_lim_dps, &RATE_DPS);
-        check!(r, within, self.de_min_ft, &ENERGY_FT);
-    }
-}
-
-impl Validate for RecoverySection {
-    fn validate(&self, r: &mut ValidationReport) {
-        check!(r, within, self.lowspeed_nmax_g, &LOWSPEED_NMAX_G);
-        check!(r, within, self.min_altitude_ft, &MIN_ALTITUDE_FT);
     }
 }
 
@@ -727,16 +446,14 @@ heading_deg = 0.0
         assert_eq!(f.run.dt_s, 0.0625);
         assert_eq!(f.run.print_every_steps, 16);
         assert!(f.run.print_trials);
-        assert_eq!(f.run.pipeline, PipelineChoice::ThreeCycle);
+        assert_eq!(f.run.pipeline, Pipeline::ThreeCycle);
         assert_eq!(f.run.quaternion_integrator, QuaternionIntegrator::Exact);
         let t = &f.attacker.tactics;
-        assert_eq!(t.initial_maneuver, InitialManeuver::StraightUpright);
-        assert_eq!(t.initial_load_factor_ratio, 0.5);
-        assert_eq!(t.initial_throttle, ThrottleChoice::Ab);
+        assert_eq!(t, &TacticsTable::default());
         assert_eq!((t.decision_interval_s, t.prediction_time_s), (1.0, 3.0));
         assert_eq!(t.rho_resolution_n, 8);
         assert_eq!(t.randomized.len(), 6);
-        assert_eq!(t.first_trial_load_factor_range, [0.25, 0.5]);
+        assert_eq!(t.first_trial_lf_ratio, [0.25, 0.5]);
         let q = &f.target.questions;
         assert_eq!(
             (q.vis_max_deg, q.cone_deg, q.r_des_ft, q.close_max_fps),
@@ -825,7 +542,7 @@ heading_deg = 0.0
     fn bad_codes_ranges_and_the_same_position_are_refused() {
         let text = SHORT
             .replace("x_ft = 9000.0", "x_ft = 0.0")
-            .replace("[target.initial]", "[target.tactics]\nrandomized = [\"DTPR\", \"RANGE\"]\nfirst_trial_load_factor_range = [0.5, 0.25]\n[target.initial]");
+            .replace("[target.initial]", "[target.tactics]\nrandomized = [\"DTPR\", \"RANG\"]\nfirst_trial_lf_ratio = [0.5, 0.25]\n[target.initial]");
         let e = EngagementFile::parse(&text, "e.toml").unwrap_err();
         let DataError::Invalid { report, .. } = &e else {
             panic!("{e:?}")
@@ -834,8 +551,7 @@ heading_deg = 0.0
         assert_eq!(
             fields,
             [
-                "target.tactics.randomized[1]",
-                "target.tactics.first_trial_load_factor_range[1]",
+                "target.tactics.first_trial_lf_ratio",
                 "target.initial"
             ]
         );
