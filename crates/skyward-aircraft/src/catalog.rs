@@ -6,11 +6,13 @@
 //! | `point_mass` | [`PointMassAircraft`] | point-mass performance |
 //! | `jet_transport_seed000` | [`crate::jet_transport::JetTransportFile`] | 6-DOF (seed 000 model form) |
 //! | `fighter_tvc_simple` | [`crate::fighter_tvc::FighterTvcSimpleFile`] | point performance with thrust vectoring (seed 001 simple model) |
+//! | `aml_fighter` | [`crate::aml_fighter::AmlFighterFile`] | AML air combat (seed 002 tables) |
 
 use std::path::Path;
 
 use serde::Deserialize;
 
+use crate::aml_fighter::{self, AmlFighter};
 use crate::fighter_tvc::simple::{self, FighterTvcSimple, FighterTvcSimpleFile};
 use crate::jet_transport::{self, JetTransport};
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
@@ -29,10 +31,16 @@ pub const BUNDLED: &[(&str, &str, &str)] = &[
         "data/aircraft/example-glider.toml",
         EXAMPLE_GLIDER_TOML,
     ),
+    ("f4e", aml_fighter::F4E_FILE, aml_fighter::F4E_TOML),
     (
         "f15-stol-simple",
         simple::F15_STOL_SIMPLE_FILE,
         simple::F15_STOL_SIMPLE_TOML,
+    ),
+    (
+        "generic-fighter",
+        aml_fighter::GENERIC_FIGHTER_FILE,
+        aml_fighter::GENERIC_FIGHTER_TOML,
     ),
 ];
 
@@ -45,6 +53,8 @@ pub enum Aircraft {
     JetTransport(Box<JetTransport>),
     /// A fighter with thrust-vector control in the seed-001 simple model form.
     FighterTvcSimple(Box<FighterTvcSimple>),
+    /// A fighter in the AML (seed 002) tabulated model form.
+    AmlFighter(Box<AmlFighter>),
 }
 
 impl Aircraft {
@@ -54,6 +64,7 @@ impl Aircraft {
             Aircraft::PointMass(a) => &a.aircraft.name,
             Aircraft::JetTransport(a) => &a.name,
             Aircraft::FighterTvcSimple(a) => &a.name,
+            Aircraft::AmlFighter(a) => &a.name,
         }
     }
 
@@ -63,6 +74,7 @@ impl Aircraft {
             Aircraft::PointMass(_) => point_mass::MODEL_FORM,
             Aircraft::JetTransport(_) => jet_transport::MODEL_FORM,
             Aircraft::FighterTvcSimple(_) => simple::MODEL_FORM,
+            Aircraft::AmlFighter(_) => aml_fighter::MODEL_FORM,
         }
     }
 }
@@ -109,6 +121,9 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
         simple::MODEL_FORM => Ok(Aircraft::FighterTvcSimple(Box::new(
             parse_toml::<FighterTvcSimpleFile>(text, file)?.to_si(),
         ))),
+        aml_fighter::MODEL_FORM => Ok(Aircraft::AmlFighter(Box::new(AmlFighter::from_toml(
+            text, file,
+        )?))),
         other => {
             let (line, column) =
                 skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
@@ -118,10 +133,11 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
                 column,
                 field: "aircraft.model".into(),
                 message: format!(
-                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\"",
+                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\", \"{}\"",
                     point_mass::MODEL_FORM,
                     jet_transport::MODEL_FORM,
-                    simple::MODEL_FORM
+                    simple::MODEL_FORM,
+                    aml_fighter::MODEL_FORM
                 ),
             })
         }
@@ -135,6 +151,30 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
 pub fn load_aircraft(name_or_path: &str) -> Result<Aircraft, DataError> {
     let (file, text) = aircraft_source(name_or_path)?;
     parse_aircraft(&text, &file)
+}
+
+/// Load an AML fighter (seed 002 model form) by bundled name (`f4e`, `generic-fighter`) or
+/// path.
+///
+/// # Errors
+/// As [`load_aircraft`], plus [`DataError::Parse`] naming `aircraft.model` if the file is
+/// another model form.
+pub fn load_aml_fighter(name_or_path: &str) -> Result<AmlFighter, DataError> {
+    let (file, text) = aircraft_source(name_or_path)?;
+    match parse_aircraft(&text, &file)? {
+        Aircraft::AmlFighter(a) => Ok(*a),
+        other => Err(DataError::Parse {
+            file,
+            line: 0,
+            column: 0,
+            field: "aircraft.model".into(),
+            message: format!(
+                "this command needs an \"{}\" aircraft, found \"{}\"",
+                aml_fighter::MODEL_FORM,
+                other.model_form()
+            ),
+        }),
+    }
 }
 
 /// Load a jet transport (6-DOF) aircraft by bundled name or path.

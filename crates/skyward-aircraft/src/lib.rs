@@ -47,7 +47,7 @@ pub mod performance;
 pub mod point_mass;
 pub mod schema;
 
-pub use catalog::{load_aircraft, load_jet_transport, parse_aircraft, Aircraft};
+pub use catalog::{load_aircraft, load_aml_fighter, load_jet_transport, parse_aircraft, Aircraft};
 pub use performance::{PerformanceLimits, PointPerformance, PowerSetting, Thrust};
 pub use point_mass::{PointMassAircraft, EXAMPLE_GLIDER_TOML};
 pub use skyward_data::{load_toml, parse_toml, parse_toml_unvalidated, DataError};

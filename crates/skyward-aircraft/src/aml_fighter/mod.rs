@@ -28,6 +28,16 @@ pub use schedules::{SlatSchedule, SpeedBrakeSchedule};
 
 use skyward_data::DataError;
 
+/// Where the bundled synthetic generic twin-jet fighter lives (shown in messages).
+pub const GENERIC_FIGHTER_FILE: &str = "data/aircraft/generic-fighter.toml";
+/// The bundled synthetic generic twin-jet fighter (spec §10 parabolic-polar proposal).
+pub const GENERIC_FIGHTER_TOML: &str =
+    include_str!("../../../../data/aircraft/generic-fighter.toml");
+/// Where the bundled F-4E-class fighter lives (shown in messages).
+pub const F4E_FILE: &str = "data/aircraft/f4e.toml";
+/// The bundled F-4E-class fighter (commonly published figures, provenance in the file).
+pub const F4E_TOML: &str = include_str!("../../../../data/aircraft/f4e.toml");
+
 impl AmlFighter {
     /// Parse, validate and convert an AML fighter file.
     ///
@@ -46,3 +56,6 @@ impl AmlFighter {
         })
     }
 }
+
+#[cfg(test)]
+mod tests;

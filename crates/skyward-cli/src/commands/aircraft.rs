@@ -51,6 +51,15 @@ pub fn run(cmd: &AircraftCommand) -> Result<(), CliError> {
                         a.thrust_max_ab_n / N_PER_LBF
                     ))?;
                 }
+                Aircraft::AmlFighter(a) => {
+                    out.line(&format!(
+                        "  AML fighter \"{}\": wing area {:.2} m², reference weight {:.0} lb, {} engines",
+                        a.id,
+                        a.wing_area_m2,
+                        a.reference_weight_n / N_PER_LBF,
+                        a.engine_count
+                    ))?;
+                }
             }
         }
     }
