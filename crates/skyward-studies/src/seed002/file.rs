@@ -550,10 +550,7 @@ heading_deg = 0.0
         let fields: Vec<&str> = report.problems().iter().map(|p| p.field.as_str()).collect();
         assert_eq!(
             fields,
-            [
-                "target.tactics.first_trial_lf_ratio",
-                "target.initial"
-            ]
+            ["target.tactics.first_trial_lf_ratio", "target.initial"]
         );
     }
 

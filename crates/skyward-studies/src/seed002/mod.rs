@@ -6,6 +6,14 @@
 //!   times, final state);
 //! - [`printouts`]: the report's Figures 11–13 as typed rows and text.
 
+pub mod aircraft;
+pub mod error;
 pub mod file;
 pub mod printouts;
+pub mod run;
+pub mod setup;
 pub mod summary;
+
+pub use error::EngagementError;
+pub use run::{run_engagement, EngagementRun, EngagementSample, Printout, SideSample};
+pub use setup::{EngagementSetup, SideSetup};
