@@ -65,6 +65,17 @@ impl<S, T: Sink<S> + ?Sized> Sink<S> for &mut T {
     }
 }
 
+/// What a Monte Carlo caller passes besides the inputs (the nav batch, the combat batch): a
+/// progress callback (called once per finished run with the count so far) and a stop request
+/// (read before each run starts; a run in flight finishes). Both optional.
+#[derive(Clone, Copy, Default)]
+pub struct BatchHooks<'a> {
+    /// Progress, e.g. the CLI's bar.
+    pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
+    /// `true` once the batch should start no more runs (e.g. SIGINT).
+    pub stop: Option<&'a (dyn Fn() -> bool + Sync)>,
+}
+
 /// How a run that did not fail ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RunEnd {

@@ -186,6 +186,23 @@ pub struct RunSection {
     pub quaternion_integrator: QuaternionIntegrator,
 }
 
+impl RunSection {
+    /// The run control of a file that gives only `t_end_s` (every other field its default).
+    pub fn ending_at(t_end_s: f64) -> Self {
+        Self {
+            t_start_s: 0.0,
+            t_end_s,
+            dt_s: DEFAULT_DT_S,
+            print_every_steps: sixteen(),
+            print_trials: true,
+            plot_every_steps: one(),
+            pipeline: Pipeline::default(),
+            integrator: TranslationIntegrator::default(),
+            quaternion_integrator: QuaternionIntegrator::default(),
+        }
+    }
+}
+
 fn default_dt_s() -> f64 {
     DEFAULT_DT_S
 }

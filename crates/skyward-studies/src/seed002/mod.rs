@@ -7,8 +7,10 @@
 //! - [`printouts`]: the report's Figures 11–13 as typed rows and text.
 
 pub mod aircraft;
+pub mod batch;
 pub mod error;
 pub mod file;
+pub mod matrix;
 pub mod printouts;
 pub mod run;
 pub mod setup;

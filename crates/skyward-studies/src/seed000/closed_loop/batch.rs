@@ -234,16 +234,7 @@ pub fn replay_run<K: Sink<HistorySample>>(
     Ok((drawn, run_closed_loop(&s, sink)?))
 }
 
-/// What a [`run_monte_carlo`] caller passes besides the inputs: a progress callback (called
-/// once per finished run with the count so far) and a stop request (read before each run
-/// starts; a run in flight finishes). Both optional.
-#[derive(Clone, Copy, Default)]
-pub struct BatchHooks<'a> {
-    /// Progress, e.g. the CLI's bar.
-    pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
-    /// `true` once the batch should start no more runs (e.g. SIGINT).
-    pub stop: Option<&'a (dyn Fn() -> bool + Sync)>,
-}
+pub use crate::sink::BatchHooks;
 
 fn one_run(
     base: &ClosedLoopSetup,
