@@ -1,7 +1,8 @@
 //! File writers for command output: CSV tables, SVG line charts, an HTML index of figures,
-//! and a progress bar for long batches. They live in the CLI, not in the physics crates
+//! Tacview ACMI replays, and a progress bar for long batches. They live in the CLI, not in the physics crates
 //! (style §1); every error is a [`crate::error::CliError::Output`] naming the file.
 
+pub mod acmi;
 pub mod csv;
 pub mod html;
 pub mod progress;
