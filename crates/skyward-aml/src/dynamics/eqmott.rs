@@ -148,7 +148,7 @@ pub fn eqmott(
     let t = state.time_s;
     let v_e = state.velocity_m_s;
     let speed = v_e.norm();
-    if !(speed >= MIN_SPEED_M_S) {
+    if speed.is_nan() || speed < MIN_SPEED_M_S {
         return Err(AmlError::SpeedTooLow {
             speed_m_s: speed,
             min_m_s: MIN_SPEED_M_S,
@@ -175,7 +175,7 @@ pub fn eqmott(
         let u = v_e / speed;
         let a = command.plane_normal - u * command.plane_normal.dot(&u);
         let norm = a.norm();
-        if !(norm > 1e-9) {
+        if norm.is_nan() || norm <= 1e-9 {
             return Err(AmlError::InvalidCommand {
                 field: "plane_normal",
                 value: norm,

@@ -178,3 +178,6 @@ pub fn step(
         ..*state
     })
 }
+
+#[cfg(test)]
+mod tests;
