@@ -144,6 +144,20 @@ impl Table1D {
     }
 }
 
+/// A located query point of a [`Table2D`]: segment indices and weights on both axes
+/// ([`Table2D::locate`]), reusable by every table on the same axes ([`Table2D::eval_at`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cell2D {
+    /// Segment index on axis 0.
+    pub i: usize,
+    /// Segment index on axis 1.
+    pub j: usize,
+    /// Weight on axis 0, in [0, 1].
+    pub tx: f64,
+    /// Weight on axis 1, in [0, 1].
+    pub ty: f64,
+}
+
 /// A 2-D table `v(x, y)` with bilinear interpolation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table2D {
@@ -186,6 +200,49 @@ impl Table2D {
             lerp(v[r1], v[r1 + 1], ty),
             tx,
         ))
+    }
+
+    /// The cell of `(x, y)` on this table's axes (segment indices and weights, after the
+    /// out-of-range policy), so several tables on the same axes share one search:
+    /// `t.eval_at(&t.locate(x, y)?)` equals `t.eval(x, y)` bit for bit.
+    ///
+    /// # Errors
+    /// As [`Table2D::eval`].
+    #[inline]
+    pub fn locate(&self, x: f64, y: f64) -> Result<Cell2D, TableError> {
+        let (i, tx) = locate(0, &self.x, x, self.policy)?;
+        let (j, ty) = locate(1, &self.y, y, self.policy)?;
+        Ok(Cell2D { i, j, tx, ty })
+    }
+
+    /// The interpolated value in `cell`, located on a table with the same axes
+    /// ([`Table2D::same_axes`]).
+    ///
+    /// # Errors
+    /// [`TableError::SizeMismatch`] if the cell lies outside this table (other axes).
+    #[inline]
+    pub fn eval_at(&self, cell: &Cell2D) -> Result<f64, TableError> {
+        let ny = self.y.len();
+        if cell.i + 1 >= self.x.len() || cell.j + 1 >= ny {
+            return Err(TableError::SizeMismatch {
+                expected: self.values.len(),
+                found: (cell.i + 2) * ny.max(cell.j + 2),
+            });
+        }
+        let v = &self.values;
+        let r0 = cell.i * ny + cell.j;
+        let r1 = r0 + ny;
+        Ok(lerp(
+            lerp(v[r0], v[r0 + 1], cell.ty),
+            lerp(v[r1], v[r1 + 1], cell.ty),
+            cell.tx,
+        ))
+    }
+
+    /// `true` when `other` has the same breakpoints and out-of-range policy, so a
+    /// [`Cell2D`] located on one is valid on the other.
+    pub fn same_axes(&self, other: &Table2D) -> bool {
+        self.x == other.x && self.y == other.y && self.policy == other.policy
     }
 
     /// Breakpoints of axis 0.
@@ -404,5 +461,39 @@ mod tests {
                 ..
             })
         ));
+    }
+
+    #[test]
+    fn located_cell_is_shared_by_tables_on_the_same_axes() {
+        let x = vec![0.0, 1.0, 2.0];
+        let y = vec![0.0, 10.0];
+        let a = Table2D::new(
+            x.clone(),
+            y.clone(),
+            vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            OutOfRange::Clamp,
+        )
+        .unwrap();
+        let b = Table2D::new(x, y, vec![0.5, 0.1, 0.7, 0.3, 0.2, 0.9], OutOfRange::Clamp).unwrap();
+        assert!(a.same_axes(&b));
+        for (qx, qy) in [(0.3, 4.0), (1.0, 10.0), (2.5, -1.0), (0.0, 0.0)] {
+            let cell = a.locate(qx, qy).unwrap();
+            assert_eq!(a.eval_at(&cell).unwrap(), a.eval(qx, qy).unwrap());
+            assert_eq!(b.eval_at(&cell).unwrap(), b.eval(qx, qy).unwrap());
+        }
+        // A cell from larger axes is refused, not a panic.
+        let big = Table2D::new(
+            vec![0.0, 1.0, 2.0, 3.0],
+            vec![0.0, 1.0],
+            vec![0.0; 8],
+            OutOfRange::Clamp,
+        )
+        .unwrap();
+        let far = big.locate(2.5, 0.5).unwrap();
+        assert!(matches!(
+            a.eval_at(&far),
+            Err(TableError::SizeMismatch { .. })
+        ));
+        assert!(!a.same_axes(&big));
     }
 }

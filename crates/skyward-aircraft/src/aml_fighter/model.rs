@@ -265,23 +265,6 @@ impl AmlFighter {
             .map_err(|e| self.table_error(table, [TableArgument::Mach; 2], e))
     }
 
-    #[inline]
-    fn cl_mach(
-        &self,
-        t: &Table2D,
-        table: &'static str,
-        cl: f64,
-        mach: f64,
-    ) -> Result<f64, AmlTableError> {
-        t.eval(cl, mach).map_err(|e| {
-            self.table_error(
-                table,
-                [TableArgument::LiftCoefficient, TableArgument::Mach],
-                e,
-            )
-        })
-    }
-
     /// Maximum permissible load factor F4VG at `mach` and `altitude_m` (AERF4(3) FLODMX).
     ///
     /// # Errors
@@ -377,13 +360,41 @@ impl AmlFighter {
         let cl_clamped = cl.abs() > cl_max;
         let cl_used = cl.clamp(-cl_max, cl_max);
         let f = self.flap_fraction(mach, altitude_m);
+        // The four aero tables share their axes (built from one grid): one search for all,
+        // and the table a fraction of exactly 0 or 1 ignores is not evaluated (same values).
         let cl_abs = cl_used.abs();
-        let cd_r = self.cl_mach(&self.cd_retracted, names::CD_R, cl_abs, mach)?;
-        let cd_e = self.cl_mach(&self.cd_extended, names::CD_E, cl_abs, mach)?;
+        let axes = [TableArgument::LiftCoefficient, TableArgument::Mach];
+        let cell = self
+            .cd_retracted
+            .locate(cl_abs, mach)
+            .map_err(|e| self.table_error(names::CD_R, axes, e))?;
+        let at = |t: &Table2D, name: &'static str| {
+            t.eval_at(&cell)
+                .map_err(|e| self.table_error(name, axes, e))
+        };
+        let blend = |r: &Table2D, rn: &'static str, e: &Table2D, en: &'static str| {
+            if f == 0.0 {
+                at(r, rn)
+            } else if f == 1.0 {
+                at(e, en)
+            } else {
+                let vr = at(r, rn)?;
+                Ok(vr + f * (at(e, en)? - vr))
+            }
+        };
+        let cd = blend(
+            &self.cd_retracted,
+            names::CD_R,
+            &self.cd_extended,
+            names::CD_E,
+        )?;
         let alpha_rad = if cl_used >= 0.0 {
-            let a_r = self.cl_mach(&self.alpha_retracted_rad, names::ALPHA_R, cl_used, mach)?;
-            let a_e = self.cl_mach(&self.alpha_extended_rad, names::ALPHA_E, cl_used, mach)?;
-            a_r + f * (a_e - a_r)
+            blend(
+                &self.alpha_retracted_rad,
+                names::ALPHA_R,
+                &self.alpha_extended_rad,
+                names::ALPHA_E,
+            )?
         } else {
             let s_r = self.of_mach(&self.cl_alpha_retracted_per_rad, names::ALPHA_R, mach)?;
             let s_e = self.of_mach(&self.cl_alpha_extended_per_rad, names::ALPHA_E, mach)?;
@@ -399,7 +410,7 @@ impl AmlFighter {
             cl_clamped,
             cl_max,
             alpha_rad,
-            cd: cd_r + f * (cd_e - cd_r) + cd_speed_brake,
+            cd: cd + cd_speed_brake,
             cd_speed_brake,
             flap_fraction: f,
         })

@@ -15,9 +15,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 use skyward_aircraft::aml_fighter::AmlFighter;
-use skyward_core::rotation::{
-    dcm_body_from_ned, euler_from_dcm_body_from_ned, wrap_pi, EulerAngles,
-};
+use skyward_core::fastmath;
+use skyward_core::rotation::{euler_from_dcm_body_from_ned, wrap_pi, EulerAngles};
 
 use super::blackout::hublo;
 use super::DynamicsSettings;
@@ -52,54 +51,142 @@ pub struct EomOutput {
     pub readout: StepReadout,
 }
 
-/// Path angles ψ_m, θ_m of the velocity (spec §2.4); ψ_m falls back to `yaw_fallback_rad` in
-/// vertical flight.
+/// Sine and cosine of an angle, kept as a pair so frames are built from vector components
+/// without trigonometric calls (the step's hot path).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SinCos {
+    /// sin of the angle.
+    pub sin: f64,
+    /// cos of the angle.
+    pub cos: f64,
+}
+
+impl SinCos {
+    /// Of `angle_rad` (core's fast kernels).
+    #[inline]
+    pub fn of(angle_rad: f64) -> Self {
+        let (sin, cos) = fastmath::sin_cos(angle_rad);
+        Self { sin, cos }
+    }
+    /// The angle, rad, in (−π, π].
+    #[inline]
+    pub fn angle(self) -> f64 {
+        fastmath::atan2(self.sin, self.cos)
+    }
+    /// Of the sum of two angles.
+    #[inline]
+    pub fn plus(self, b: Self) -> Self {
+        Self {
+            sin: self.sin * b.cos + self.cos * b.sin,
+            cos: self.cos * b.cos - self.sin * b.sin,
+        }
+    }
+}
+
+/// Path angles ψ_m, θ_m of the velocity (spec §2.4) as sine/cosine pairs:
+/// cos ψ = ẋ/V_h, sin ψ = ẏ/V_h, cos θ = V_h/V, sin θ = −ż/V; ψ_m falls back to
+/// `yaw_fallback` in vertical flight (V_h < 1e-6·V, spec §2.4 proposal).
 #[inline]
-fn path_angles(v: &Vector3<f64>, speed: f64, yaw_fallback_rad: f64) -> (f64, f64) {
-    let vh = v.x.hypot(v.y);
+pub fn path_angles(v: &Vector3<f64>, speed: f64, yaw_fallback: SinCos) -> (SinCos, SinCos) {
+    let vh = (v.x * v.x + v.y * v.y).sqrt();
     let psi = if vh > VERTICAL_RATIO * speed {
-        v.y.atan2(v.x)
+        SinCos {
+            sin: v.y / vh,
+            cos: v.x / vh,
+        }
     } else {
-        yaw_fallback_rad
+        yaw_fallback
     };
-    (psi, (-v.z).atan2(vh))
+    (
+        psi,
+        SinCos {
+            sin: -v.z / speed,
+            cos: vh / speed,
+        },
+    )
 }
 
 /// Maneuver-plane roll φ_m of the plane with unit normal `a_n` for a velocity at ψ_m, θ_m
 /// (spec §2.4 converse): a_n = cos φ_m·y'_m + sin φ_m·z'_m, so
-/// φ_m = atan2(a_n·z'_m, a_n·y'_m) with y'_m = (−sin ψ, cos ψ, 0) and
+/// (sin φ_m, cos φ_m) = (a_n·z'_m, a_n·y'_m) with y'_m = (−sin ψ, cos ψ, 0) and
 /// z'_m = (sin θ cos ψ, sin θ sin ψ, cos θ). This is the spec's
 /// `atan2(a_n3, cos θ_m (a_n2 cos ψ_m − a_n1 sin ψ_m))` with both arguments divided by
-/// cos θ_m > 0, which keeps it defined in vertical flight.
+/// cos θ_m > 0, which keeps it defined in vertical flight. Normalised against rounding.
 #[inline]
+pub fn plane_roll(a_n: &Vector3<f64>, psi: SinCos, theta: SinCos) -> SinCos {
+    let along_y = -a_n.x * psi.sin + a_n.y * psi.cos;
+    let along_z = theta.sin * (a_n.x * psi.cos + a_n.y * psi.sin) + a_n.z * theta.cos;
+    let r = (along_y * along_y + along_z * along_z).sqrt();
+    if r > 0.0 {
+        SinCos {
+            sin: along_z / r,
+            cos: along_y / r,
+        }
+    } else {
+        SinCos { sin: 0.0, cos: 1.0 }
+    }
+}
+
+/// [`plane_roll`] as an angle, rad.
 pub fn plane_roll_rad(a_n: &Vector3<f64>, psi_m: f64, theta_m: f64) -> f64 {
-    let (sp, cp) = psi_m.sin_cos();
-    let (st, ct) = theta_m.sin_cos();
-    let along_y = -a_n.x * sp + a_n.y * cp;
-    let along_z = st * (a_n.x * cp + a_n.y * sp) + a_n.z * ct;
-    along_z.atan2(along_y)
+    plane_roll(a_n, SinCos::of(psi_m), SinCos::of(theta_m)).angle()
 }
 
 /// Wind-axes roll that holds the plane: φ_w = φ_m + φ_s with
 /// φ_s = −asin(m g sin φ_m cos θ_m / L) (spec §2.5, corrected parenthesis), the argument
 /// clamped to ±1 (the aircraft cannot hold the plane and drifts out of it). `weight_n` = m g.
 #[inline]
-pub fn wind_roll_rad(phi_m: f64, theta_m: f64, weight_n: f64, lift_n: f64) -> f64 {
-    let d23 = phi_m.sin() * theta_m.cos();
+pub fn wind_roll(phi_m: SinCos, theta: SinCos, weight_n: f64, lift_n: f64) -> SinCos {
+    let d23 = phi_m.sin * theta.cos;
     let arg = if lift_n != 0.0 {
         (weight_n * d23 / lift_n).clamp(-1.0, 1.0)
     } else {
         0.0
     };
-    phi_m - arg.asin()
+    let phi_s = SinCos {
+        sin: -arg,
+        cos: (1.0 - arg * arg).sqrt(),
+    };
+    phi_m.plus(phi_s)
+}
+
+/// [`wind_roll`] with angles, rad.
+pub fn wind_roll_rad(phi_m: f64, theta_m: f64, weight_n: f64, lift_n: f64) -> f64 {
+    wind_roll(SinCos::of(phi_m), SinCos::of(theta_m), weight_n, lift_n).angle()
+}
+
+/// R_T(ψ, θ, φ) of spec §2.2 from sine/cosine pairs (= `dcm_body_from_ned`).
+#[inline]
+pub fn dcm_3_2_1(psi: SinCos, theta: SinCos, phi: SinCos) -> Matrix3<f64> {
+    let (sy, cy, st, ct, sp, cp) = (psi.sin, psi.cos, theta.sin, theta.cos, phi.sin, phi.cos);
+    Matrix3::new(
+        ct * cy,
+        ct * sy,
+        -st,
+        sp * st * cy - cp * sy,
+        sp * st * sy + cp * cy,
+        sp * ct,
+        cp * st * cy + sp * sy,
+        cp * st * sy - sp * cy,
+        cp * ct,
+    )
 }
 
 /// Body-from-earth DCM D = Ry(α)·D_w (spec §2.6).
 #[inline]
-pub fn body_dcm(dcm_wind: &Matrix3<f64>, alpha_rad: f64) -> Matrix3<f64> {
-    let (sa, ca) = alpha_rad.sin_cos();
-    let ry = Matrix3::new(ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca);
-    ry * dcm_wind
+pub fn body_dcm(w: &Matrix3<f64>, alpha: SinCos) -> Matrix3<f64> {
+    let (sa, ca) = (alpha.sin, alpha.cos);
+    Matrix3::new(
+        w[(0, 0)] * ca - w[(2, 0)] * sa,
+        w[(0, 1)] * ca - w[(2, 1)] * sa,
+        w[(0, 2)] * ca - w[(2, 2)] * sa,
+        w[(1, 0)],
+        w[(1, 1)],
+        w[(1, 2)],
+        w[(0, 0)] * sa + w[(2, 0)] * ca,
+        w[(0, 1)] * sa + w[(2, 1)] * ca,
+        w[(0, 2)] * sa + w[(2, 2)] * ca,
+    )
 }
 
 /// Body rates from Euler-angle changes over `dt_s` at the mid-step angles (spec §2.8, with the
@@ -111,8 +198,8 @@ pub fn body_rates_from_euler(old: &EulerAngles, new: &EulerAngles, dt_s: f64) ->
     let d_phi = wrap_pi(new.roll_rad - old.roll_rad);
     let theta_mid = old.pitch_rad + 0.5 * d_theta;
     let phi_mid = old.roll_rad + 0.5 * d_phi;
-    let (s_th, c_th) = theta_mid.sin_cos();
-    let (s_ph, c_ph) = phi_mid.sin_cos();
+    let (s_th, c_th) = fastmath::sin_cos(theta_mid);
+    let (s_ph, c_ph) = fastmath::sin_cos(phi_mid);
     let (psi_dot, theta_dot, phi_dot) = (d_psi / dt_s, d_theta / dt_s, d_phi / dt_s);
     Vector3::new(
         phi_dot - psi_dot * s_th,
@@ -162,7 +249,13 @@ pub fn eqmott(
     let qs = qbar * aircraft.wing_area_m2;
     let weight = state.weight_n;
     let actual = state.euler();
-    let (psi_m, theta_m) = path_angles(&v_e, speed, actual.yaw_rad);
+    let vh = (v_e.x * v_e.x + v_e.y * v_e.y).sqrt();
+    let yaw_fallback = if vh > VERTICAL_RATIO * speed {
+        SinCos { sin: 0.0, cos: 1.0 } // unused
+    } else {
+        SinCos::of(actual.yaw_rad)
+    };
+    let (psi_m, theta_m) = path_angles(&v_e, speed, yaw_fallback);
 
     // B: a new command replaces the installed one.
     let new_command = cmd.serial != state.command.serial;
@@ -188,14 +281,17 @@ pub fn eqmott(
     // A: commanded load factor, HUBLO, lift, drag, thrust.
     let n_max = aircraft.load_factor_max(mach, altitude_m)?;
     let phi_m = match command.kind {
-        ManeuverKind::Turn => plane_roll_rad(&command.plane_normal, psi_m, theta_m),
-        ManeuverKind::StraightUpright => 0.0,
-        ManeuverKind::StraightInverted => std::f64::consts::PI,
+        ManeuverKind::Turn => plane_roll(&command.plane_normal, psi_m, theta_m),
+        ManeuverKind::StraightUpright => SinCos { sin: 0.0, cos: 1.0 },
+        ManeuverKind::StraightInverted => SinCos {
+            sin: 0.0,
+            cos: -1.0,
+        },
     };
     let n_requested = match command.kind {
         ManeuverKind::Turn => command.load_factor_ratio * n_max,
-        ManeuverKind::StraightUpright => theta_m.cos(),
-        ManeuverKind::StraightInverted => -theta_m.cos(),
+        ManeuverKind::StraightUpright => theta_m.cos,
+        ManeuverKind::StraightInverted => -theta_m.cos,
     };
     let mut blackout = state.blackout;
     let n = if blackout.enabled {
@@ -218,8 +314,9 @@ pub fn eqmott(
     let mut eom_mode = state.eom_mode;
     if new_command {
         let phi_w_req = match command.kind {
-            ManeuverKind::Turn => wind_roll_rad(phi_m, theta_m, weight, fresh.lift_n),
-            _ => phi_m,
+            ManeuverKind::Turn => wind_roll(phi_m, theta_m, weight, fresh.lift_n).angle(),
+            ManeuverKind::StraightUpright => 0.0,
+            ManeuverKind::StraightInverted => std::f64::consts::PI,
         };
         let mut d_phi = wrap_pi(phi_w_req - state.wind_roll_rad);
         if (d_phi.abs() - std::f64::consts::PI).abs() <= HALF_TURN_TOLERANCE_RAD {
@@ -267,7 +364,7 @@ pub fn eqmott(
             roll_increment_rad,
             held,
         } => {
-            let phi_w = wrap_pi(state.wind_roll_rad + roll_increment_rad);
+            let phi_w = SinCos::of(wrap_pi(state.wind_roll_rad + roll_increment_rad));
             let next = if cycles_left > 1 {
                 EomMode::Transition {
                     cycles_left: cycles_left - 1,
@@ -281,7 +378,7 @@ pub fn eqmott(
         }
         EomMode::Maneuver => {
             let phi_w = match command.kind {
-                ManeuverKind::Turn => wind_roll_rad(phi_m, theta_m, weight, fresh.lift_n),
+                ManeuverKind::Turn => wind_roll(phi_m, theta_m, weight, fresh.lift_n),
                 _ => phi_m,
             };
             let f = HeldForces {
@@ -295,17 +392,20 @@ pub fn eqmott(
     };
 
     // Steps 3–7: attitude, forces, accelerations, required rates.
-    let dcm_wind = dcm_body_from_ned(&EulerAngles::new(wind_roll, theta_m, psi_m));
-    let required = euler_from_dcm_body_from_ned(&body_dcm(&dcm_wind, forces.alpha_rad));
-    let (sa, ca) = forces.alpha_rad.sin_cos();
-    let force_wind = Vector3::new(
-        forces.thrust_n * ca - forces.drag_n,
-        0.0,
-        -forces.lift_n - forces.thrust_n * sa,
+    let dcm_wind = dcm_3_2_1(psi_m, theta_m, wind_roll);
+    let alpha = SinCos::of(forces.alpha_rad);
+    let required = euler_from_dcm_body_from_ned(&body_dcm(&dcm_wind, alpha));
+    // F_w = (T cos α − D, 0, −L − T sin α); a_e = D_wᵀ F_w / m + (0, 0, g) (spec §4.3 D.4–5,
+    // corrected: the inverse *wind* DCM).
+    let fx = forces.thrust_n * alpha.cos - forces.drag_n;
+    let fz = -forces.lift_n - forces.thrust_n * alpha.sin;
+    let inv_mass = 1.0 / state.mass_kg;
+    let accel = Vector3::new(
+        (dcm_wind[(0, 0)] * fx + dcm_wind[(2, 0)] * fz) * inv_mass,
+        (dcm_wind[(0, 1)] * fx + dcm_wind[(2, 1)] * fz) * inv_mass,
+        (dcm_wind[(0, 2)] * fx + dcm_wind[(2, 2)] * fz) * inv_mass + settings.gravity_m_s2,
     );
-    let mass = state.mass_kg;
-    let accel =
-        dcm_wind.transpose() * force_wind / mass + Vector3::new(0.0, 0.0, settings.gravity_m_s2);
+    let wind_roll = wind_roll.angle();
     let rates_required = body_rates_from_euler(&actual, &required, dt_s);
 
     // Issue 11 item 6: C_L ≤ C_Lmax; a turn in maneuver mode never above n_max.
@@ -349,7 +449,7 @@ pub fn eqmott(
         flap_fraction: fresh.flap_fraction,
         speed_brake_fraction: fresh.speed_brake_fraction,
         wind_roll_rad: wind_roll,
-        plane_angles: EulerAngles::new(phi_m, theta_m, psi_m),
+        plane_angles: EulerAngles::new(phi_m.angle(), theta_m.angle(), psi_m.angle()),
         required_attitude: required,
         accel_m_s2: accel,
         rates_required_rad_s: rates_required,
