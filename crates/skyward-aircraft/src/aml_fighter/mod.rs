@@ -7,6 +7,8 @@
 //! | [`model`] | [`AmlFighter`] in SI and the AERF4 lookups | §4.1 |
 //! | [`schedules`] | SBDEF (speed-brake fraction), SLAPDF (slat/flap fraction) | §4.18, §4.19 |
 //! | [`error`] | [`AmlTableError`]: a lookup outside the data's envelope, naming the table | issue 11 item 6 |
+//! | [`deck`] | the legacy card-deck reader ([`deck::import`]) → the TOML form | §7.1, §3.2 |
+//! | `write` | [`AmlFighterFile::to_toml`]: the TOML form as text | — |
 //!
 //! ```text
 //! TOML ─parse_toml─▶ AmlFighterFile ─validate─▶ to_si() ─▶ AmlFighter
@@ -16,10 +18,12 @@
 //!                                                            └ speed_brake_fraction / flap_fraction   SBDEF / SLAPDF
 //! ```
 
+pub mod deck;
 pub mod error;
 pub mod file;
 pub mod model;
 pub mod schedules;
+mod write;
 
 pub use error::{AmlTableError, TableArgument};
 pub use file::{AmlFighterFile, RateFilter, MODEL_FORM};
@@ -57,5 +61,7 @@ impl AmlFighter {
     }
 }
 
+#[cfg(test)]
+mod deck_tests;
 #[cfg(test)]
 mod tests;
