@@ -22,6 +22,7 @@ pub mod deck;
 pub mod error;
 pub mod file;
 pub mod model;
+mod performance;
 pub mod schedules;
 mod write;
 
