@@ -359,9 +359,22 @@ fn standard_set(x: &TrialInputs, c: &TacticsConfig, rho_s: f64) -> TrialSet {
     };
     let n_cur = nearest_plane(rho_cur, drho).increments;
     let n_s = nearest_plane(rho_s, drho).increments;
-    // Away from the opponent's plane, measured the short way round.
+    // Away from the opponent's plane, measured the short way round. When both round to the
+    // same discrete plane (or to opposite ones) the spec takes +1; Skyward takes the side of
+    // the continuous present plane relative to ρ_s (then away from ρ = 0), which keeps the
+    // logic mirror-symmetric (spec §9.3; README "AML tactics settings").
     let diff = wrap_increments(n_cur - n_s, n_half);
-    let s = if diff >= 0 { 1 } else { -1 };
+    let s = if diff != 0 && diff != n_half {
+        diff.signum()
+    } else {
+        let d = crate::geometry::wrap_half_open_pi(rho_cur - rho_s);
+        let d = if diff == n_half { -d } else { d };
+        if d > 0.0 || (d == 0.0 && n_cur >= 0) {
+            1
+        } else {
+            -1
+        }
+    };
 
     let mut set = TrialSet::new(TrialClass::Standard, rho_s);
     set.push_unique(Trial::turn(

@@ -1,0 +1,3 @@
+//! skyward-aml integration tests (one binary).
+
+mod tactics;
