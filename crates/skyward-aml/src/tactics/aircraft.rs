@@ -2,8 +2,10 @@
 //! a trial load factor, and its weapon envelopes. Implemented for the AML fighter form; any
 //! other model (another simulator, a learning agent's surrogate) can implement it too.
 
-use super::fircon::{WeaponEnvelope, WEAPON_COUNT};
+use super::fircon::{Weapon, WEAPON_COUNT};
 use super::thrtl::Throttle;
+use crate::error::AmlError;
+use skyward_aircraft::aml_fighter::AmlFighter;
 
 /// A flight condition, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,5 +60,44 @@ pub trait TacticalAircraft {
         throttle: Throttle,
     ) -> Result<ThrustDrag, Self::Error>;
     /// The three FIRCON envelopes.
-    fn weapons(&self) -> &[WeaponEnvelope; WEAPON_COUNT];
+    fn weapons(&self) -> &[Weapon; WEAPON_COUNT];
+}
+
+/// The AML fighter form: AERF4(3) for the limits, the thrust tables and AERF4(4) for the drag
+/// at the trial's C_L = n W/(q̄ S) (clamped to C_Lmax; |C_L| for inverted flight; speed brakes
+/// at SBDEF's fraction at idle, spec §4.1 step 3).
+impl TacticalAircraft for AmlFighter {
+    type Error = AmlError;
+
+    fn limits(&self, c: &FlightCondition) -> Result<AircraftLimits, AmlError> {
+        Ok(AircraftLimits {
+            n_max: self.load_factor_max(c.mach, c.altitude_m)?,
+            n_sustained: self.load_factor_sustained(c.mach, c.altitude_m)?,
+            dive_recovery_rad: self.dive_recovery_angle_rad(c.mach, c.altitude_m)?,
+            mach_min: self.mach_limits(c.altitude_m)?.0,
+        })
+    }
+
+    fn thrust_and_drag(
+        &self,
+        c: &FlightCondition,
+        load_factor: f64,
+        throttle: Throttle,
+    ) -> Result<ThrustDrag, AmlError> {
+        let qs = c.qbar_pa * self.wing_area_m2;
+        let brake = if throttle == Throttle::Idle {
+            self.speed_brake_fraction(c.mach, c.altitude_m)
+        } else {
+            0.0
+        };
+        let aero = self.aero(load_factor * c.weight_n / qs, c.mach, c.altitude_m, brake)?;
+        Ok(ThrustDrag {
+            thrust_n: self.thrust_n(throttle, c.mach, c.altitude_m)?,
+            drag_n: aero.cd * qs,
+        })
+    }
+
+    fn weapons(&self) -> &[Weapon; WEAPON_COUNT] {
+        &self.weapons
+    }
 }

@@ -1,11 +1,7 @@
 //! Specific energy, specific excess power and the lift coefficient of a load factor, as the
 //! tactics and the printouts use them (spec aml-combat §5.2, §8.1).
 
-use skyward_core::units::M_PER_FT;
-
-/// Gravity of the seed, m/s² (source value 32.17 ft/s²; the sample's specific energies are
-/// consistent with it, spec "Units").
-pub const G_SEED002_M_S2: f64 = 32.17 * M_PER_FT;
+pub use crate::dynamics::G_SEED002_M_S2;
 
 /// Specific energy (energy height) `E = H + V²/(2g)`, m (Figure 11 "SPEC. ENERGY").
 pub fn specific_energy_m(altitude_m: f64, tas_m_s: f64) -> f64 {
@@ -36,6 +32,7 @@ pub fn turn_rate_rad_s(load_factor: f64, tas_m_s: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use skyward_core::units::M_PER_FT;
 
     #[test]
     fn energy_height_in_feet() {

@@ -1,6 +1,6 @@
 //! Offensive time and weapons time (MEINTL, spec aml-combat §4.10).
 
-use super::fircon::{fire_solution, WeaponEnvelope, WEAPON_COUNT};
+use super::fircon::{fire_solution, Weapon, WEAPON_COUNT};
 use crate::geometry::SideGeometry;
 
 /// Offensive cone of MEINTL: |deviation| and |angle off| both below 60° (source value).
@@ -25,7 +25,7 @@ impl EngagementTimes {
         &mut self,
         own: &SideGeometry,
         range_m: f64,
-        weapons: &[WeaponEnvelope; WEAPON_COUNT],
+        weapons: &[Weapon; WEAPON_COUNT],
         dt_s: f64,
     ) -> super::fircon::FireSolution {
         if own.deviation_rad.abs() < OFFENSIVE_CONE_RAD

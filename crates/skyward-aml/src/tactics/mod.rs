@@ -23,6 +23,7 @@
 //! | [`radify`] | RADIFY | §4.15 |
 //! | [`react`] | REACT: evaluation, selection, the 3-cycle pipeline | §4.16, §5 |
 //! | [`energy`] | specific energy, P_s, C_L | §8.1 |
+//! | [`view`] | the tactics' view of an engagement state | §3.1 |
 
 pub mod aircraft;
 pub mod energy;
@@ -36,10 +37,11 @@ pub mod settings;
 pub mod statet;
 pub mod thrtl;
 pub mod trynxt;
+pub mod view;
 
 pub use aircraft::{AircraftLimits, FlightCondition, TacticalAircraft, ThrustDrag};
 pub use react::{
-    decide, select, ChosenManeuver, Decision, DecisionDraws, OpponentState, OwnState, Pipeline,
-    Tactician, TrialOutcome,
+    decide, select, Decision, DecisionDraws, OpponentState, OwnState, Pipeline, Tactician,
+    TrialOutcome,
 };
 pub use settings::{TacticsConfig, TacticsSettings};

@@ -8,59 +8,24 @@
 //! stateful wrapper a simulator steps: it keeps the opponent history, the next decision time
 //! and the pipeline stage. Nothing here allocates after construction.
 
-use super::aircraft::{AircraftLimits, FlightCondition, TacticalAircraft};
+use super::aircraft::TacticalAircraft;
 use super::energy::{specific_energy_m, specific_excess_power_m_s};
 use super::extrt::{extrapolate, Extrapolated, OpponentHistory};
-use super::fircon::{WeaponEnvelope, WEAPON_COUNT};
 use super::predict::{predict_straight, predict_turn, turn_normal_acceleration_m_s2};
 use super::radify::RadifyCode;
 use super::settings::TacticsConfig;
 use super::statet::{evaluate, CellState, QuestionInputs, SideParams, SideView};
 use super::thrtl::Throttle;
 use super::trynxt::{
-    set_up_trials, BlackoutCheck, PresentManeuver, Trial, TrialClass, TrialInputs, TrialKind,
-    MAX_TRIALS,
+    set_up_trials, BlackoutCheck, Trial, TrialClass, TrialInputs, TrialKind, MAX_TRIALS,
 };
+pub use super::view::{OpponentState, OwnState};
+use crate::command::{ManeuverCommand, SpeedBrake};
 use crate::geometry::{
     relative_geometry, Kinematics, PathAngles, PreviousDeviation, RelativeGeometry,
 };
-use nalgebra::Vector3;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
-use skyward_core::rotation::EulerAngles;
-
-/// The own aircraft as the tactics see it at a decision.
-#[derive(Debug, Clone, Copy)]
-pub struct OwnState {
-    /// Position, velocity, body attitude.
-    pub kinematics: Kinematics,
-    /// Body Euler angles (roll chooses upright/inverted straight flight; yaw is the heading
-    /// fallback in vertical flight).
-    pub euler: EulerAngles,
-    /// Mach, altitude, TAS, q̄, weight.
-    pub condition: FlightCondition,
-    /// Throttle in use (trial thrust, spec §12 item 23: current throttle).
-    pub throttle: Throttle,
-    /// The maneuver being flown.
-    pub present: PresentManeuver,
-    /// Blackout level and HUBLO's rate K̇(n), when the blackout model is on.
-    pub blackout: Option<(f64, fn(f64) -> f64)>,
-}
-
-/// The opponent as observed (the same snapshot for both aircraft).
-#[derive(Debug, Clone, Copy)]
-pub struct OpponentState<'a> {
-    /// Observed position, velocity, attitude now.
-    pub kinematics: Kinematics,
-    /// Observed roll angle, rad (kept by EXTRT for straight samples).
-    pub roll_rad: f64,
-    /// Its flight condition (TAS and altitude give its specific energy).
-    pub condition: FlightCondition,
-    /// Its limits (n_max, n_sust for questions 10–12).
-    pub limits: AircraftLimits,
-    /// Its weapon envelopes (questions 6, 11, 12).
-    pub weapons: &'a [WeaponEnvelope; WEAPON_COUNT],
-}
 
 /// The draws of one decision (RADIFY DTPR, TIMEP, GLEVL, in this order).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -105,23 +70,6 @@ pub struct TrialOutcome {
     pub cell: CellState,
 }
 
-/// The maneuver chosen, as the dynamics need it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ChosenManeuver {
-    /// Type.
-    pub kind: TrialKind,
-    /// Plane rotation ρ, rad.
-    pub rho_rad: f64,
-    /// Δρ increments (`ICTRYT`).
-    pub increments: i32,
-    /// Plane normal a_n, NED.
-    pub normal_ned: Vector3<f64>,
-    /// Commanded load factor, g.
-    pub load_factor: f64,
-    /// Load-factor ratio n/n_max (the dynamics re-evaluate n = ratio·n_max every step).
-    pub load_factor_ratio: f64,
-}
-
 /// A decision: the trial table, the choice and what led to it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Decision {
@@ -139,6 +87,9 @@ pub struct Decision {
     pub rho_s_rad: f64,
     /// Own n_max at the decision, g.
     pub n_max: f64,
+    /// The opponent's y coordinate in own body axes at the decision, m (picks the roll
+    /// direction of a 180° bank change, spec §4.3 B.3).
+    pub opponent_body_y_m: f64,
     outcomes: [TrialOutcome; MAX_TRIALS],
     len: usize,
     /// Index of the selected trial.
@@ -156,20 +107,26 @@ impl Decision {
         &self.outcomes[self.selected]
     }
 
-    /// The chosen maneuver.
-    pub fn maneuver(&self) -> ChosenManeuver {
+    /// The chosen maneuver as the command the dynamics fly, at `throttle` (THRTL's) and with
+    /// `serial` (a new serial installs it, spec §4.3 B). The load-factor ratio is n/n_max of
+    /// the decision (the dynamics re-evaluate n = ratio·n_max every step).
+    pub fn command(&self, throttle: Throttle, serial: u64) -> ManeuverCommand {
         let t = self.chosen().trial;
-        ChosenManeuver {
+        let ratio = if self.n_max > 0.0 {
+            t.load_factor / self.n_max
+        } else {
+            0.0
+        };
+        ManeuverCommand {
             kind: t.kind,
             rho_rad: t.rho_rad,
-            increments: t.increments,
-            normal_ned: t.normal_ned,
-            load_factor: t.load_factor,
-            load_factor_ratio: if self.n_max > 0.0 {
-                t.load_factor / self.n_max
-            } else {
-                0.0
-            },
+            rho_increments: t.increments,
+            plane_normal: t.normal_ned,
+            load_factor_ratio: ratio.clamp(0.0, 1.0),
+            throttle,
+            speed_brake: SpeedBrake::AtIdle,
+            opponent_body_y_m: self.opponent_body_y_m,
+            serial,
         }
     }
 }
@@ -219,10 +176,9 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
             mach: own.condition.mach,
             altitude_m: own.condition.altitude_m,
             first_trial_ratio: draws.first_trial_ratio,
-            blackout: own.blackout.map(|(level, rate_per_s)| BlackoutCheck {
+            blackout: own.blackout_level.map(|level| BlackoutCheck {
                 level,
                 decision_interval_s: draws.decision_interval_s,
-                rate_per_s,
             }),
         },
         c,
@@ -317,6 +273,7 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
         priority: set.priority,
         rho_s_rad: set.rho_s_rad,
         n_max: limits.n_max,
+        opponent_body_y_m: now.first.other_in_body_m.y,
         outcomes,
         len,
         selected,

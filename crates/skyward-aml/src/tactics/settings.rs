@@ -30,6 +30,32 @@ pub enum InitialManeuver {
     Turn,
 }
 
+/// Throttle until THRTL first runs, as written in the file (`"idle"`, `"mil"`, `"ab"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum InitialThrottle {
+    /// Idle (legacy 0.0).
+    #[serde(rename = "idle")]
+    Idle,
+    /// Military (legacy 1.0).
+    #[serde(rename = "mil")]
+    Military,
+    /// Afterburner (legacy 2.0).
+    #[default]
+    #[serde(rename = "ab")]
+    Afterburner,
+}
+
+impl InitialThrottle {
+    /// The throttle.
+    pub fn throttle(self) -> Throttle {
+        match self {
+            Self::Idle => Throttle::Idle,
+            Self::Military => Throttle::Military,
+            Self::Afterburner => Throttle::Afterburner,
+        }
+    }
+}
+
 /// Spacing ΔT of the three opponent samples EXTRT fits (spec §1.3, §4.4).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -98,7 +124,7 @@ pub struct TacticsTable {
     /// Load-factor ratio n/n_max of an initial turn (straight flight sets its own).
     pub initial_load_factor_ratio: f64,
     /// Throttle until THRTL first runs.
-    pub initial_throttle: Throttle,
+    pub initial_throttle: InitialThrottle,
     /// Nominal decision interval DTPR, s (randomised ×U(0.8, 1.2) by DTPR).
     pub decision_interval_s: f64,
     /// Nominal prediction time TIMEP, s (randomised ×U(0.8, 1.2) by TIMEP; sample 3.0 s).
@@ -134,7 +160,7 @@ impl Default for TacticsTable {
             initial_maneuver: InitialManeuver::default(),
             initial_rho_deg: 0.0,
             initial_load_factor_ratio: 0.5,
-            initial_throttle: Throttle::Afterburner,
+            initial_throttle: InitialThrottle::Afterburner,
             decision_interval_s: 1.0,
             prediction_time_s: 3.0,
             extrapolation_dt_s: ExtrapolationSpacing::default(),
@@ -477,7 +503,7 @@ use_mach_min = true
         assert!(
             c.randomized.contains(RadifyCode::Dtpr) && !c.randomized.contains(RadifyCode::Glevl)
         );
-        assert_eq!(s.tactics.initial_throttle, Throttle::Military);
+        assert_eq!(s.tactics.initial_throttle.throttle(), Throttle::Military);
         assert!(c.recovery.use_mach_min);
     }
 

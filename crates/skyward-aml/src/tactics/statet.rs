@@ -8,7 +8,7 @@
 //! print the attacker's predicted trial state, spec §6), see the tests.
 
 use super::energy::turn_rate_rad_s;
-use super::fircon::{fire_solution, WeaponEnvelope, WEAPON_COUNT};
+use super::fircon::{fire_solution, Weapon, WEAPON_COUNT};
 use super::settings::QuestionThresholds;
 
 /// Number of state questions.
@@ -51,7 +51,7 @@ pub struct SideView<'a> {
     /// Sustained load factor, g.
     pub n_sustained: f64,
     /// The side's weapon envelopes.
-    pub weapons: &'a [WeaponEnvelope; WEAPON_COUNT],
+    pub weapons: &'a [Weapon; WEAPON_COUNT],
 }
 
 /// STATET's inputs: the geometry seen from the own aircraft (possibly randomised) and the
@@ -83,7 +83,7 @@ pub struct SideParams<'a> {
     /// Sustained load factor, g.
     pub n_sustained: f64,
     /// Weapon envelopes.
-    pub weapons: &'a [WeaponEnvelope; WEAPON_COUNT],
+    pub weapons: &'a [Weapon; WEAPON_COUNT],
 }
 
 impl<'a> SideView<'a> {
@@ -170,7 +170,7 @@ fn can_stay(side: &SideView, r: f64, rdot: f64, q: &QuestionThresholds) -> bool 
         .weapons
         .iter()
         .zip(fire.weapons)
-        .any(|(w, now)| now && w.range_ok(r_later));
+        .any(|(w, now)| now && super::fircon::in_range(w, r_later));
     stays && side.deviation_rate_rad_s.abs() <= turn_rate_rad_s(side.n_sustained, side.tas_m_s)
 }
 
@@ -183,8 +183,8 @@ fn can_get(side: &SideView, r: f64, rdot: f64, tp: f64) -> bool {
     side.weapons.iter().any(|w| {
         a <= w.range_max_m
             && b >= w.range_min_m
-            && side.angle_off_rad.abs() <= w.angle_off_max_rad
-            && side.deviation_rad.abs() - turn <= w.deviation_max_rad
+            && side.angle_off_rad.abs() <= w.ao_max_rad
+            && side.deviation_rad.abs() - turn <= w.dev_max_rad
     })
 }
 

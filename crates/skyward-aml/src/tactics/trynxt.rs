@@ -9,6 +9,7 @@
 use super::aircraft::AircraftLimits;
 use super::energy::G_SEED002_M_S2;
 use super::settings::{FeasibilityTest, InterceptAccept, StandardSet, TacticsConfig};
+use crate::dynamics::blackout::{blackout_rate_per_s, LIMITED_LOAD_FACTOR, LIMIT_LEVEL};
 use crate::geometry::{
     angle_between_rad, nearest_plane, plane_normal, plane_roll_rad, plane_rotation_through,
     PathAngles,
@@ -18,33 +19,8 @@ use nalgebra::Vector3;
 /// Largest number of trials a set can hold (the symmetric standard set has 7).
 pub const MAX_TRIALS: usize = 8;
 
-/// Load factor the blackout check reduces a trial to (spec §4.22: "below 5 g").
-pub const BLACKOUT_SAFE_G: f64 = 4.99;
-
-/// Blackout level above which HUBLO limits the load factor (spec §4.8).
-pub const BLACKOUT_LIMIT: f64 = 80.0;
-
-/// Trial type (Table II `ISTRYT`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TrialKind {
-    /// Straight upright flight, n = cos θ_m (`ISTRYT` = 1).
-    StraightUpright,
-    /// Straight inverted flight, n = −cos θ_m (`ISTRYT` = −1).
-    StraightInverted,
-    /// Turn in a maneuver plane (`ISTRYT` = 0).
-    Turn,
-}
-
-impl TrialKind {
-    /// The printed type flag `ISTRYT`.
-    pub fn type_flag(self) -> i8 {
-        match self {
-            TrialKind::StraightUpright => 1,
-            TrialKind::StraightInverted => -1,
-            TrialKind::Turn => 0,
-        }
-    }
-}
+/// The trial type is the command's: `ISTRYT` 1 straight upright, −1 straight inverted, 0 turn.
+pub use crate::command::ManeuverKind as TrialKind;
 
 /// Which priority class built the set (spec §4.22).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -176,20 +152,18 @@ pub enum PresentManeuver {
 }
 
 /// The blackout check's inputs (spec §4.22 `[DESIGN PROPOSAL]`: `K + K̇(n)·DTPR > 80` →
-/// 4.99 g). `rate_per_s` is HUBLO's K̇(n).
-#[derive(Debug, Clone, Copy)]
+/// 4.99 g, with HUBLO's K̇).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlackoutCheck {
     /// Present blackout level K_BO.
     pub level: f64,
     /// The decision interval DTPR of this decision, s.
     pub decision_interval_s: f64,
-    /// HUBLO's blackout rate K̇_BO(n), 1/s.
-    pub rate_per_s: fn(f64) -> f64,
 }
 
 /// TRYNXT's inputs: the own state, the vector to the opponent's extrapolated position, the
 /// limits and this decision's draws.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrialInputs {
     /// Own inertial velocity, NED, m/s.
     pub velocity_ned_m_s: Vector3<f64>,
@@ -325,9 +299,10 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
     if let Some(b) = x.blackout {
         for t in set.trials[..set.len].iter_mut() {
             if t.kind == TrialKind::Turn
-                && b.level + (b.rate_per_s)(t.load_factor) * b.decision_interval_s > BLACKOUT_LIMIT
+                && b.level + blackout_rate_per_s(t.load_factor) * b.decision_interval_s
+                    > LIMIT_LEVEL
             {
-                t.load_factor = t.load_factor.min(BLACKOUT_SAFE_G);
+                t.load_factor = t.load_factor.min(LIMITED_LOAD_FACTOR);
             }
         }
     }

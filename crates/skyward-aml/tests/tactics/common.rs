@@ -1,7 +1,7 @@
 //! A small synthetic aircraft for the tactics tests (parabolic polar, spec §10 proposal form),
 //! and helpers for the printed sample numbers.
 
-use skyward_aml::tactics::fircon::{placeholder_envelopes, WeaponEnvelope, WEAPON_COUNT};
+use skyward_aml::tactics::fircon::{placeholder_envelopes, Weapon, WEAPON_COUNT};
 use skyward_aml::tactics::thrtl::Throttle;
 use skyward_aml::tactics::{AircraftLimits, FlightCondition, TacticalAircraft, ThrustDrag};
 use skyward_core::units::{lbf_to_n, M2_PER_FT2};
@@ -20,7 +20,7 @@ pub fn deg(x: f64) -> f64 {
 /// thrust idle −600 lbf / mil 20,000 lbf / AB 32,000 lbf (no Mach or altitude lapse), dive
 /// recovery 40° (none above the table ceiling), minimum Mach 0.2.
 pub struct TestJet {
-    pub weapons: [WeaponEnvelope; WEAPON_COUNT],
+    pub weapons: [Weapon; WEAPON_COUNT],
     /// When set, n_max is this constant (to pin the sample's 6.0284).
     pub n_max_override: Option<f64>,
 }
@@ -76,7 +76,7 @@ impl TacticalAircraft for TestJet {
         })
     }
 
-    fn weapons(&self) -> &[WeaponEnvelope; WEAPON_COUNT] {
+    fn weapons(&self) -> &[Weapon; WEAPON_COUNT] {
         &self.weapons
     }
 }

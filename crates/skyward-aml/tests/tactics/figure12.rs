@@ -6,7 +6,7 @@ use super::common::{deg, ft};
 use super::figure11::{ATTACKER, TARGET};
 use nalgebra::Vector3;
 use skyward_aml::geometry::{relative_geometry, Kinematics, RelativeGeometry};
-use skyward_aml::tactics::fircon::{placeholder_envelopes, WeaponEnvelope, WEAPON_COUNT};
+use skyward_aml::tactics::fircon::{placeholder_envelopes, Weapon, WEAPON_COUNT};
 use skyward_aml::tactics::settings::QuestionThresholds;
 use skyward_aml::tactics::statet::{
     answers, answers_from_digits, CellState, QuestionInputs, SideView, QUESTION_COUNT,
@@ -125,7 +125,7 @@ const TGT: Column = Column {
     ps_fps: -760.54,
 };
 
-fn view<'a>(c: &Column, w: &'a [WeaponEnvelope; WEAPON_COUNT]) -> SideView<'a> {
+fn view<'a>(c: &Column, w: &'a [Weapon; WEAPON_COUNT]) -> SideView<'a> {
     SideView {
         los_rad: deg(c.los),
         deviation_rad: deg(c.dev),

@@ -19,7 +19,7 @@ use skyward_aml::tactics::trynxt::{
 use skyward_aml::tactics::{select, AircraftLimits, FlightCondition, TacticalAircraft};
 
 /// The printed trial table: ISTRYT, ICTRYT, G, ROTRYT, AN1…AN3, P SUB S.
-const ROWS: [(i8, i32, f64, f64, [f64; 3], f64); 6] = [
+const ROWS: [(i32, i32, f64, f64, [f64; 3], f64); 6] = [
     (0, 10, 2.6036, 104.765, [-0.193, 0.197, 0.961], 277.765),
     (0, 10, 6.0284, 100.000, [-0.117, 0.167, 0.979], -882.046),
     (0, 11, 6.0284, 110.000, [-0.274, 0.229, 0.934], -882.046),
@@ -185,7 +185,7 @@ fn val_seed002_fig13_standard_trial_set() {
     assert_eq!(set.trials().len(), 6);
     assert_eq!(set.priority + 1, 6);
     for (t, (istryt, ictryt, g, rho, an, _)) in set.trials().iter().zip(ROWS) {
-        assert_eq!(t.kind.type_flag(), istryt);
+        assert_eq!(t.kind.istryt(), istryt);
         assert_eq!(t.increments, ictryt);
         assert!((t.load_factor - g).abs() < 1e-4, "{} vs {g}", t.load_factor);
         assert!(

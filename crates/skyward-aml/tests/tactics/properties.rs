@@ -84,15 +84,9 @@ impl Body {
     }
 
     fn install(&mut self, d: &Decision) {
-        let m = d.maneuver();
-        self.present = match m.kind {
-            TrialKind::StraightUpright => PresentManeuver::StraightUpright,
-            TrialKind::StraightInverted => PresentManeuver::StraightInverted,
-            TrialKind::Turn => PresentManeuver::Turn {
-                normal_ned: m.normal_ned,
-            },
-        };
-        self.load_factor = m.load_factor;
+        let m = d.command(Throttle::Afterburner, 1);
+        self.present = PresentManeuver::of(&m);
+        self.load_factor = d.chosen().trial.load_factor;
     }
 }
 
@@ -104,7 +98,7 @@ fn own_state(b: &Body) -> OwnState {
         condition: b.condition(),
         throttle: Throttle::Afterburner,
         present: b.present,
-        blackout: None,
+        blackout_level: None,
     }
 }
 
@@ -201,9 +195,10 @@ fn no_turn_trial_below_cos_theta_and_decisions_are_finite() {
                 assert!(o.ps_m_s.is_finite() && o.range_m.is_finite() && o.cell.value.is_finite());
                 assert!(o.trial.load_factor <= d.n_max + 1e-12, "never above n_max");
             }
-            let m = d.maneuver();
-            assert!(m.normal_ned.iter().all(|x| x.is_finite()));
-            assert!((m.normal_ned.norm() - 1.0).abs() < 1e-9);
+            let m = d.command(Throttle::Afterburner, 1);
+            assert!(m.plane_normal.iter().all(|x| x.is_finite()));
+            assert!((m.plane_normal.norm() - 1.0).abs() < 1e-9);
+            assert!((0.0..=1.0).contains(&m.load_factor_ratio));
         }
         assert!(run
             .final_positions
