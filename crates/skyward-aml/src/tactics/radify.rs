@@ -129,6 +129,6 @@ mod tests {
             hi = hi.max(x);
         }
         assert!((sum / f64::from(n) - 1.0).abs() < 0.003);
-        assert!(lo >= 0.8 && lo < 0.801 && hi <= 1.2 && hi > 1.199);
+        assert!((0.8..0.801).contains(&lo) && hi <= 1.2 && hi > 1.199);
     }
 }

@@ -300,7 +300,8 @@ enum Stage {
         draws: DecisionDraws,
         ext: Extrapolated,
     },
-    Evaluated(Decision),
+    /// Evaluated; the decision waits in `Tactician::evaluated`.
+    Evaluated,
 }
 
 /// One aircraft's decision maker across steps: opponent history, schedule and pipeline.
@@ -311,6 +312,7 @@ pub struct Tactician {
     history: OpponentHistory,
     next_decision_s: f64,
     stage: Stage,
+    evaluated: Option<Decision>,
 }
 
 impl Tactician {
@@ -331,6 +333,7 @@ impl Tactician {
             history: OpponentHistory::with_capacity(OpponentHistory::capacity_for(spacing, dt_s)),
             next_decision_s: first_decision_s,
             stage: Stage::Waiting,
+            evaluated: None,
         }
     }
 
@@ -407,12 +410,13 @@ impl Tactician {
                 ext,
             } => {
                 let d = decide(t0, own, opponent, &ext, &draws, aircraft, &self.config, rng)?;
-                self.stage = Stage::Evaluated(d);
+                self.evaluated = Some(d);
+                self.stage = Stage::Evaluated;
                 Ok(None)
             }
-            Stage::Evaluated(d) => {
+            Stage::Evaluated => {
                 self.stage = Stage::Waiting;
-                Ok(Some(d))
+                Ok(self.evaluated.take())
             }
         }
     }

@@ -54,9 +54,8 @@ fn val_seed002_fig13_plane_normals_from_heading_path_angle_and_rotation() {
     assert!((path.path_rad.to_degrees() + 6.23).abs() < 0.01);
     for (_, _, _, rho, an, _) in ROWS {
         let n = plane_normal(&path, deg(rho));
-        for k in 0..3 {
-            assert!((n[k] - an[k]).abs() < 0.0007, "ρ = {rho}: {n:?} vs {an:?}");
-        }
+        let err = (n - Vector3::from(an)).amax();
+        assert!(err < 0.0007, "ρ = {rho}: {n:?} vs {an:?}");
         // Item 1: unit vectors (printed to ±0.001).
         let printed = Vector3::from(an);
         assert!((printed.norm() - 1.0).abs() < 0.001);
@@ -193,9 +192,7 @@ fn val_seed002_fig13_standard_trial_set() {
             "{} vs {rho}",
             t.rho_rad.to_degrees()
         );
-        for k in 0..3 {
-            assert!((t.normal_ned[k] - an[k]).abs() < 0.0007);
-        }
+        assert!((t.normal_ned - Vector3::from(an)).amax() < 0.0007);
     }
     // Item 11: the intercept flies 1.1·n_req + 0.1 = 1.1·2.3915 + 0.1 = 2.7306 g < n_max.
     let t6 = set.trials()[5];
