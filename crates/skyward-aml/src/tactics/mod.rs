@@ -41,7 +41,7 @@ pub mod view;
 
 pub use aircraft::{AircraftLimits, FlightCondition, TacticalAircraft, ThrustDrag};
 pub use react::{
-    decide, select, Decision, DecisionDraws, OpponentState, OwnState, Pipeline, Tactician,
-    TrialOutcome,
+    current_situation, decide, select, Decision, DecisionDraws, OpponentState, OwnState, Pipeline,
+    Tactician, TrialOutcome,
 };
 pub use settings::{TacticsConfig, TacticsSettings};

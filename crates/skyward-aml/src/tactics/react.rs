@@ -131,6 +131,48 @@ impl Decision {
     }
 }
 
+/// The tactical situation of the current geometry (Figure 12 with `situation_state =
+/// "current"`, spec §8.2): RELGN between the two observed states (deviation rates from
+/// `previous`), then STATET without randomisation, the own energy projected with its present
+/// energy rate `own_energy_rate_m_s` over `prediction_time_s`.
+///
+/// # Errors
+/// A limit lookup of the own aircraft outside its data.
+pub fn current_situation<A: TacticalAircraft>(
+    own: &OwnState,
+    opponent: &OpponentState,
+    previous: Option<&PreviousDeviation>,
+    own_energy_rate_m_s: f64,
+    prediction_time_s: f64,
+    aircraft: &A,
+    c: &TacticsConfig,
+) -> Result<(RelativeGeometry, CellState), A::Error> {
+    let geometry = relative_geometry(&own.kinematics, &opponent.kinematics, previous);
+    let limits = aircraft.limits(&own.condition)?;
+    let own_p = SideParams {
+        tas_m_s: own.condition.tas_m_s,
+        n_max: limits.n_max,
+        n_sustained: limits.n_sustained,
+        weapons: aircraft.weapons(),
+    };
+    let opp_p = SideParams {
+        tas_m_s: opponent.condition.tas_m_s,
+        n_max: opponent.limits.n_max,
+        n_sustained: opponent.limits.n_sustained,
+        weapons: opponent.weapons,
+    };
+    let e_own = specific_energy_m(own.condition.altitude_m, own.condition.tas_m_s);
+    let e_opp = specific_energy_m(opponent.condition.altitude_m, opponent.condition.tas_m_s);
+    let x = QuestionInputs::from_geometry(
+        &geometry,
+        &own_p,
+        &opp_p,
+        e_opp - (e_own + own_energy_rate_m_s * prediction_time_s),
+        prediction_time_s,
+    );
+    Ok((geometry, evaluate(&x, &c.questions, &c.weights)))
+}
+
 /// Selection (spec §5.3): the highest cell value; among several at the top value the
 /// priority trial `KROTST` if it is one of them, else the lowest index.
 pub fn select(values: impl Iterator<Item = f64> + Clone, priority: usize) -> usize {
@@ -345,6 +387,13 @@ impl Tactician {
     /// Time of the next decision, s.
     pub fn next_decision_s(&self) -> f64 {
         self.next_decision_s
+    }
+
+    /// `true` when [`Self::step`] at `t_s` will use its state arguments (a decision stage is
+    /// due or under way): a simulator can skip building [`OwnState`]/[`OpponentState`] (their
+    /// atmosphere and table look-ups) on the other steps.
+    pub fn needs_input(&self, t_s: f64) -> bool {
+        !matches!(self.stage, Stage::Waiting) || t_s >= self.next_decision_s
     }
 
     /// Record the opponent's observed position (call once per step, before [`Self::step`]).

@@ -12,6 +12,7 @@
 use super::radify::{RadifyCode, RadifySet};
 use super::statet::QUESTION_COUNT;
 use super::thrtl::Throttle;
+use crate::command::ManeuverCommand;
 use crate::geometry::plane_increment_rad;
 use serde::{Deserialize, Serialize};
 use skyward_core::units::M_PER_FT;
@@ -113,6 +114,17 @@ pub enum FeasibilityTest {
     Exact,
 }
 
+/// The low-speed recovery set (spec §5.4 `[DESIGN PROPOSAL]`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LowSpeedSet {
+    /// Climbing: only the nose-lowering turn (ρ = 180°); otherwise straight flight (default).
+    #[default]
+    Recover,
+    /// The spec's set: straight flight and, climbing, the nose-lowering turn, chosen by value.
+    Spec,
+}
+
 /// `[*.tactics]`: initial maneuver, decision timing, planes, weights and the trial options.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -177,6 +189,27 @@ impl Default for TacticsTable {
     }
 }
 
+impl TacticsTable {
+    /// The command flown from the start until the first decision is installed (tactical card
+    /// items 1–3): straight upright/inverted, or a turn in the plane `initial_rho_deg` about the
+    /// initial velocity at `initial_load_factor_ratio`, at `initial_throttle`; serial 0. A turn
+    /// with a zero velocity falls back to straight upright flight.
+    pub fn initial_command(&self, velocity_ned_m_s: &nalgebra::Vector3<f64>) -> ManeuverCommand {
+        let throttle = self.initial_throttle.throttle();
+        match self.initial_maneuver {
+            InitialManeuver::StraightUpright => ManeuverCommand::straight(true, throttle),
+            InitialManeuver::StraightInverted => ManeuverCommand::straight(false, throttle),
+            InitialManeuver::Turn => ManeuverCommand::turn(
+                velocity_ned_m_s,
+                self.initial_rho_deg.to_radians(),
+                self.initial_load_factor_ratio,
+                throttle,
+            )
+            .unwrap_or_else(|| ManeuverCommand::straight(true, throttle)),
+        }
+    }
+}
+
 /// `[*.questions]`: the thresholds of the 15 state questions (spec §6, all
 /// `[DESIGN PROPOSAL – not in source]`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -227,6 +260,8 @@ pub struct RecoveryTable {
     pub min_altitude_ft: f64,
     /// RECANG applies up to this altitude, ft ("no limit above 45,000 ft").
     pub dive_recovery_ceiling_ft: f64,
+    /// `"recover"` (default) or `"spec"` low-speed recovery set.
+    pub lowspeed_set: LowSpeedSet,
 }
 
 impl Default for RecoveryTable {
@@ -236,6 +271,7 @@ impl Default for RecoveryTable {
             use_mach_min: false,
             min_altitude_ft: 0.0,
             dive_recovery_ceiling_ft: 45_000.0,
+            lowspeed_set: LowSpeedSet::Recover,
         }
     }
 }
@@ -384,6 +420,8 @@ pub struct RecoveryConfig {
     pub min_altitude_m: f64,
     /// RECANG ceiling, m.
     pub dive_recovery_ceiling_m: f64,
+    /// Low-speed recovery set.
+    pub lowspeed_set: LowSpeedSet,
 }
 
 /// One aircraft's tactics in SI, built once from [`TacticsSettings`] (spec §5, §6).
@@ -452,6 +490,7 @@ impl TacticsSettings {
                 use_mach_min: r.use_mach_min,
                 min_altitude_m: r.min_altitude_ft * M_PER_FT,
                 dive_recovery_ceiling_m: r.dive_recovery_ceiling_ft * M_PER_FT,
+                lowspeed_set: r.lowspeed_set,
             },
         }
     }
@@ -505,6 +544,16 @@ use_mach_min = true
         );
         assert_eq!(s.tactics.initial_throttle.throttle(), Throttle::Military);
         assert!(c.recovery.use_mach_min);
+        // An initial right turn in level flight north: the plane normal points down.
+        let cmd = s
+            .tactics
+            .initial_command(&nalgebra::Vector3::new(200.0, 0.0, 0.0));
+        assert_eq!(cmd.kind, crate::command::ManeuverKind::Turn);
+        assert!((cmd.plane_normal - nalgebra::Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-12);
+        assert_eq!(
+            (cmd.load_factor_ratio, cmd.throttle),
+            (0.5, Throttle::Military)
+        );
     }
 
     #[test]

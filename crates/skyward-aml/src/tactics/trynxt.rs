@@ -8,7 +8,7 @@
 
 use super::aircraft::AircraftLimits;
 use super::energy::G_SEED002_M_S2;
-use super::settings::{FeasibilityTest, InterceptAccept, StandardSet, TacticsConfig};
+use super::settings::{FeasibilityTest, InterceptAccept, LowSpeedSet, StandardSet, TacticsConfig};
 use crate::dynamics::blackout::{blackout_rate_per_s, LIMITED_LOAD_FACTOR, LIMIT_LEVEL};
 use crate::geometry::{
     angle_between_rad, nearest_plane, plane_normal, plane_roll_rad, plane_rotation_through,
@@ -254,8 +254,10 @@ fn wrap_increments(n: i32, n_half: i32) -> i32 {
 ///
 /// 1. Dive recovery (altitude ≤ the RECANG ceiling and dive angle −θ_m ≥ RECANG(M, H), or
 ///    descending below `min_altitude`): one turn in the pull-up plane ρ = 0 at n_max.
-/// 2. Low-speed recovery (n_max < `lowspeed_nmax_g`, or M < F4MMI(H) when enabled): straight
-///    flight and, climbing, a turn in the plane ρ = 180° at `min(n_max, 1.1|cos θ_m| + 0.1)`.
+/// 2. Low-speed recovery (n_max < `lowspeed_nmax_g`, or M < F4MMI(H) when enabled): climbing,
+///    a turn in the plane ρ = 180° at `min(n_max, 1.1|cos θ_m| + 0.1)` (with `lowspeed_set =
+///    "spec"` also straight flight), else straight flight. Recovery trials take the exact
+///    feasibility test.
 /// 3. The standard set: T1 present plane at GLEVL·n_max; T2 its discrete plane at n_max; T3 the
 ///    neighbour one increment away from the opponent's plane (or both, `symmetric`); T4
 ///    straight (upright if |φ| ≤ 90°); T5 the opponent's discrete plane at n_max; T6 the
@@ -283,11 +285,15 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
         set.push_unique(Trial::turn(path, 0.0, 0, n_max));
     } else if low_speed {
         set = TrialSet::new(TrialClass::LowSpeedRecovery, rho_s);
-        set.push_unique(Trial::straight(
-            path,
-            x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2,
-        ));
-        if path.path_rad > 0.0 {
+        let climbing = path.path_rad > 0.0;
+        let straight = Trial::straight(path, x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2);
+        // Skyward's default (`lowspeed_set = "recover"`): climbing, only the nose-lowering
+        // turn; the spec's set also offers straight flight, which the cell values tend to
+        // prefer, so the climb goes on until the data's envelope ends.
+        if !climbing || rec.lowspeed_set == LowSpeedSet::Spec {
+            set.push_unique(straight);
+        }
+        if climbing {
             let n_half = (core::f64::consts::PI / c.plane_increment_rad).round() as i32;
             let n = n_max.min(1.1 * ct.abs() + 0.1);
             set.push_unique(Trial::turn(path, core::f64::consts::PI, n_half, n));
@@ -306,7 +312,14 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
             }
         }
     }
-    set.retain(|t| feasible(t, path, c.feasibility));
+    // Recovery trials take the exact test: the printed one is conservative for planes with the
+    // concave side down and would drop the nose-lowering pull that gravity helps (§12 item 25).
+    let test = if set.class == TrialClass::Standard {
+        c.feasibility
+    } else {
+        FeasibilityTest::Exact
+    };
+    set.retain(|t| feasible(t, path, test));
     if set.len == 0 {
         set.push_unique(Trial::straight(
             path,
@@ -400,6 +413,69 @@ mod tests {
         assert_eq!(wrap_increments(19, 18), -17);
         assert_eq!(wrap_increments(-19, 18), 17);
         assert_eq!(wrap_increments(0, 18), 0);
+    }
+
+    fn inputs(path_deg: f64, n_max: f64) -> TrialInputs {
+        let path = PathAngles {
+            heading_rad: 0.3,
+            path_rad: path_deg.to_radians(),
+        };
+        TrialInputs {
+            velocity_ned_m_s: path.plane_dcm(0.0).transpose() * Vector3::new(150.0, 0.0, 0.0),
+            path,
+            body_roll_rad: 0.0,
+            present: PresentManeuver::StraightUpright,
+            to_opponent_ned_m: Vector3::new(3000.0, 1000.0, 0.0),
+            limits: AircraftLimits {
+                n_max,
+                n_sustained: 1.0,
+                dive_recovery_rad: Some(30f64.to_radians()),
+                mach_min: 0.2,
+            },
+            mach: 0.5,
+            altitude_m: 5000.0,
+            first_trial_ratio: 0.4,
+            blackout: None,
+        }
+    }
+
+    #[test]
+    fn recoveries_take_priority_over_the_standard_set() {
+        let c = TacticsConfig::default();
+        // Diving 35° > RECANG 30°: the single pull-up at n_max in the plane ρ = 0.
+        let set = set_up_trials(&inputs(-35.0, 6.0), &c);
+        assert_eq!(set.class, TrialClass::DiveRecovery);
+        assert_eq!(set.trials().len(), 1);
+        assert_eq!(
+            (set.trials()[0].rho_rad, set.trials()[0].load_factor),
+            (0.0, 6.0)
+        );
+        // Climbing 60° with n_max 0.4 < cos 60°: only the nose-lowering turn, kept by the
+        // exact test although n < |cos θ_m|.
+        let set = set_up_trials(&inputs(60.0, 0.4), &c);
+        assert_eq!(set.class, TrialClass::LowSpeedRecovery);
+        assert_eq!(set.trials().len(), 1);
+        let t = set.trials()[0];
+        assert!((t.rho_rad - core::f64::consts::PI).abs() < 1e-12 && t.load_factor == 0.4);
+        // Level at low speed: straight flight.
+        let set = set_up_trials(&inputs(0.0, 1.5), &c);
+        assert_eq!(set.trials()[0].kind, TrialKind::StraightUpright);
+        assert_eq!(set.trials().len(), 1);
+    }
+
+    #[test]
+    fn blackout_check_reduces_trials_that_would_black_out() {
+        let mut x = inputs(0.0, 9.0);
+        x.blackout = Some(BlackoutCheck {
+            level: 75.0,
+            decision_interval_s: 1.0,
+        });
+        let set = set_up_trials(&x, &TacticsConfig::default());
+        for t in set.trials() {
+            // 9 g: K̇ ≈ 9.6/s → 75 + 9.6 > 80 → 4.99 g; the 0.4·9 = 3.6 g trial is kept.
+            assert!(t.kind != TrialKind::Turn || t.load_factor <= 4.99 || t.load_factor == 3.6);
+        }
+        assert!(set.trials().iter().any(|t| t.load_factor == 4.99));
     }
 
     #[test]

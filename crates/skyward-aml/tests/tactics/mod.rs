@@ -2,6 +2,7 @@
 //! the decision logic (§9.3, §13 layer 3).
 
 mod common;
+mod engagement;
 mod figure11;
 mod figure12;
 mod figure13;

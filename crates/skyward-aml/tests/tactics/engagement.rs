@@ -1,0 +1,253 @@
+//! The tactics driving the AML dynamics on the bundled aircraft: a two-aircraft loop in the
+//! order of spec §3.3 (snapshot, RELGN + MEINTL, decisions from the same snapshot, EQMOTT
+//! step, THRTL last). The engagement runner proper lives in skyward-studies; this loop checks
+//! that the tactics work on real data and measures their cost.
+
+use super::common::ft;
+use nalgebra::Vector3;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use skyward_aircraft::aml_fighter::AmlFighter;
+use skyward_aml::dynamics::{self, DynamicsSettings};
+use skyward_aml::geometry::{relative_geometry, Kinematics, PathAngles};
+use skyward_aml::state::{FighterState, InitialConditions};
+use skyward_aml::tactics::meintl::EngagementTimes;
+use skyward_aml::tactics::settings::TacticsSettings;
+use skyward_aml::tactics::thrtl::throttle;
+use skyward_aml::tactics::trynxt::{TrialClass, TrialKind};
+use skyward_aml::tactics::{OpponentState, OwnState, Pipeline, TacticalAircraft, Tactician};
+use skyward_aml::AmlError;
+
+/// What one engagement leaves behind.
+pub struct Outcome {
+    pub times: [EngagementTimes; 2],
+    pub min_range_m: f64,
+    pub decisions: usize,
+    pub final_states: [FighterState; 2],
+    pub selected_turns_below_cos_theta: usize,
+    pub load_factor_excess: f64,
+    pub distinct_planes: usize,
+    /// Wall time in the tactics (views, decisions) and in the dynamics steps, s.
+    pub tactics_s: f64,
+    pub dynamics_s: f64,
+}
+
+fn initial(
+    x_ft: f64,
+    y_ft: f64,
+    alt_ft: f64,
+    mach_speed_fps: f64,
+    heading_deg: f64,
+    weight_lb: f64,
+) -> InitialConditions {
+    let mass = skyward_core::units::lb_to_kg(weight_lb);
+    let v = Vector3::new(
+        heading_deg.to_radians().cos(),
+        heading_deg.to_radians().sin(),
+        0.0,
+    ) * ft(mach_speed_fps);
+    InitialConditions {
+        position_m: Vector3::new(ft(x_ft), ft(y_ft), -ft(alt_ft)),
+        speed_m_s: ft(mach_speed_fps),
+        heading_rad: heading_deg.to_radians(),
+        pitch_rad: 0.0,
+        bank_rad: 0.0,
+        mass_kg: mass,
+        gravity_m_s2: dynamics::G_SEED002_M_S2,
+        blackout_model: false,
+        command: TacticsSettings::default().tactics.initial_command(&v),
+    }
+}
+
+/// Fly `t_end_s` at `dt_s` with both aircraft `aircraft`, seeds `seed` / `seed + 1`.
+pub fn fly(
+    aircraft: &AmlFighter,
+    seed: u64,
+    t_end_s: f64,
+    dt_s: f64,
+    pipeline: Pipeline,
+) -> Result<Outcome, AmlError> {
+    let settings = TacticsSettings::default();
+    let config = settings.to_si();
+    let dyn_settings = DynamicsSettings::default();
+    let atmosphere = &dyn_settings.atmosphere;
+    let mut states = [
+        FighterState::new(&initial(0.0, 0.0, 25_000.0, 800.0, 0.0, 40_870.0)),
+        FighterState::new(&initial(9_000.0, 4_000.0, 25_500.0, 750.0, 200.0, 40_870.0)),
+    ];
+    let mut commands = [states[0].command, states[1].command];
+    let mut tacticians = [
+        Tactician::new(config, pipeline, dt_s, 0.0),
+        Tactician::new(config, pipeline, dt_s, 0.0),
+    ];
+    let mut rngs = [
+        ChaCha8Rng::seed_from_u64(seed),
+        ChaCha8Rng::seed_from_u64(seed + 1),
+    ];
+    let mut times = [EngagementTimes::default(); 2];
+    let mut serial = 0u64;
+    let mut decisions = 0;
+    let mut min_range_m = f64::INFINITY;
+    let mut below = 0;
+    let mut excess: f64 = 0.0;
+    let mut planes = std::collections::BTreeSet::new();
+    let steps = (t_end_s / dt_s).round() as usize;
+    let (mut tactics_s, mut dynamics_s) = (0.0, 0.0);
+    for k in 0..steps {
+        let t = k as f64 * dt_s;
+        let snap = states;
+        let kin = [Kinematics::of(&snap[0]), Kinematics::of(&snap[1])];
+        let geometry = relative_geometry(&kin[0], &kin[1], None);
+        min_range_m = min_range_m.min(geometry.range_m);
+        times[0].accumulate(&geometry.first, geometry.range_m, aircraft.weapons(), dt_s);
+        times[1].accumulate(&geometry.second, geometry.range_m, aircraft.weapons(), dt_s);
+        let clock = std::time::Instant::now();
+        for i in 0..2 {
+            tacticians[i].observe(t, &kin[1 - i]);
+            if !tacticians[i].needs_input(t) {
+                continue;
+            }
+            let own = OwnState::of(&snap[i], atmosphere)?;
+            let opp = OpponentState::of(&snap[1 - i], aircraft, atmosphere)?;
+            if let Some(d) = tacticians[i].step(t, &own, &opp, aircraft, &mut rngs[i])? {
+                decisions += 1;
+                serial += 1;
+                let chosen = d.chosen().trial;
+                let path = PathAngles::of_velocity(&snap[i].velocity_m_s, 0.0);
+                // The printed test applies to the standard set; recovery trials take the
+                // exact one (a nose-lowering pull below |cos θ_m| is flyable).
+                if d.class == TrialClass::Standard
+                    && chosen.kind == TrialKind::Turn
+                    && chosen.load_factor < path.path_rad.cos().abs() - 1e-12
+                {
+                    below += 1;
+                }
+                planes.insert(chosen.increments);
+                commands[i] = d.command(commands[i].throttle, serial);
+            }
+        }
+        tactics_s += clock.elapsed().as_secs_f64();
+        let clock = std::time::Instant::now();
+        for i in 0..2 {
+            states[i] = dynamics::step(aircraft, &snap[i], &commands[i], &dyn_settings, dt_s)?;
+            let r = &states[i].readout;
+            excess = excess.max(r.load_factor - r.load_factor_max);
+        }
+        dynamics_s += clock.elapsed().as_secs_f64();
+        // THRTL last in the cycle, on the new states.
+        let kin = [Kinematics::of(&states[0]), Kinematics::of(&states[1])];
+        for i in 0..2 {
+            let g = relative_geometry(&kin[i], &kin[1 - i], None);
+            let path = PathAngles::of_velocity(&states[i].velocity_m_s, 0.0);
+            commands[i].throttle = throttle(
+                &g,
+                path.path_rad,
+                commands[i].throttle,
+                config.throttle_latch,
+            );
+        }
+    }
+    Ok(Outcome {
+        times,
+        min_range_m,
+        decisions,
+        final_states: states,
+        selected_turns_below_cos_theta: below,
+        load_factor_excess: excess,
+        distinct_planes: planes.len(),
+        tactics_s,
+        dynamics_s,
+    })
+}
+
+fn generic_fighter() -> AmlFighter {
+    skyward_aircraft::catalog::load_aml_fighter("generic-fighter").unwrap()
+}
+
+#[test]
+fn a_60_s_engagement_on_the_generic_fighter_decides_and_turns() {
+    let a = generic_fighter();
+    let o = fly(&a, 11, 60.0, 0.0625, Pipeline::ThreeCycle).unwrap();
+    // Two aircraft deciding every 0.8–1.2 s for 60 s.
+    assert!((2 * 50..=2 * 76).contains(&o.decisions), "{}", o.decisions);
+    assert_eq!(o.selected_turns_below_cos_theta, 0);
+    assert!(o.load_factor_excess <= 1e-9, "{}", o.load_factor_excess);
+    assert!(
+        o.distinct_planes >= 3,
+        "the chosen planes change with the geometry"
+    );
+    for s in &o.final_states {
+        assert!(s
+            .position_m
+            .iter()
+            .chain(s.velocity_m_s.iter())
+            .all(|x| x.is_finite()));
+    }
+    assert!(
+        o.min_range_m < ft(10_000.0),
+        "they close: {} ft",
+        o.min_range_m / ft(1.0)
+    );
+    let total: f64 = o.times.iter().map(|t| t.offensive_s).sum();
+    assert!(total > 0.0, "somebody gets offensive");
+}
+
+#[test]
+fn same_seed_same_engagement() {
+    let a = generic_fighter();
+    let x = fly(&a, 5, 30.0, 0.0625, Pipeline::ThreeCycle).unwrap();
+    let y = fly(&a, 5, 30.0, 0.0625, Pipeline::ThreeCycle).unwrap();
+    assert_eq!(x.final_states, y.final_states);
+    assert_eq!(x.times, y.times);
+}
+
+#[test]
+fn regress_lowspeed_climb_recovers_instead_of_leaving_the_tables() {
+    // Before the "recover" low-speed set, 26 of 40 seeds of this start climbed straight at
+    // ~60° until Mach 0.2 (the edge of the data): the spec's set offers straight flight,
+    // which the cell values preferred, and the printed feasibility test dropped the
+    // nose-lowering pull once n_max < |cos θ_m|.
+    let a = generic_fighter();
+    for seed in 0..8 {
+        let o = fly(&a, seed, 120.0, 0.0625, Pipeline::ThreeCycle).unwrap();
+        assert_eq!(o.selected_turns_below_cos_theta, 0);
+        assert!(o.load_factor_excess <= 1e-9);
+    }
+}
+
+/// Run with `--ignored --nocapture` for the cost of a 120-s engagement (issue 11 item 7 target:
+/// ≤ 5 ms at 1/16-s steps with decisions every second, dynamics included).
+#[test]
+#[ignore]
+fn timing_120_s_engagement() {
+    let a = generic_fighter();
+    let n = 40u32;
+    let mut failed = Vec::new();
+    let (mut tac, mut dynm) = (0.0, 0.0);
+    let t0 = std::time::Instant::now();
+    for seed in 0..n {
+        match std::hint::black_box(fly(
+            &a,
+            u64::from(seed),
+            120.0,
+            0.0625,
+            Pipeline::ThreeCycle,
+        )) {
+            Ok(o) => {
+                tac += o.tactics_s;
+                dynm += o.dynamics_s;
+            }
+            Err(e) => failed.push((seed, e)),
+        }
+    }
+    let per = t0.elapsed().as_secs_f64() / f64::from(n);
+    println!(
+        "120-s engagement, dt 1/16 s, decisions ~1 s: {:.3} ms (tactics {:.3} ms, dynamics {:.3} ms)",
+        per * 1e3,
+        tac / f64::from(n) * 1e3,
+        dynm / f64::from(n) * 1e3
+    );
+    for (seed, e) in &failed {
+        println!("seed {seed}: {e}");
+    }
+}
