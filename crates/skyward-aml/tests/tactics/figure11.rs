@@ -87,6 +87,14 @@ fn val_seed002_fig11_speeds() {
         // Item 5: INDICATED AIR SPEED is the equivalent airspeed V·√σ.
         let eas_kt =
             m_s_to_kt(v * (a.density_kg_m3 / skyward_atmos::us1976::density_sl_std_kg_m3()).sqrt());
+        println!(
+            "Figure 11: TAS {:.3} ({}) kt, Mach {:.4} ({}), EAS {eas_kt:.2} (IAS {}) kt",
+            m_s_to_kt(v),
+            p.tas_kt,
+            v / a.speed_of_sound_m_s,
+            p.mach,
+            p.ias_kt
+        );
         assert!((eas_kt - p.ias_kt).abs() < 0.2, "{eas_kt} vs {}", p.ias_kt);
     }
 }
@@ -98,6 +106,7 @@ fn val_seed002_fig11_energy_and_energy_rate() {
     let mut weights_lb = Vec::new();
     for p in [&ATTACKER, &TARGET] {
         let e_kft = specific_energy_m(ft(p.alt_ft), ft(p.velocity)) / M_PER_FT / 1000.0;
+        println!("Figure 11: E {e_kft:.4} ({}) kft", p.energy_kft);
         assert!((e_kft - p.energy_kft).abs() < 0.005, "{e_kft}");
         // Item 7: P_s = V(T − D)/W: the printed rates give one weight for both aircraft.
         let w_lb = ft(p.velocity) * (p.thrust_lb - p.drag_lb) / ft(p.energy_rate);
@@ -114,6 +123,7 @@ fn val_seed002_fig11_energy_and_energy_rate() {
             ps / M_PER_FT
         );
     }
+    println!("Figure 11: weight from P_s {weights_lb:.1?} lb");
     assert!((weights_lb[0] - 40_872.0).abs() < 1.0, "{weights_lb:?}");
     assert!((weights_lb[1] - 40_874.0).abs() < 1.0, "{weights_lb:?}");
 }
@@ -126,6 +136,7 @@ fn val_seed002_fig11_load_factor_and_lift_coefficient() {
         let qbar = 0.5 * a.density_kg_m3 * ft(p.velocity).powi(2);
         // Item 10: C SUB L = n_cmd·W/(q̄ S) with S = 530 ft² (both aircraft).
         let cl = lift_coefficient(p.load_factor, w_n, qbar, TestJet::WING_AREA_M2);
+        println!("Figure 11: C_L = nW/(qS) {cl:.4} ({})", p.cl);
         assert!((cl - p.cl).abs() < 0.006, "{cl}");
     }
     // Items 8–9 (target, maneuver mode): n = L/W = 3.806 and C_L = L/(q̄S) = 1.090.

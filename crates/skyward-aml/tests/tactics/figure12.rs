@@ -38,6 +38,13 @@ fn sample_geometry() -> RelativeGeometry {
 #[test]
 fn val_seed002_fig12_range_range_rate_and_deviation_angles() {
     let g = sample_geometry();
+    println!(
+        "Figure 12: R {:.2} (2167.9) ft, Rdot {:.2} (189.2) ft/s, dev {:.3} (167.29) / {:.3} (15.27) deg",
+        g.range_m / ft(1.0),
+        g.range_rate_m_s / ft(1.0),
+        g.first.deviation_rad.to_degrees(),
+        g.second.deviation_rad.to_degrees()
+    );
     // Item 14: RANGE 2167.9 ft, RANGE RATE 189.2 ft/s (opening).
     assert!(
         (g.range_m / ft(1.0) - 2167.89).abs() < 0.05,
@@ -57,6 +64,13 @@ fn val_seed002_fig12_range_range_rate_and_deviation_angles() {
 #[test]
 fn val_seed002_fig12_los_azimuth_elevation_and_angle_off() {
     let g = sample_geometry();
+    println!(
+        "Figure 12 target: AZ {:.3} (-5.41) EL {:.3} (-4.34) LOS {:.3} (6.93); attacker AO {:.3} (173.07) deg",
+        g.second.azimuth_rad.to_degrees(),
+        g.second.elevation_rad.to_degrees(),
+        g.second.los_rad.to_degrees(),
+        g.first.angle_off_rad.to_degrees()
+    );
     // Item 18: the target's AZ/EL/LOS from its printed Euler angles: −5.41°, −4.34°, 6.93°.
     assert!((g.second.azimuth_rad.to_degrees() + 5.41).abs() < 0.02);
     assert!((g.second.elevation_rad.to_degrees() + 4.34).abs() < 0.02);

@@ -55,6 +55,7 @@ fn val_seed002_fig13_plane_normals_from_heading_path_angle_and_rotation() {
     for (_, _, _, rho, an, _) in ROWS {
         let n = plane_normal(&path, deg(rho));
         let err = (n - Vector3::from(an)).amax();
+        println!("Figure 13 ρ = {rho:7.3}: normal {n:.4?} printed {an:?}, max error {err:.5}");
         assert!(err < 0.0007, "ρ = {rho}: {n:?} vs {an:?}");
         // Item 1: unit vectors (printed to ±0.001).
         let printed = Vector3::from(an);
