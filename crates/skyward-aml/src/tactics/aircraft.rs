@@ -36,29 +36,23 @@ pub struct AircraftLimits {
     pub mach_min: f64,
 }
 
-/// Thrust and drag at a load factor (spec §5.2 step 1).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ThrustDrag {
-    /// Total thrust at the throttle, N.
-    pub thrust_n: f64,
-    /// Drag at the load factor's C_L (clamped to C_Lmax), N (speed-brake drag at idle included).
-    pub drag_n: f64,
-}
-
 /// The aircraft data the tactical logic reads.
 pub trait TacticalAircraft {
     /// Error of the table look-ups (e.g. a condition outside the data).
     type Error;
     /// Limits at `condition`.
     fn limits(&self, condition: &FlightCondition) -> Result<AircraftLimits, Self::Error>;
-    /// Thrust at `throttle` and drag at load factor `load_factor` (negative for inverted
-    /// flight: drag at |C_L|).
-    fn thrust_and_drag(
+    /// Total thrust at `throttle`, N (spec §5.2 step 1: the current throttle).
+    fn thrust_n(&self, condition: &FlightCondition, throttle: Throttle)
+        -> Result<f64, Self::Error>;
+    /// Drag at load factor `load_factor` (C_L = n W/(q̄S) clamped to C_Lmax; negative for
+    /// inverted flight: drag at |C_L|), speed-brake drag at idle included, N.
+    fn drag_n(
         &self,
         condition: &FlightCondition,
         load_factor: f64,
         throttle: Throttle,
-    ) -> Result<ThrustDrag, Self::Error>;
+    ) -> Result<f64, Self::Error>;
     /// The three FIRCON envelopes.
     fn weapons(&self) -> &[Weapon; WEAPON_COUNT];
 }
@@ -78,23 +72,26 @@ impl TacticalAircraft for AmlFighter {
         })
     }
 
-    fn thrust_and_drag(
+    fn thrust_n(&self, c: &FlightCondition, throttle: Throttle) -> Result<f64, AmlError> {
+        Ok(AmlFighter::thrust_n(self, throttle, c.mach, c.altitude_m)?)
+    }
+
+    fn drag_n(
         &self,
         c: &FlightCondition,
         load_factor: f64,
         throttle: Throttle,
-    ) -> Result<ThrustDrag, AmlError> {
+    ) -> Result<f64, AmlError> {
         let qs = c.qbar_pa * self.wing_area_m2;
         let brake = if throttle == Throttle::Idle {
             self.speed_brake_fraction(c.mach, c.altitude_m)
         } else {
             0.0
         };
-        let aero = self.aero(load_factor * c.weight_n / qs, c.mach, c.altitude_m, brake)?;
-        Ok(ThrustDrag {
-            thrust_n: self.thrust_n(throttle, c.mach, c.altitude_m)?,
-            drag_n: aero.cd * qs,
-        })
+        Ok(self
+            .aero(load_factor * c.weight_n / qs, c.mach, c.altitude_m, brake)?
+            .cd
+            * qs)
     }
 
     fn weapons(&self) -> &[Weapon; WEAPON_COUNT] {

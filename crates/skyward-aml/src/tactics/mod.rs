@@ -39,7 +39,7 @@ pub mod thrtl;
 pub mod trynxt;
 pub mod view;
 
-pub use aircraft::{AircraftLimits, FlightCondition, TacticalAircraft, ThrustDrag};
+pub use aircraft::{AircraftLimits, FlightCondition, TacticalAircraft};
 pub use react::{
     current_situation, decide, select, Decision, DecisionDraws, OpponentState, OwnState, Pipeline,
     Tactician, TrialOutcome,

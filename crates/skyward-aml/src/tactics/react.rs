@@ -249,12 +249,20 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
     let e_opp = specific_energy_m(opponent.condition.altitude_m, opponent.condition.tas_m_s);
     let r = c.randomized;
 
+    // Thrust is the same for every trial; trials at the same load factor (n_max) share a drag.
+    let thrust_n = aircraft.thrust_n(&own.condition, own.throttle)?;
+    let mut last_drag = (f64::NAN, 0.0);
     let mut eval = |trial: &Trial| -> Result<TrialOutcome, A::Error> {
-        let td = aircraft.thrust_and_drag(&own.condition, trial.load_factor, own.throttle)?;
+        if trial.load_factor.to_bits() != last_drag.0.to_bits() {
+            last_drag = (
+                trial.load_factor,
+                aircraft.drag_n(&own.condition, trial.load_factor, own.throttle)?,
+            );
+        }
         let ps = specific_excess_power_m_s(
             own.condition.tas_m_s,
-            td.thrust_n,
-            td.drag_n,
+            thrust_n,
+            last_drag.1,
             own.condition.weight_n,
         );
         let predicted = match trial.kind {

@@ -3,7 +3,7 @@
 
 use skyward_aml::tactics::fircon::{placeholder_envelopes, Weapon, WEAPON_COUNT};
 use skyward_aml::tactics::thrtl::Throttle;
-use skyward_aml::tactics::{AircraftLimits, FlightCondition, TacticalAircraft, ThrustDrag};
+use skyward_aml::tactics::{AircraftLimits, FlightCondition, TacticalAircraft};
 use skyward_core::units::{lbf_to_n, M2_PER_FT2};
 
 /// Feet to metres.
@@ -57,23 +57,18 @@ impl TacticalAircraft for TestJet {
         })
     }
 
-    fn thrust_and_drag(
-        &self,
-        c: &FlightCondition,
-        n: f64,
-        throttle: Throttle,
-    ) -> Result<ThrustDrag, Self::Error> {
-        let qs = c.qbar_pa * Self::WING_AREA_M2;
-        let cl = (n.abs() * c.weight_n / qs).min(Self::CL_MAX);
-        let thrust_lbf = match throttle {
+    fn thrust_n(&self, _c: &FlightCondition, throttle: Throttle) -> Result<f64, Self::Error> {
+        Ok(lbf_to_n(match throttle {
             Throttle::Idle => -600.0,
             Throttle::Military => 20_000.0,
             Throttle::Afterburner => 32_000.0,
-        };
-        Ok(ThrustDrag {
-            thrust_n: lbf_to_n(thrust_lbf),
-            drag_n: (0.02 + 0.12 * cl * cl) * qs,
-        })
+        }))
+    }
+
+    fn drag_n(&self, c: &FlightCondition, n: f64, _throttle: Throttle) -> Result<f64, Self::Error> {
+        let qs = c.qbar_pa * Self::WING_AREA_M2;
+        let cl = (n.abs() * c.weight_n / qs).min(Self::CL_MAX);
+        Ok((0.02 + 0.12 * cl * cl) * qs)
     }
 
     fn weapons(&self) -> &[Weapon; WEAPON_COUNT] {

@@ -216,13 +216,9 @@ fn val_seed002_fig13_ps_equal_for_equal_g_and_falling_with_g() {
         weight_n: skyward_core::units::lbf_to_n(40_873.0),
     };
     let ps = |n: f64| {
-        let td = jet.thrust_and_drag(&c, n, Throttle::Afterburner).unwrap();
-        skyward_aml::tactics::energy::specific_excess_power_m_s(
-            v,
-            td.thrust_n,
-            td.drag_n,
-            c.weight_n,
-        )
+        let thrust = jet.thrust_n(&c, Throttle::Afterburner).unwrap();
+        let drag = jet.drag_n(&c, n, Throttle::Afterburner).unwrap();
+        skyward_aml::tactics::energy::specific_excess_power_m_s(v, thrust, drag, c.weight_n)
     };
     let by_row: Vec<f64> = ROWS.iter().map(|r| ps(r.2)).collect();
     assert_eq!(by_row[1], by_row[2]);
