@@ -12,7 +12,8 @@ use skyward_aml::dynamics::{self, DynamicsSettings};
 use skyward_aml::geometry::{relative_geometry, Kinematics, PathAngles};
 use skyward_aml::state::{FighterState, InitialConditions};
 use skyward_aml::tactics::meintl::EngagementTimes;
-use skyward_aml::tactics::settings::TacticsSettings;
+use skyward_aml::tactics::radify::RadifySet;
+use skyward_aml::tactics::settings::{TacticsConfig, TacticsSettings};
 use skyward_aml::tactics::thrtl::throttle;
 use skyward_aml::tactics::trynxt::{TrialClass, TrialKind};
 use skyward_aml::tactics::{OpponentState, OwnState, Pipeline, TacticalAircraft, Tactician};
@@ -59,7 +60,8 @@ fn initial(
     }
 }
 
-/// Fly `t_end_s` at `dt_s` with both aircraft `aircraft`, seeds `seed` / `seed + 1`.
+/// Fly `t_end_s` at `dt_s` with both aircraft `aircraft`, seeds `seed` / `seed + 1`, from the
+/// standard start of these tests.
 pub fn fly(
     aircraft: &AmlFighter,
     seed: u64,
@@ -67,25 +69,45 @@ pub fn fly(
     dt_s: f64,
     pipeline: Pipeline,
 ) -> Result<Outcome, AmlError> {
-    let settings = TacticsSettings::default();
-    let config = settings.to_si();
+    let start = [
+        initial(0.0, 0.0, 25_000.0, 800.0, 0.0, 40_870.0),
+        initial(9_000.0, 4_000.0, 25_500.0, 750.0, 200.0, 40_870.0),
+    ];
+    fly_from(
+        aircraft,
+        &start,
+        [seed, seed + 1],
+        TacticsSettings::default().to_si(),
+        t_end_s,
+        dt_s,
+        pipeline,
+    )
+}
+
+/// Fly from `start` with per-aircraft RNG seeds and one tactics configuration.
+pub fn fly_from(
+    aircraft: &AmlFighter,
+    start: &[InitialConditions; 2],
+    seeds: [u64; 2],
+    config: TacticsConfig,
+    t_end_s: f64,
+    dt_s: f64,
+    pipeline: Pipeline,
+) -> Result<Outcome, AmlError> {
     let dyn_settings = DynamicsSettings::default();
     let atmosphere = &dyn_settings.atmosphere;
-    let mut states = [
-        FighterState::new(&initial(0.0, 0.0, 25_000.0, 800.0, 0.0, 40_870.0)),
-        FighterState::new(&initial(9_000.0, 4_000.0, 25_500.0, 750.0, 200.0, 40_870.0)),
-    ];
+    let mut states = [FighterState::new(&start[0]), FighterState::new(&start[1])];
     let mut commands = [states[0].command, states[1].command];
     let mut tacticians = [
         Tactician::new(config, pipeline, dt_s, 0.0),
         Tactician::new(config, pipeline, dt_s, 0.0),
     ];
     let mut rngs = [
-        ChaCha8Rng::seed_from_u64(seed),
-        ChaCha8Rng::seed_from_u64(seed + 1),
+        ChaCha8Rng::seed_from_u64(seeds[0]),
+        ChaCha8Rng::seed_from_u64(seeds[1]),
     ];
     let mut times = [EngagementTimes::default(); 2];
-    let mut serial = 0u64;
+    let mut serials = [0u64; 2];
     let mut decisions = 0;
     let mut min_range_m = f64::INFINITY;
     let mut below = 0;
@@ -111,7 +133,7 @@ pub fn fly(
             let opp = OpponentState::of(&snap[1 - i], aircraft, atmosphere)?;
             if let Some(d) = tacticians[i].step(t, &own, &opp, aircraft, &mut rngs[i])? {
                 decisions += 1;
-                serial += 1;
+                serials[i] += 1;
                 let chosen = d.chosen().trial;
                 let path = PathAngles::of_velocity(&snap[i].velocity_m_s, 0.0);
                 // The printed test applies to the standard set; recovery trials take the
@@ -123,7 +145,7 @@ pub fn fly(
                     below += 1;
                 }
                 planes.insert(chosen.increments);
-                commands[i] = d.command(commands[i].throttle, serial);
+                commands[i] = d.command(commands[i].throttle, serials[i]);
             }
         }
         tactics_s += clock.elapsed().as_secs_f64();
@@ -190,6 +212,42 @@ fn a_60_s_engagement_on_the_generic_fighter_decides_and_turns() {
     );
     let total: f64 = o.times.iter().map(|t| t.offensive_s).sum();
     assert!(total > 0.0, "somebody gets offensive");
+}
+
+#[test]
+fn swapping_the_aircraft_swaps_the_engagement() {
+    // Spec §9.3 mirror symmetry: the same data, randomisation off, initial conditions swapped
+    // → trajectories swapped (both decide from the same snapshot, so exactly).
+    let a = generic_fighter();
+    let config = TacticsConfig {
+        randomized: RadifySet::NONE,
+        ..TacticsConfig::default()
+    };
+    let p = initial(0.0, 0.0, 25_000.0, 800.0, 0.0, 40_870.0);
+    let q = initial(9_000.0, 4_000.0, 25_500.0, 750.0, 200.0, 40_870.0);
+    let x = fly_from(
+        &a,
+        &[p, q],
+        [1, 2],
+        config,
+        60.0,
+        0.0625,
+        Pipeline::ThreeCycle,
+    )
+    .unwrap();
+    let y = fly_from(
+        &a,
+        &[q, p],
+        [3, 4],
+        config,
+        60.0,
+        0.0625,
+        Pipeline::ThreeCycle,
+    )
+    .unwrap();
+    assert_eq!(x.final_states[0], y.final_states[1]);
+    assert_eq!(x.final_states[1], y.final_states[0]);
+    assert_eq!(x.times[0], y.times[1]);
 }
 
 #[test]
