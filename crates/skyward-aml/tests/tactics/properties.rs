@@ -322,3 +322,55 @@ fn three_cycle_pipeline_installs_two_cycles_after_immediate() {
     assert_eq!(d_slow.t_s, 0.0);
     assert!(slow.next_decision_s() >= 0.8 && slow.next_decision_s() <= 1.2);
 }
+
+#[test]
+fn radify_draws_come_in_the_documented_order_and_number() {
+    // Spec §4.15 proposal: per decision DTPR, TIMEP, GLEVL, then per trial range, range rate,
+    // deviation angle, its rate, energy difference: 3 + 5·NTRYT draws of one f64 (two 32-bit
+    // words of the ChaCha stream each); with randomisation off, none.
+    let jet = TestJet::default();
+    let own = Body {
+        p: Vector3::new(0.0, 0.0, -ft(15_000.0)),
+        v: Vector3::new(ft(700.0), ft(100.0), 0.0),
+        present: PresentManeuver::StraightUpright,
+        load_factor: 1.0,
+    };
+    let opp = Body {
+        p: Vector3::new(ft(8_000.0), ft(3_000.0), -ft(16_000.0)),
+        v: Vector3::new(ft(-200.0), ft(600.0), 0.0),
+        present: PresentManeuver::StraightUpright,
+        load_factor: 1.0,
+    };
+    let lim = jet.limits(&opp.condition()).unwrap();
+    for (config, per_trial) in [
+        (TacticsConfig::default(), 5),
+        (
+            TacticsConfig {
+                randomized: RadifySet::NONE,
+                ..TacticsConfig::default()
+            },
+            0,
+        ),
+    ] {
+        let mut t = Tactician::new(config, Pipeline::Immediate, 0.0625, 0.0);
+        let mut rng = ChaCha8Rng::seed_from_u64(9);
+        let d = t
+            .step(
+                0.0,
+                &own_state(&own),
+                &opponent_state(&opp, lim, &jet),
+                &jet,
+                &mut rng,
+            )
+            .unwrap()
+            .unwrap();
+        let per_decision = if per_trial == 0 { 0 } else { 3 };
+        let draws = per_decision + per_trial * d.outcomes().len() as u128;
+        assert_eq!(
+            rng.get_word_pos(),
+            2 * draws,
+            "{} trials",
+            d.outcomes().len()
+        );
+    }
+}
