@@ -2,6 +2,7 @@
 //! a trial load factor, and its weapon envelopes. Implemented for the AML fighter form; any
 //! other model (another simulator, a learning agent's surrogate) can implement it too.
 
+use super::energy::lift_coefficient;
 use super::fircon::{Weapon, WEAPON_COUNT};
 use super::thrtl::Throttle;
 use crate::error::AmlError;
@@ -88,10 +89,8 @@ impl TacticalAircraft for AmlFighter {
         } else {
             0.0
         };
-        Ok(self
-            .aero(load_factor * c.weight_n / qs, c.mach, c.altitude_m, brake)?
-            .cd
-            * qs)
+        let cl = lift_coefficient(load_factor, c.weight_n, c.qbar_pa, self.wing_area_m2);
+        Ok(self.aero(cl, c.mach, c.altitude_m, brake)?.cd * qs)
     }
 
     fn weapons(&self) -> &[Weapon; WEAPON_COUNT] {

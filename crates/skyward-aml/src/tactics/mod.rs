@@ -25,6 +25,50 @@
 //! | [`energy`] | specific energy, P_s, C_L | §8.1 |
 //! | [`view`] | the tactics' view of an engagement state | §3.1 |
 
+//!
+//! Driving the logic from another simulator: one [`Tactician`] per aircraft, stepped every
+//! integration cycle from the same snapshot of both states; its [`Decision`] carries the
+//! command to fly, the Figure 13 trial table and each trial's 15 answers.
+//!
+//! ```
+//! use nalgebra::Vector3;
+//! use rand::SeedableRng;
+//! use skyward_aml::command::{ManeuverCommand, ManeuverKind};
+//! use skyward_aml::dynamics::{DynamicsSettings, G_SEED002_M_S2};
+//! use skyward_aml::geometry::Kinematics;
+//! use skyward_aml::state::{FighterState, InitialConditions};
+//! use skyward_aml::tactics::{OpponentState, OwnState, Pipeline, Tactician, TacticsConfig};
+//!
+//! let aircraft = skyward_aircraft::catalog::load_aml_fighter("generic-fighter")?;
+//! let atmosphere = DynamicsSettings::default().atmosphere;
+//! let start = |x_m: f64, heading_rad: f64| {
+//!     FighterState::new(&InitialConditions {
+//!         position_m: Vector3::new(x_m, 0.0, -7000.0),
+//!         speed_m_s: 240.0,
+//!         heading_rad,
+//!         pitch_rad: 0.0,
+//!         bank_rad: 0.0,
+//!         mass_kg: 18_500.0,
+//!         gravity_m_s2: G_SEED002_M_S2,
+//!         blackout_model: false,
+//!         command: ManeuverCommand::default(),
+//!     })
+//! };
+//! // Head-on, 6 km apart.
+//! let (me, him) = (start(0.0, 0.0), start(6000.0, std::f64::consts::PI));
+//! let mut tactician = Tactician::new(TacticsConfig::default(), Pipeline::Immediate, 0.0625, 0.0);
+//! let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+//! tactician.observe(0.0, &Kinematics::of(&him));
+//! let own = OwnState::of(&me, &atmosphere)?;
+//! let opponent = OpponentState::of(&him, &aircraft, &atmosphere)?;
+//! let decision = tactician.step(0.0, &own, &opponent, &aircraft, &mut rng)?.expect("decides at t = 0");
+//! assert!(decision.outcomes().len() >= 4);
+//! let command = decision.command(me.throttle, 1);
+//! assert!(matches!(command.kind, ManeuverKind::Turn | ManeuverKind::StraightUpright));
+//! assert!((0.0..=1.0).contains(&command.load_factor_ratio));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
 pub mod aircraft;
 pub mod energy;
 pub mod extrt;
