@@ -17,7 +17,8 @@ use super::settings::TacticsConfig;
 use super::statet::{evaluate, CellState, QuestionInputs, SideParams, SideView};
 use super::thrtl::Throttle;
 use super::trynxt::{
-    set_up_trials, BlackoutCheck, Trial, TrialClass, TrialInputs, TrialKind, MAX_TRIALS,
+    dive_recovery_set, pullout_altitude_loss_m, set_up_trials, BlackoutCheck, Trial, TrialClass,
+    TrialInputs, TrialKind, MAX_TRIALS,
 };
 pub use super::view::{OpponentState, OwnState};
 use crate::command::{ManeuverCommand, SpeedBrake};
@@ -68,6 +69,10 @@ pub struct TrialOutcome {
     pub range_rate_m_s: f64,
     /// STATET's answers, cell number and value.
     pub cell: CellState,
+    /// With the pull-out check on: the predicted state is diving where a pull-out at n_max
+    /// (after the delay) would bottom out below the margin; such a trial is not selected
+    /// while another is left.
+    pub ground_risk: bool,
 }
 
 /// A decision: the trial table, the choice and what led to it.
@@ -282,6 +287,7 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
                 tp,
             ),
         };
+        let ground_risk = pullout_short(&predicted, limits.n_max, c);
         let geometry = relative_geometry(&predicted, ext, Some(&previous));
         let mut x = QuestionInputs::from_geometry(&geometry, &own_params, &opp_params, 0.0, tp);
         x.range_m = r.scale(RadifyCode::Rang, geometry.range_m, 0.9, 1.1, rng);
@@ -305,16 +311,35 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
             range_m: x.range_m,
             range_rate_m_s: x.range_rate_m_s,
             cell: evaluate(&x, &c.questions, &c.weights),
+            ground_risk,
         })
     };
     // TRYNXT always returns at least one trial (a straight one when nothing else is feasible).
-    let trials = set.trials();
-    let len = trials.len();
-    let mut outcomes = [eval(&trials[0])?; MAX_TRIALS];
-    for (slot, trial) in outcomes[1..len].iter_mut().zip(&trials[1..]) {
+    let mut set = set;
+    let mut outcomes = [eval(&set.trials()[0])?; MAX_TRIALS];
+    let mut len = set.trials().len();
+    for (slot, trial) in outcomes[1..len].iter_mut().zip(&set.trials()[1..]) {
         *slot = eval(trial)?;
     }
-    let selected = select(outcomes[..len].iter().map(|o| o.cell.value), set.priority);
+    // Pull-out check on the predicted states (Skyward's addition): when every standard trial
+    // ends where a pull-out could not bottom out above the margin, fly the dive recovery now.
+    if set.class == TrialClass::Standard && outcomes[..len].iter().all(|o| o.ground_risk) {
+        set = dive_recovery_set(&path, limits.n_max, set.rho_s_rad);
+        outcomes[0] = eval(&set.trials()[0])?;
+        len = 1;
+    }
+    // Trials with a ground risk are chosen only when nothing else is left.
+    let any_safe = outcomes[..len].iter().any(|o| !o.ground_risk);
+    let selected = select(
+        outcomes[..len].iter().map(|o| {
+            if o.ground_risk && any_safe {
+                f64::NEG_INFINITY
+            } else {
+                o.cell.value
+            }
+        }),
+        set.priority,
+    );
     Ok(Decision {
         t_s,
         draws: *draws,
@@ -327,6 +352,19 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
         outcomes,
         len,
         selected,
+    })
+}
+
+/// The pull-out check of a (predicted) state: diving, and a pull-out at `n_max` after the
+/// configured delay would bottom out below the margin (`[*.recovery] pullout_*`).
+fn pullout_short(k: &Kinematics, n_max: f64, c: &TacticsConfig) -> bool {
+    c.recovery.pullout.is_some_and(|(delay_s, margin_m)| {
+        let path = PathAngles::of_velocity(&k.velocity_ned_m_s, 0.0);
+        let dive = -path.path_rad;
+        dive > 0.0
+            && -k.position_ned_m.z
+                - pullout_altitude_loss_m(k.velocity_ned_m_s.norm(), dive, n_max, delay_s)
+                < margin_m
     })
 }
 

@@ -262,6 +262,13 @@ pub struct RecoveryTable {
     pub dive_recovery_ceiling_ft: f64,
     /// `"recover"` (default) or `"spec"` low-speed recovery set.
     pub lowspeed_set: LowSpeedSet,
+    /// Also start the dive recovery when a pull-out at n_max begun after `pullout_delay_s`
+    /// would bottom out below `pullout_margin_ft` (Skyward's addition; `false` = RECANG only).
+    pub pullout_check: bool,
+    /// Delay before the pull-out bites (pipeline and roll to the pull-up plane), s.
+    pub pullout_delay_s: f64,
+    /// Lowest acceptable bottom of the pull-out, ft above the ground.
+    pub pullout_margin_ft: f64,
 }
 
 impl Default for RecoveryTable {
@@ -272,6 +279,9 @@ impl Default for RecoveryTable {
             min_altitude_ft: 0.0,
             dive_recovery_ceiling_ft: 45_000.0,
             lowspeed_set: LowSpeedSet::Recover,
+            pullout_check: true,
+            pullout_delay_s: 2.0,
+            pullout_margin_ft: 1000.0,
         }
     }
 }
@@ -355,6 +365,8 @@ impl Validate for RecoveryTable {
         check!(r, within, self.lowspeed_nmax_g, &LOAD_FACTOR_G);
         check!(r, within, self.min_altitude_ft, &ALTITUDE_FT);
         check!(r, within, self.dive_recovery_ceiling_ft, &ALTITUDE_FT);
+        check!(r, within, self.pullout_delay_s, &Range::new(0.0, 30.0, "s"));
+        check!(r, within, self.pullout_margin_ft, &ALTITUDE_FT);
     }
 }
 
@@ -422,6 +434,8 @@ pub struct RecoveryConfig {
     pub dive_recovery_ceiling_m: f64,
     /// Low-speed recovery set.
     pub lowspeed_set: LowSpeedSet,
+    /// Pull-out check on, with its delay (s) and margin (m).
+    pub pullout: Option<(f64, f64)>,
 }
 
 /// One aircraft's tactics in SI, built once from [`TacticsSettings`] (spec §5, §6).
@@ -491,6 +505,9 @@ impl TacticsSettings {
                 min_altitude_m: r.min_altitude_ft * M_PER_FT,
                 dive_recovery_ceiling_m: r.dive_recovery_ceiling_ft * M_PER_FT,
                 lowspeed_set: r.lowspeed_set,
+                pullout: r
+                    .pullout_check
+                    .then_some((r.pullout_delay_s, r.pullout_margin_ft * M_PER_FT)),
             },
         }
     }

@@ -228,6 +228,25 @@ pub fn intercept_load(
     }
 }
 
+/// The dive-recovery set: one turn in the pull-up plane ρ = 0 at n_max (spec §5.4).
+pub fn dive_recovery_set(path: &PathAngles, n_max: f64, rho_s_rad: f64) -> TrialSet {
+    let mut set = TrialSet::new(TrialClass::DiveRecovery, rho_s_rad);
+    set.push_unique(Trial::turn(path, 0.0, 0, n_max));
+    set
+}
+
+/// Altitude lost by a pull-out from the dive angle `dive_rad` at speed `speed_m_s` begun after
+/// `delay_s`, m: `V sin γ · delay + R (1 − cos γ)` with the pull-out radius `R = V²/(g (n − 1))`
+/// at `n = n_max` (constant speed, wings level in the pull-up plane; infinite for n ≤ 1).
+/// Skyward's check beside RECANG (README "AML tactics settings").
+pub fn pullout_altitude_loss_m(speed_m_s: f64, dive_rad: f64, n_max: f64, delay_s: f64) -> f64 {
+    if n_max <= 1.0 {
+        return f64::INFINITY;
+    }
+    let radius = speed_m_s * speed_m_s / (G_SEED002_M_S2 * (n_max - 1.0));
+    speed_m_s * dive_rad.sin() * delay_s + radius * (1.0 - dive_rad.cos())
+}
+
 /// `true` when lift can hold the trial's plane and bend the path toward `−z_m` (spec §4.22).
 pub fn feasible(trial: &Trial, path: &PathAngles, test: FeasibilityTest) -> bool {
     if trial.kind != TrialKind::Turn {
@@ -253,11 +272,13 @@ fn wrap_increments(n: i32, n_half: i32) -> i32 {
 /// TRYNXT: the trial set for this decision (spec §4.22, §5.4).
 ///
 /// 1. Dive recovery (altitude ≤ the RECANG ceiling and dive angle −θ_m ≥ RECANG(M, H), or
-///    descending below `min_altitude`): one turn in the pull-up plane ρ = 0 at n_max.
+///    descending below `min_altitude`, or, with the pull-out check, a pull-out at n_max after
+///    the delay would bottom out below the margin): one turn in the pull-up plane ρ = 0 at
+///    n_max.
 /// 2. Low-speed recovery (n_max < `lowspeed_nmax_g`, or M < F4MMI(H) when enabled): climbing,
-///    a turn in the plane ρ = 180° at `min(n_max, 1.1|cos θ_m| + 0.1)` (with `lowspeed_set =
-///    "spec"` also straight flight), else straight flight. Recovery trials take the exact
-///    feasibility test.
+///    a turn in the plane ρ = 180° at n_max (with `lowspeed_set = "spec"` at
+///    `min(n_max, 1.1|cos θ_m| + 0.1)` and also straight flight), else straight flight.
+///    Recovery trials take the exact feasibility test.
 /// 3. The standard set: T1 present plane at GLEVL·n_max; T2 its discrete plane at n_max; T3 the
 ///    neighbour one increment away from the opponent's plane (or both, `symmetric`); T4
 ///    straight (upright if |φ| ≤ 90°); T5 the opponent's discrete plane at n_max; T6 the
@@ -277,12 +298,17 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
     let dive_table = x.altitude_m <= rec.dive_recovery_ceiling_m
         && x.limits.dive_recovery_rad.is_some_and(|a| dive_angle >= a);
     let floor = rec.min_altitude_m > 0.0 && x.altitude_m < rec.min_altitude_m && dive_angle > 0.0;
+    let pullout = rec.pullout.is_some_and(|(delay_s, margin_m)| {
+        dive_angle > 0.0
+            && x.altitude_m
+                - pullout_altitude_loss_m(x.velocity_ned_m_s.norm(), dive_angle, n_max, delay_s)
+                < margin_m
+    });
     let low_speed = n_max < rec.lowspeed_nmax_g || (rec.use_mach_min && x.mach < x.limits.mach_min);
 
     let mut set;
-    if dive_table || floor {
-        set = TrialSet::new(TrialClass::DiveRecovery, rho_s);
-        set.push_unique(Trial::turn(path, 0.0, 0, n_max));
+    if dive_table || floor || pullout {
+        set = dive_recovery_set(path, n_max, rho_s);
     } else if low_speed {
         set = TrialSet::new(TrialClass::LowSpeedRecovery, rho_s);
         let climbing = path.path_rad > 0.0;
@@ -295,7 +321,11 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
         }
         if climbing {
             let n_half = (core::f64::consts::PI / c.plane_increment_rad).round() as i32;
-            let n = n_max.min(1.1 * ct.abs() + 0.1);
+            let n = if rec.lowspeed_set == LowSpeedSet::Spec {
+                n_max.min(1.1 * ct.abs() + 0.1)
+            } else {
+                n_max
+            };
             set.push_unique(Trial::turn(path, core::f64::consts::PI, n_half, n));
         }
     } else {

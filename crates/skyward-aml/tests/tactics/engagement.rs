@@ -278,34 +278,88 @@ fn regress_lowspeed_climb_recovers_instead_of_leaving_the_tables() {
 #[test]
 #[ignore]
 fn timing_120_s_engagement() {
-    let a = generic_fighter();
-    let n = 40u32;
-    let mut failed = Vec::new();
-    let (mut tac, mut dynm) = (0.0, 0.0);
-    let t0 = std::time::Instant::now();
-    for seed in 0..n {
-        match std::hint::black_box(fly(
-            &a,
-            u64::from(seed),
-            120.0,
-            0.0625,
-            Pipeline::ThreeCycle,
-        )) {
-            Ok(o) => {
-                tac += o.tactics_s;
-                dynm += o.dynamics_s;
+    for name in ["generic-fighter", "f4e"] {
+        let a = skyward_aircraft::catalog::load_aml_fighter(name).unwrap();
+        let n = 40u32;
+        let mut failed = Vec::new();
+        let (mut tac, mut dynm) = (0.0, 0.0);
+        let t0 = std::time::Instant::now();
+        for seed in 0..n {
+            match std::hint::black_box(fly(
+                &a,
+                u64::from(seed),
+                120.0,
+                0.0625,
+                Pipeline::ThreeCycle,
+            )) {
+                Ok(o) => {
+                    tac += o.tactics_s;
+                    dynm += o.dynamics_s;
+                }
+                Err(e) => failed.push((seed, e)),
             }
-            Err(e) => failed.push((seed, e)),
+        }
+        let per = t0.elapsed().as_secs_f64() / f64::from(n);
+        println!(
+            "{name}: 120-s engagement, dt 1/16 s, decisions ~1 s: {:.3} ms wall (tactics {:.3} ms, dynamics {:.3} ms)",
+            per * 1e3,
+            tac / f64::from(n) * 1e3,
+            dynm / f64::from(n) * 1e3
+        );
+        for (seed, e) in &failed {
+            println!("  seed {seed}: {e}");
         }
     }
-    let per = t0.elapsed().as_secs_f64() / f64::from(n);
-    println!(
-        "120-s engagement, dt 1/16 s, decisions ~1 s: {:.3} ms (tactics {:.3} ms, dynamics {:.3} ms)",
-        per * 1e3,
-        tac / f64::from(n) * 1e3,
-        dynm / f64::from(n) * 1e3
-    );
-    for (seed, e) in &failed {
-        println!("seed {seed}: {e}");
+}
+
+/// Random starts (altitude 5–35 kft, range 3–20 kft, any headings and bearing), 120 s each
+/// on both bundled aircraft: every engagement stays inside the data and above the ground.
+/// Before the pull-out check and the n_max nose-lowering pull, 9 of 100 starts on
+/// `generic-fighter` and 5 of 100 on `f4e` stopped (ground impact, or Mach 0.2 after a
+/// vertical climb). `--nocapture` prints any that stop.
+#[test]
+fn regress_random_starts_stay_in_the_envelope_and_above_the_ground() {
+    use rand::Rng;
+    for name in ["generic-fighter", "f4e"] {
+        let a = skyward_aircraft::catalog::load_aml_fighter(name).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(2026);
+        let mut stopped = 0;
+        let n = 40;
+        for k in 0..n {
+            let alt = rng.random_range(5_000.0..35_000.0);
+            let r = rng.random_range(3_000.0..20_000.0);
+            let bearing: f64 = rng.random_range(0.0..360.0f64);
+            let p = initial(
+                0.0,
+                0.0,
+                alt,
+                rng.random_range(500.0..900.0),
+                rng.random_range(0.0..360.0),
+                40_870.0,
+            );
+            let q = initial(
+                r * bearing.to_radians().cos(),
+                r * bearing.to_radians().sin(),
+                alt + rng.random_range(-2_000.0..2_000.0),
+                rng.random_range(500.0..900.0),
+                rng.random_range(0.0..360.0),
+                40_870.0,
+            );
+            let config = TacticsSettings::default().to_si();
+            if let Err(e) = fly_from(
+                &a,
+                &[p, q],
+                [k, k + 1000],
+                config,
+                120.0,
+                0.0625,
+                Pipeline::ThreeCycle,
+            ) {
+                stopped += 1;
+                println!("{name} start {k} (alt {alt:.0} ft, range {r:.0} ft): {e}");
+            }
+        }
+        println!("{name}: {stopped} of {n} random starts stopped");
+        assert_eq!(stopped, 0, "{name}");
     }
 }
