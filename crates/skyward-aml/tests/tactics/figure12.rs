@@ -185,3 +185,113 @@ fn val_seed002_fig12_questions_from_the_printed_geometry() {
         .collect();
     assert_eq!(differ, [6, 8, 11, 12]);
 }
+
+/// An aircraft with the printed Figure 11 limits (n_max, n_sust) and the placeholder weapons.
+struct Printed11 {
+    n_max: f64,
+    n_sust: f64,
+    weapons: [Weapon; WEAPON_COUNT],
+}
+
+impl skyward_aml::tactics::TacticalAircraft for Printed11 {
+    type Error = std::convert::Infallible;
+    fn limits(
+        &self,
+        _c: &skyward_aml::tactics::FlightCondition,
+    ) -> Result<skyward_aml::tactics::AircraftLimits, Self::Error> {
+        Ok(skyward_aml::tactics::AircraftLimits {
+            n_max: self.n_max,
+            n_sustained: self.n_sust,
+            dive_recovery_rad: None,
+            mach_min: 0.2,
+        })
+    }
+    fn thrust_n(
+        &self,
+        _c: &skyward_aml::tactics::FlightCondition,
+        _t: skyward_aml::tactics::thrtl::Throttle,
+    ) -> Result<f64, Self::Error> {
+        Ok(0.0)
+    }
+    fn drag_n(
+        &self,
+        _c: &skyward_aml::tactics::FlightCondition,
+        _n: f64,
+        _t: skyward_aml::tactics::thrtl::Throttle,
+    ) -> Result<f64, Self::Error> {
+        Ok(0.0)
+    }
+    fn weapons(&self) -> &[Weapon; WEAPON_COUNT] {
+        &self.weapons
+    }
+}
+
+#[test]
+fn val_seed002_fig12_target_situation_from_the_printed_states() {
+    // End to end: the printed Figure 11 states → RELGN → the §6 questions → the printed target
+    // column 1…1 0, cell 16383, value 14 (deviation rate −5.00°/s over one 1/16-s step, energy
+    // rate −760.54 ft/s over T_p = 3 s).
+    use skyward_aml::geometry::PreviousDeviation;
+    use skyward_aml::tactics::trynxt::PresentManeuver;
+    use skyward_aml::tactics::{
+        current_situation, FlightCondition, OpponentState, OwnState, TacticsConfig,
+    };
+    let a = kinematics(-4838.9, 4919.7, &ATTACKER, -52.10, 111.84, 128.39);
+    let t = kinematics(-4453.7, 3817.3, &TARGET, -50.65, -63.01, 106.64);
+    let cond = |p: &super::figure11::Printed| FlightCondition {
+        mach: p.mach,
+        altitude_m: ft(p.alt_ft),
+        tas_m_s: ft(p.velocity),
+        qbar_pa: 1.0,
+        weight_n: skyward_core::units::lbf_to_n(40_873.0),
+    };
+    let target_ac = Printed11 {
+        n_max: 4.00,
+        n_sust: 2.49,
+        weapons: placeholder_envelopes(),
+    };
+    let attacker_ac = Printed11 {
+        n_max: 5.46,
+        n_sust: 3.64,
+        weapons: placeholder_envelopes(),
+    };
+    let own = OwnState {
+        kinematics: t,
+        euler: skyward_core::rotation::euler_from_dcm_body_from_ned(&t.dcm_body_from_ned),
+        condition: cond(&TARGET),
+        throttle: skyward_aml::tactics::thrtl::Throttle::Idle,
+        present: PresentManeuver::StraightUpright,
+        blackout_level: None,
+    };
+    let opp = OpponentState {
+        kinematics: a,
+        roll_rad: 0.0,
+        condition: cond(&ATTACKER),
+        limits: skyward_aml::tactics::TacticalAircraft::limits(&attacker_ac, &cond(&ATTACKER))
+            .unwrap(),
+        weapons: &attacker_ac.weapons,
+    };
+    let now = relative_geometry(&t, &a, None);
+    let dt = 0.0625;
+    let previous = PreviousDeviation {
+        first_rad: now.first.deviation_rad - deg(-5.00) * dt,
+        second_rad: now.second.deviation_rad - deg(14.28) * dt,
+        interval_s: dt,
+    };
+    let (g, cell) = current_situation(
+        &own,
+        &opp,
+        Some(&previous),
+        ft(-760.54),
+        3.0,
+        &target_ac,
+        &TacticsConfig::default(),
+    )
+    .unwrap();
+    assert!((g.first.deviation_rate_rad_s.to_degrees() + 5.00).abs() < 1e-9);
+    assert_eq!(
+        cell.answers,
+        answers_from_digits(&[1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0])
+    );
+    assert_eq!((cell.number, cell.value), (16383, 14.0));
+}
