@@ -8,59 +8,25 @@
 //! stateful wrapper a simulator steps: it keeps the opponent history, the next decision time
 //! and the pipeline stage. Nothing here allocates after construction.
 
-use super::aircraft::{AircraftLimits, FlightCondition, TacticalAircraft};
+use super::aircraft::TacticalAircraft;
 use super::energy::{specific_energy_m, specific_excess_power_m_s};
 use super::extrt::{extrapolate, Extrapolated, OpponentHistory};
-use super::fircon::{WeaponEnvelope, WEAPON_COUNT};
 use super::predict::{predict_straight, predict_turn, turn_normal_acceleration_m_s2};
 use super::radify::RadifyCode;
 use super::settings::TacticsConfig;
 use super::statet::{evaluate, CellState, QuestionInputs, SideParams, SideView};
 use super::thrtl::Throttle;
 use super::trynxt::{
-    set_up_trials, BlackoutCheck, PresentManeuver, Trial, TrialClass, TrialInputs, TrialKind,
-    MAX_TRIALS,
+    dive_recovery_set, pullout_altitude_loss_m, set_up_trials, BlackoutCheck, Trial, TrialClass,
+    TrialInputs, TrialKind, MAX_TRIALS,
 };
+pub use super::view::{OpponentState, OwnState};
+use crate::command::{ManeuverCommand, SpeedBrake};
 use crate::geometry::{
     relative_geometry, Kinematics, PathAngles, PreviousDeviation, RelativeGeometry,
 };
-use nalgebra::Vector3;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
-use skyward_core::rotation::EulerAngles;
-
-/// The own aircraft as the tactics see it at a decision.
-#[derive(Debug, Clone, Copy)]
-pub struct OwnState {
-    /// Position, velocity, body attitude.
-    pub kinematics: Kinematics,
-    /// Body Euler angles (roll chooses upright/inverted straight flight; yaw is the heading
-    /// fallback in vertical flight).
-    pub euler: EulerAngles,
-    /// Mach, altitude, TAS, q̄, weight.
-    pub condition: FlightCondition,
-    /// Throttle in use (trial thrust, spec §12 item 23: current throttle).
-    pub throttle: Throttle,
-    /// The maneuver being flown.
-    pub present: PresentManeuver,
-    /// Blackout level and HUBLO's rate K̇(n), when the blackout model is on.
-    pub blackout: Option<(f64, fn(f64) -> f64)>,
-}
-
-/// The opponent as observed (the same snapshot for both aircraft).
-#[derive(Debug, Clone, Copy)]
-pub struct OpponentState<'a> {
-    /// Observed position, velocity, attitude now.
-    pub kinematics: Kinematics,
-    /// Observed roll angle, rad (kept by EXTRT for straight samples).
-    pub roll_rad: f64,
-    /// Its flight condition (TAS and altitude give its specific energy).
-    pub condition: FlightCondition,
-    /// Its limits (n_max, n_sust for questions 10–12).
-    pub limits: AircraftLimits,
-    /// Its weapon envelopes (questions 6, 11, 12).
-    pub weapons: &'a [WeaponEnvelope; WEAPON_COUNT],
-}
 
 /// The draws of one decision (RADIFY DTPR, TIMEP, GLEVL, in this order).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -103,23 +69,10 @@ pub struct TrialOutcome {
     pub range_rate_m_s: f64,
     /// STATET's answers, cell number and value.
     pub cell: CellState,
-}
-
-/// The maneuver chosen, as the dynamics need it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ChosenManeuver {
-    /// Type.
-    pub kind: TrialKind,
-    /// Plane rotation ρ, rad.
-    pub rho_rad: f64,
-    /// Δρ increments (`ICTRYT`).
-    pub increments: i32,
-    /// Plane normal a_n, NED.
-    pub normal_ned: Vector3<f64>,
-    /// Commanded load factor, g.
-    pub load_factor: f64,
-    /// Load-factor ratio n/n_max (the dynamics re-evaluate n = ratio·n_max every step).
-    pub load_factor_ratio: f64,
+    /// With the pull-out check on: the predicted state is diving where a pull-out at n_max
+    /// (after the delay) would bottom out below the margin; such a trial is not selected
+    /// while another is left.
+    pub ground_risk: bool,
 }
 
 /// A decision: the trial table, the choice and what led to it.
@@ -139,6 +92,9 @@ pub struct Decision {
     pub rho_s_rad: f64,
     /// Own n_max at the decision, g.
     pub n_max: f64,
+    /// The opponent's y coordinate in own body axes at the decision, m (picks the roll
+    /// direction of a 180° bank change, spec §4.3 B.3).
+    pub opponent_body_y_m: f64,
     outcomes: [TrialOutcome; MAX_TRIALS],
     len: usize,
     /// Index of the selected trial.
@@ -156,22 +112,70 @@ impl Decision {
         &self.outcomes[self.selected]
     }
 
-    /// The chosen maneuver.
-    pub fn maneuver(&self) -> ChosenManeuver {
+    /// The chosen maneuver as the command the dynamics fly, at `throttle` (THRTL's) and with
+    /// `serial` (a new serial installs it, spec §4.3 B). The load-factor ratio is n/n_max of
+    /// the decision (the dynamics re-evaluate n = ratio·n_max every step).
+    pub fn command(&self, throttle: Throttle, serial: u64) -> ManeuverCommand {
         let t = self.chosen().trial;
-        ChosenManeuver {
+        let ratio = if self.n_max > 0.0 {
+            t.load_factor / self.n_max
+        } else {
+            0.0
+        };
+        ManeuverCommand {
             kind: t.kind,
             rho_rad: t.rho_rad,
-            increments: t.increments,
-            normal_ned: t.normal_ned,
-            load_factor: t.load_factor,
-            load_factor_ratio: if self.n_max > 0.0 {
-                t.load_factor / self.n_max
-            } else {
-                0.0
-            },
+            rho_increments: t.increments,
+            plane_normal: t.normal_ned,
+            load_factor_ratio: ratio.clamp(0.0, 1.0),
+            throttle,
+            speed_brake: SpeedBrake::AtIdle,
+            opponent_body_y_m: self.opponent_body_y_m,
+            serial,
         }
     }
+}
+
+/// The tactical situation of the current geometry (Figure 12 with `situation_state =
+/// "current"`, spec §8.2): RELGN between the two observed states (deviation rates from
+/// `previous`), then STATET without randomisation, the own energy projected with its present
+/// energy rate `own_energy_rate_m_s` over `prediction_time_s`.
+///
+/// # Errors
+/// A limit lookup of the own aircraft outside its data.
+pub fn current_situation<A: TacticalAircraft>(
+    own: &OwnState,
+    opponent: &OpponentState,
+    previous: Option<&PreviousDeviation>,
+    own_energy_rate_m_s: f64,
+    prediction_time_s: f64,
+    aircraft: &A,
+    c: &TacticsConfig,
+) -> Result<(RelativeGeometry, CellState), A::Error> {
+    let geometry = relative_geometry(&own.kinematics, &opponent.kinematics, previous);
+    let limits = aircraft.limits(&own.condition)?;
+    let own_p = SideParams {
+        tas_m_s: own.condition.tas_m_s,
+        n_max: limits.n_max,
+        n_sustained: limits.n_sustained,
+        weapons: aircraft.weapons(),
+    };
+    let opp_p = SideParams {
+        tas_m_s: opponent.condition.tas_m_s,
+        n_max: opponent.limits.n_max,
+        n_sustained: opponent.limits.n_sustained,
+        weapons: opponent.weapons,
+    };
+    let e_own = specific_energy_m(own.condition.altitude_m, own.condition.tas_m_s);
+    let e_opp = specific_energy_m(opponent.condition.altitude_m, opponent.condition.tas_m_s);
+    let x = QuestionInputs::from_geometry(
+        &geometry,
+        &own_p,
+        &opp_p,
+        e_opp - (e_own + own_energy_rate_m_s * prediction_time_s),
+        prediction_time_s,
+    );
+    Ok((geometry, evaluate(&x, &c.questions, &c.weights)))
 }
 
 /// Selection (spec §5.3): the highest cell value; among several at the top value the
@@ -219,10 +223,9 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
             mach: own.condition.mach,
             altitude_m: own.condition.altitude_m,
             first_trial_ratio: draws.first_trial_ratio,
-            blackout: own.blackout.map(|(level, rate_per_s)| BlackoutCheck {
+            blackout: own.blackout_level.map(|level| BlackoutCheck {
                 level,
                 decision_interval_s: draws.decision_interval_s,
-                rate_per_s,
             }),
         },
         c,
@@ -251,12 +254,20 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
     let e_opp = specific_energy_m(opponent.condition.altitude_m, opponent.condition.tas_m_s);
     let r = c.randomized;
 
+    // Thrust is the same for every trial; trials at the same load factor (n_max) share a drag.
+    let thrust_n = aircraft.thrust_n(&own.condition, own.throttle)?;
+    let mut last_drag = (f64::NAN, 0.0);
     let mut eval = |trial: &Trial| -> Result<TrialOutcome, A::Error> {
-        let td = aircraft.thrust_and_drag(&own.condition, trial.load_factor, own.throttle)?;
+        if trial.load_factor.to_bits() != last_drag.0.to_bits() {
+            last_drag = (
+                trial.load_factor,
+                aircraft.drag_n(&own.condition, trial.load_factor, own.throttle)?,
+            );
+        }
         let ps = specific_excess_power_m_s(
             own.condition.tas_m_s,
-            td.thrust_n,
-            td.drag_n,
+            thrust_n,
+            last_drag.1,
             own.condition.weight_n,
         );
         let predicted = match trial.kind {
@@ -276,6 +287,7 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
                 tp,
             ),
         };
+        let ground_risk = pullout_short(&predicted, limits.n_max, c);
         let geometry = relative_geometry(&predicted, ext, Some(&previous));
         let mut x = QuestionInputs::from_geometry(&geometry, &own_params, &opp_params, 0.0, tp);
         x.range_m = r.scale(RadifyCode::Rang, geometry.range_m, 0.9, 1.1, rng);
@@ -299,16 +311,35 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
             range_m: x.range_m,
             range_rate_m_s: x.range_rate_m_s,
             cell: evaluate(&x, &c.questions, &c.weights),
+            ground_risk,
         })
     };
     // TRYNXT always returns at least one trial (a straight one when nothing else is feasible).
-    let trials = set.trials();
-    let len = trials.len();
-    let mut outcomes = [eval(&trials[0])?; MAX_TRIALS];
-    for (slot, trial) in outcomes[1..len].iter_mut().zip(&trials[1..]) {
+    let mut set = set;
+    let mut outcomes = [eval(&set.trials()[0])?; MAX_TRIALS];
+    let mut len = set.trials().len();
+    for (slot, trial) in outcomes[1..len].iter_mut().zip(&set.trials()[1..]) {
         *slot = eval(trial)?;
     }
-    let selected = select(outcomes[..len].iter().map(|o| o.cell.value), set.priority);
+    // Pull-out check on the predicted states (Skyward's addition): when every standard trial
+    // ends where a pull-out could not bottom out above the margin, fly the dive recovery now.
+    if set.class == TrialClass::Standard && outcomes[..len].iter().all(|o| o.ground_risk) {
+        set = dive_recovery_set(&path, limits.n_max, set.rho_s_rad);
+        outcomes[0] = eval(&set.trials()[0])?;
+        len = 1;
+    }
+    // Trials with a ground risk are chosen only when nothing else is left.
+    let any_safe = outcomes[..len].iter().any(|o| !o.ground_risk);
+    let selected = select(
+        outcomes[..len].iter().map(|o| {
+            if o.ground_risk && any_safe {
+                f64::NEG_INFINITY
+            } else {
+                o.cell.value
+            }
+        }),
+        set.priority,
+    );
     Ok(Decision {
         t_s,
         draws: *draws,
@@ -317,9 +348,23 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
         priority: set.priority,
         rho_s_rad: set.rho_s_rad,
         n_max: limits.n_max,
+        opponent_body_y_m: now.first.other_in_body_m.y,
         outcomes,
         len,
         selected,
+    })
+}
+
+/// The pull-out check of a (predicted) state: diving, and a pull-out at `n_max` after the
+/// configured delay would bottom out below the margin (`[*.recovery] pullout_*`).
+fn pullout_short(k: &Kinematics, n_max: f64, c: &TacticsConfig) -> bool {
+    c.recovery.pullout.is_some_and(|(delay_s, margin_m)| {
+        let path = PathAngles::of_velocity(&k.velocity_ned_m_s, 0.0);
+        let dive = -path.path_rad;
+        dive > 0.0
+            && -k.position_ned_m.z
+                - pullout_altitude_loss_m(k.velocity_ned_m_s.norm(), dive, n_max, delay_s)
+                < margin_m
     })
 }
 
@@ -343,7 +388,8 @@ enum Stage {
         draws: DecisionDraws,
         ext: Extrapolated,
     },
-    Evaluated(Decision),
+    /// Evaluated; the decision waits in `Tactician::evaluated`.
+    Evaluated,
 }
 
 /// One aircraft's decision maker across steps: opponent history, schedule and pipeline.
@@ -354,6 +400,7 @@ pub struct Tactician {
     history: OpponentHistory,
     next_decision_s: f64,
     stage: Stage,
+    evaluated: Option<Decision>,
 }
 
 impl Tactician {
@@ -374,6 +421,7 @@ impl Tactician {
             history: OpponentHistory::with_capacity(OpponentHistory::capacity_for(spacing, dt_s)),
             next_decision_s: first_decision_s,
             stage: Stage::Waiting,
+            evaluated: None,
         }
     }
 
@@ -385,6 +433,13 @@ impl Tactician {
     /// Time of the next decision, s.
     pub fn next_decision_s(&self) -> f64 {
         self.next_decision_s
+    }
+
+    /// `true` when [`Self::step`] at `t_s` will use its state arguments (a decision stage is
+    /// due or under way): a simulator can skip building [`OwnState`]/[`OpponentState`] (their
+    /// atmosphere and table look-ups) on the other steps.
+    pub fn needs_input(&self, t_s: f64) -> bool {
+        !matches!(self.stage, Stage::Waiting) || t_s >= self.next_decision_s
     }
 
     /// Record the opponent's observed position (call once per step, before [`Self::step`]).
@@ -450,12 +505,13 @@ impl Tactician {
                 ext,
             } => {
                 let d = decide(t0, own, opponent, &ext, &draws, aircraft, &self.config, rng)?;
-                self.stage = Stage::Evaluated(d);
+                self.evaluated = Some(d);
+                self.stage = Stage::Evaluated;
                 Ok(None)
             }
-            Stage::Evaluated(d) => {
+            Stage::Evaluated => {
                 self.stage = Stage::Waiting;
-                Ok(Some(d))
+                Ok(self.evaluated.take())
             }
         }
     }

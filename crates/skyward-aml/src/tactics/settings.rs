@@ -12,6 +12,7 @@
 use super::radify::{RadifyCode, RadifySet};
 use super::statet::QUESTION_COUNT;
 use super::thrtl::Throttle;
+use crate::command::ManeuverCommand;
 use crate::geometry::plane_increment_rad;
 use serde::{Deserialize, Serialize};
 use skyward_core::units::M_PER_FT;
@@ -28,6 +29,32 @@ pub enum InitialManeuver {
     StraightInverted,
     /// Turn in the plane `initial_rho_deg` at `initial_load_factor_ratio`·n_max (legacy 0.0).
     Turn,
+}
+
+/// Throttle until THRTL first runs, as written in the file (`"idle"`, `"mil"`, `"ab"`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum InitialThrottle {
+    /// Idle (legacy 0.0).
+    #[serde(rename = "idle")]
+    Idle,
+    /// Military (legacy 1.0).
+    #[serde(rename = "mil")]
+    Military,
+    /// Afterburner (legacy 2.0).
+    #[default]
+    #[serde(rename = "ab")]
+    Afterburner,
+}
+
+impl InitialThrottle {
+    /// The throttle.
+    pub fn throttle(self) -> Throttle {
+        match self {
+            Self::Idle => Throttle::Idle,
+            Self::Military => Throttle::Military,
+            Self::Afterburner => Throttle::Afterburner,
+        }
+    }
 }
 
 /// Spacing ΔT of the three opponent samples EXTRT fits (spec §1.3, §4.4).
@@ -87,6 +114,17 @@ pub enum FeasibilityTest {
     Exact,
 }
 
+/// The low-speed recovery set (spec §5.4 `[DESIGN PROPOSAL]`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LowSpeedSet {
+    /// Climbing: only the nose-lowering turn (ρ = 180°); otherwise straight flight (default).
+    #[default]
+    Recover,
+    /// The spec's set: straight flight and, climbing, the nose-lowering turn, chosen by value.
+    Spec,
+}
+
 /// `[*.tactics]`: initial maneuver, decision timing, planes, weights and the trial options.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -98,7 +136,7 @@ pub struct TacticsTable {
     /// Load-factor ratio n/n_max of an initial turn (straight flight sets its own).
     pub initial_load_factor_ratio: f64,
     /// Throttle until THRTL first runs.
-    pub initial_throttle: Throttle,
+    pub initial_throttle: InitialThrottle,
     /// Nominal decision interval DTPR, s (randomised ×U(0.8, 1.2) by DTPR).
     pub decision_interval_s: f64,
     /// Nominal prediction time TIMEP, s (randomised ×U(0.8, 1.2) by TIMEP; sample 3.0 s).
@@ -134,7 +172,7 @@ impl Default for TacticsTable {
             initial_maneuver: InitialManeuver::default(),
             initial_rho_deg: 0.0,
             initial_load_factor_ratio: 0.5,
-            initial_throttle: Throttle::Afterburner,
+            initial_throttle: InitialThrottle::Afterburner,
             decision_interval_s: 1.0,
             prediction_time_s: 3.0,
             extrapolation_dt_s: ExtrapolationSpacing::default(),
@@ -147,6 +185,27 @@ impl Default for TacticsTable {
             intercept_max_deviation_deg: 90.0,
             feasibility: FeasibilityTest::default(),
             throttle_latch: false,
+        }
+    }
+}
+
+impl TacticsTable {
+    /// The command flown from the start until the first decision is installed (tactical card
+    /// items 1–3): straight upright/inverted, or a turn in the plane `initial_rho_deg` about the
+    /// initial velocity at `initial_load_factor_ratio`, at `initial_throttle`; serial 0. A turn
+    /// with a zero velocity falls back to straight upright flight.
+    pub fn initial_command(&self, velocity_ned_m_s: &nalgebra::Vector3<f64>) -> ManeuverCommand {
+        let throttle = self.initial_throttle.throttle();
+        match self.initial_maneuver {
+            InitialManeuver::StraightUpright => ManeuverCommand::straight(true, throttle),
+            InitialManeuver::StraightInverted => ManeuverCommand::straight(false, throttle),
+            InitialManeuver::Turn => ManeuverCommand::turn(
+                velocity_ned_m_s,
+                self.initial_rho_deg.to_radians(),
+                self.initial_load_factor_ratio,
+                throttle,
+            )
+            .unwrap_or_else(|| ManeuverCommand::straight(true, throttle)),
         }
     }
 }
@@ -201,6 +260,15 @@ pub struct RecoveryTable {
     pub min_altitude_ft: f64,
     /// RECANG applies up to this altitude, ft ("no limit above 45,000 ft").
     pub dive_recovery_ceiling_ft: f64,
+    /// `"recover"` (default) or `"spec"` low-speed recovery set.
+    pub lowspeed_set: LowSpeedSet,
+    /// Also start the dive recovery when a pull-out at n_max begun after `pullout_delay_s`
+    /// would bottom out below `pullout_margin_ft` (Skyward's addition; `false` = RECANG only).
+    pub pullout_check: bool,
+    /// Delay before the pull-out bites (pipeline and roll to the pull-up plane), s.
+    pub pullout_delay_s: f64,
+    /// Lowest acceptable bottom of the pull-out, ft above the ground.
+    pub pullout_margin_ft: f64,
 }
 
 impl Default for RecoveryTable {
@@ -210,6 +278,10 @@ impl Default for RecoveryTable {
             use_mach_min: false,
             min_altitude_ft: 0.0,
             dive_recovery_ceiling_ft: 45_000.0,
+            lowspeed_set: LowSpeedSet::Recover,
+            pullout_check: true,
+            pullout_delay_s: 2.0,
+            pullout_margin_ft: 1000.0,
         }
     }
 }
@@ -293,6 +365,8 @@ impl Validate for RecoveryTable {
         check!(r, within, self.lowspeed_nmax_g, &LOAD_FACTOR_G);
         check!(r, within, self.min_altitude_ft, &ALTITUDE_FT);
         check!(r, within, self.dive_recovery_ceiling_ft, &ALTITUDE_FT);
+        check!(r, within, self.pullout_delay_s, &Range::new(0.0, 30.0, "s"));
+        check!(r, within, self.pullout_margin_ft, &ALTITUDE_FT);
     }
 }
 
@@ -358,6 +432,10 @@ pub struct RecoveryConfig {
     pub min_altitude_m: f64,
     /// RECANG ceiling, m.
     pub dive_recovery_ceiling_m: f64,
+    /// Low-speed recovery set.
+    pub lowspeed_set: LowSpeedSet,
+    /// Pull-out check on, with its delay (s) and margin (m).
+    pub pullout: Option<(f64, f64)>,
 }
 
 /// One aircraft's tactics in SI, built once from [`TacticsSettings`] (spec §5, §6).
@@ -426,6 +504,10 @@ impl TacticsSettings {
                 use_mach_min: r.use_mach_min,
                 min_altitude_m: r.min_altitude_ft * M_PER_FT,
                 dive_recovery_ceiling_m: r.dive_recovery_ceiling_ft * M_PER_FT,
+                lowspeed_set: r.lowspeed_set,
+                pullout: r
+                    .pullout_check
+                    .then_some((r.pullout_delay_s, r.pullout_margin_ft * M_PER_FT)),
             },
         }
     }
@@ -477,8 +559,18 @@ use_mach_min = true
         assert!(
             c.randomized.contains(RadifyCode::Dtpr) && !c.randomized.contains(RadifyCode::Glevl)
         );
-        assert_eq!(s.tactics.initial_throttle, Throttle::Military);
+        assert_eq!(s.tactics.initial_throttle.throttle(), Throttle::Military);
         assert!(c.recovery.use_mach_min);
+        // An initial right turn in level flight north: the plane normal points down.
+        let cmd = s
+            .tactics
+            .initial_command(&nalgebra::Vector3::new(200.0, 0.0, 0.0));
+        assert_eq!(cmd.kind, crate::command::ManeuverKind::Turn);
+        assert!((cmd.plane_normal - nalgebra::Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-12);
+        assert_eq!(
+            (cmd.load_factor_ratio, cmd.throttle),
+            (0.5, Throttle::Military)
+        );
     }
 
     #[test]

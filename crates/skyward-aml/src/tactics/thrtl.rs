@@ -1,34 +1,8 @@
 //! Throttle logic (THRTL, spec aml-combat §4.21), called last in every integration cycle.
 
+pub use crate::command::Throttle;
 use crate::geometry::RelativeGeometry;
-use serde::{Deserialize, Serialize};
 use skyward_core::units::M_PER_FT;
-
-/// Throttle position (`TPOST`): 0 idle, 1 military, 2 afterburner.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum Throttle {
-    /// Idle thrust (speed brakes out to their permissible limit, AERF4).
-    #[serde(rename = "idle")]
-    Idle,
-    /// Military thrust (never chosen by THRTL; an initial setting).
-    #[serde(rename = "mil")]
-    Military,
-    /// Afterburner thrust.
-    #[default]
-    #[serde(rename = "ab")]
-    Afterburner,
-}
-
-impl Throttle {
-    /// The printed position number (Figure 11 "THROTTLE POSITION").
-    pub fn position(self) -> u8 {
-        match self {
-            Throttle::Idle => 0,
-            Throttle::Military => 1,
-            Throttle::Afterburner => 2,
-        }
-    }
-}
 
 /// THRTL thresholds (source values, spec §4.21).
 pub mod limits {

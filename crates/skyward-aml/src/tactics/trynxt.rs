@@ -8,7 +8,8 @@
 
 use super::aircraft::AircraftLimits;
 use super::energy::G_SEED002_M_S2;
-use super::settings::{FeasibilityTest, InterceptAccept, StandardSet, TacticsConfig};
+use super::settings::{FeasibilityTest, InterceptAccept, LowSpeedSet, StandardSet, TacticsConfig};
+use crate::dynamics::blackout::{blackout_rate_per_s, LIMITED_LOAD_FACTOR, LIMIT_LEVEL};
 use crate::geometry::{
     angle_between_rad, nearest_plane, plane_normal, plane_roll_rad, plane_rotation_through,
     PathAngles,
@@ -18,33 +19,8 @@ use nalgebra::Vector3;
 /// Largest number of trials a set can hold (the symmetric standard set has 7).
 pub const MAX_TRIALS: usize = 8;
 
-/// Load factor the blackout check reduces a trial to (spec §4.22: "below 5 g").
-pub const BLACKOUT_SAFE_G: f64 = 4.99;
-
-/// Blackout level above which HUBLO limits the load factor (spec §4.8).
-pub const BLACKOUT_LIMIT: f64 = 80.0;
-
-/// Trial type (Table II `ISTRYT`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TrialKind {
-    /// Straight upright flight, n = cos θ_m (`ISTRYT` = 1).
-    StraightUpright,
-    /// Straight inverted flight, n = −cos θ_m (`ISTRYT` = −1).
-    StraightInverted,
-    /// Turn in a maneuver plane (`ISTRYT` = 0).
-    Turn,
-}
-
-impl TrialKind {
-    /// The printed type flag `ISTRYT`.
-    pub fn type_flag(self) -> i8 {
-        match self {
-            TrialKind::StraightUpright => 1,
-            TrialKind::StraightInverted => -1,
-            TrialKind::Turn => 0,
-        }
-    }
-}
+/// The trial type is the command's: `ISTRYT` 1 straight upright, −1 straight inverted, 0 turn.
+pub use crate::command::ManeuverKind as TrialKind;
 
 /// Which priority class built the set (spec §4.22).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -176,20 +152,18 @@ pub enum PresentManeuver {
 }
 
 /// The blackout check's inputs (spec §4.22 `[DESIGN PROPOSAL]`: `K + K̇(n)·DTPR > 80` →
-/// 4.99 g). `rate_per_s` is HUBLO's K̇(n).
-#[derive(Debug, Clone, Copy)]
+/// 4.99 g, with HUBLO's K̇).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlackoutCheck {
     /// Present blackout level K_BO.
     pub level: f64,
     /// The decision interval DTPR of this decision, s.
     pub decision_interval_s: f64,
-    /// HUBLO's blackout rate K̇_BO(n), 1/s.
-    pub rate_per_s: fn(f64) -> f64,
 }
 
 /// TRYNXT's inputs: the own state, the vector to the opponent's extrapolated position, the
 /// limits and this decision's draws.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrialInputs {
     /// Own inertial velocity, NED, m/s.
     pub velocity_ned_m_s: Vector3<f64>,
@@ -254,6 +228,25 @@ pub fn intercept_load(
     }
 }
 
+/// The dive-recovery set: one turn in the pull-up plane ρ = 0 at n_max (spec §5.4).
+pub fn dive_recovery_set(path: &PathAngles, n_max: f64, rho_s_rad: f64) -> TrialSet {
+    let mut set = TrialSet::new(TrialClass::DiveRecovery, rho_s_rad);
+    set.push_unique(Trial::turn(path, 0.0, 0, n_max));
+    set
+}
+
+/// Altitude lost by a pull-out from the dive angle `dive_rad` at speed `speed_m_s` begun after
+/// `delay_s`, m: `V sin γ · delay + R (1 − cos γ)` with the pull-out radius `R = V²/(g (n − 1))`
+/// at `n = n_max` (constant speed, wings level in the pull-up plane; infinite for n ≤ 1).
+/// Skyward's check beside RECANG (README "AML tactics settings").
+pub fn pullout_altitude_loss_m(speed_m_s: f64, dive_rad: f64, n_max: f64, delay_s: f64) -> f64 {
+    if n_max <= 1.0 {
+        return f64::INFINITY;
+    }
+    let radius = speed_m_s * speed_m_s / (G_SEED002_M_S2 * (n_max - 1.0));
+    speed_m_s * dive_rad.sin() * delay_s + radius * (1.0 - dive_rad.cos())
+}
+
 /// `true` when lift can hold the trial's plane and bend the path toward `−z_m` (spec §4.22).
 pub fn feasible(trial: &Trial, path: &PathAngles, test: FeasibilityTest) -> bool {
     if trial.kind != TrialKind::Turn {
@@ -279,9 +272,13 @@ fn wrap_increments(n: i32, n_half: i32) -> i32 {
 /// TRYNXT: the trial set for this decision (spec §4.22, §5.4).
 ///
 /// 1. Dive recovery (altitude ≤ the RECANG ceiling and dive angle −θ_m ≥ RECANG(M, H), or
-///    descending below `min_altitude`): one turn in the pull-up plane ρ = 0 at n_max.
-/// 2. Low-speed recovery (n_max < `lowspeed_nmax_g`, or M < F4MMI(H) when enabled): straight
-///    flight and, climbing, a turn in the plane ρ = 180° at `min(n_max, 1.1|cos θ_m| + 0.1)`.
+///    descending below `min_altitude`, or, with the pull-out check, a pull-out at n_max after
+///    the delay would bottom out below the margin): one turn in the pull-up plane ρ = 0 at
+///    n_max.
+/// 2. Low-speed recovery (n_max < `lowspeed_nmax_g`, or M < F4MMI(H) when enabled): climbing,
+///    a turn in the plane ρ = 180° at n_max (with `lowspeed_set = "spec"` at
+///    `min(n_max, 1.1|cos θ_m| + 0.1)` and also straight flight), else straight flight.
+///    Recovery trials take the exact feasibility test.
 /// 3. The standard set: T1 present plane at GLEVL·n_max; T2 its discrete plane at n_max; T3 the
 ///    neighbour one increment away from the opponent's plane (or both, `symmetric`); T4
 ///    straight (upright if |φ| ≤ 90°); T5 the opponent's discrete plane at n_max; T6 the
@@ -301,21 +298,34 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
     let dive_table = x.altitude_m <= rec.dive_recovery_ceiling_m
         && x.limits.dive_recovery_rad.is_some_and(|a| dive_angle >= a);
     let floor = rec.min_altitude_m > 0.0 && x.altitude_m < rec.min_altitude_m && dive_angle > 0.0;
+    let pullout = rec.pullout.is_some_and(|(delay_s, margin_m)| {
+        dive_angle > 0.0
+            && x.altitude_m
+                - pullout_altitude_loss_m(x.velocity_ned_m_s.norm(), dive_angle, n_max, delay_s)
+                < margin_m
+    });
     let low_speed = n_max < rec.lowspeed_nmax_g || (rec.use_mach_min && x.mach < x.limits.mach_min);
 
     let mut set;
-    if dive_table || floor {
-        set = TrialSet::new(TrialClass::DiveRecovery, rho_s);
-        set.push_unique(Trial::turn(path, 0.0, 0, n_max));
+    if dive_table || floor || pullout {
+        set = dive_recovery_set(path, n_max, rho_s);
     } else if low_speed {
         set = TrialSet::new(TrialClass::LowSpeedRecovery, rho_s);
-        set.push_unique(Trial::straight(
-            path,
-            x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2,
-        ));
-        if path.path_rad > 0.0 {
+        let climbing = path.path_rad > 0.0;
+        let straight = Trial::straight(path, x.body_roll_rad.abs() > core::f64::consts::FRAC_PI_2);
+        // Skyward's default (`lowspeed_set = "recover"`): climbing, only the nose-lowering
+        // turn; the spec's set also offers straight flight, which the cell values tend to
+        // prefer, so the climb goes on until the data's envelope ends.
+        if !climbing || rec.lowspeed_set == LowSpeedSet::Spec {
+            set.push_unique(straight);
+        }
+        if climbing {
             let n_half = (core::f64::consts::PI / c.plane_increment_rad).round() as i32;
-            let n = n_max.min(1.1 * ct.abs() + 0.1);
+            let n = if rec.lowspeed_set == LowSpeedSet::Spec {
+                n_max.min(1.1 * ct.abs() + 0.1)
+            } else {
+                n_max
+            };
             set.push_unique(Trial::turn(path, core::f64::consts::PI, n_half, n));
         }
     } else {
@@ -325,13 +335,21 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
     if let Some(b) = x.blackout {
         for t in set.trials[..set.len].iter_mut() {
             if t.kind == TrialKind::Turn
-                && b.level + (b.rate_per_s)(t.load_factor) * b.decision_interval_s > BLACKOUT_LIMIT
+                && b.level + blackout_rate_per_s(t.load_factor) * b.decision_interval_s
+                    > LIMIT_LEVEL
             {
-                t.load_factor = t.load_factor.min(BLACKOUT_SAFE_G);
+                t.load_factor = t.load_factor.min(LIMITED_LOAD_FACTOR);
             }
         }
     }
-    set.retain(|t| feasible(t, path, c.feasibility));
+    // Recovery trials take the exact test: the printed one is conservative for planes with the
+    // concave side down and would drop the nose-lowering pull that gravity helps (§12 item 25).
+    let test = if set.class == TrialClass::Standard {
+        c.feasibility
+    } else {
+        FeasibilityTest::Exact
+    };
+    set.retain(|t| feasible(t, path, test));
     if set.len == 0 {
         set.push_unique(Trial::straight(
             path,
@@ -359,9 +377,22 @@ fn standard_set(x: &TrialInputs, c: &TacticsConfig, rho_s: f64) -> TrialSet {
     };
     let n_cur = nearest_plane(rho_cur, drho).increments;
     let n_s = nearest_plane(rho_s, drho).increments;
-    // Away from the opponent's plane, measured the short way round.
+    // Away from the opponent's plane, measured the short way round. When both round to the
+    // same discrete plane (or to opposite ones) the spec takes +1; Skyward takes the side of
+    // the continuous present plane relative to ρ_s (then away from ρ = 0), which keeps the
+    // logic mirror-symmetric (spec §9.3; README "AML tactics settings").
     let diff = wrap_increments(n_cur - n_s, n_half);
-    let s = if diff >= 0 { 1 } else { -1 };
+    let s = if diff != 0 && diff != n_half {
+        diff.signum()
+    } else {
+        let d = crate::geometry::wrap_half_open_pi(rho_cur - rho_s);
+        let d = if diff == n_half { -d } else { d };
+        if d > 0.0 || (d == 0.0 && n_cur >= 0) {
+            1
+        } else {
+            -1
+        }
+    };
 
     let mut set = TrialSet::new(TrialClass::Standard, rho_s);
     set.push_unique(Trial::turn(
@@ -412,6 +443,69 @@ mod tests {
         assert_eq!(wrap_increments(19, 18), -17);
         assert_eq!(wrap_increments(-19, 18), 17);
         assert_eq!(wrap_increments(0, 18), 0);
+    }
+
+    fn inputs(path_deg: f64, n_max: f64) -> TrialInputs {
+        let path = PathAngles {
+            heading_rad: 0.3,
+            path_rad: path_deg.to_radians(),
+        };
+        TrialInputs {
+            velocity_ned_m_s: path.plane_dcm(0.0).transpose() * Vector3::new(150.0, 0.0, 0.0),
+            path,
+            body_roll_rad: 0.0,
+            present: PresentManeuver::StraightUpright,
+            to_opponent_ned_m: Vector3::new(3000.0, 1000.0, 0.0),
+            limits: AircraftLimits {
+                n_max,
+                n_sustained: 1.0,
+                dive_recovery_rad: Some(30f64.to_radians()),
+                mach_min: 0.2,
+            },
+            mach: 0.5,
+            altitude_m: 5000.0,
+            first_trial_ratio: 0.4,
+            blackout: None,
+        }
+    }
+
+    #[test]
+    fn recoveries_take_priority_over_the_standard_set() {
+        let c = TacticsConfig::default();
+        // Diving 35° > RECANG 30°: the single pull-up at n_max in the plane ρ = 0.
+        let set = set_up_trials(&inputs(-35.0, 6.0), &c);
+        assert_eq!(set.class, TrialClass::DiveRecovery);
+        assert_eq!(set.trials().len(), 1);
+        assert_eq!(
+            (set.trials()[0].rho_rad, set.trials()[0].load_factor),
+            (0.0, 6.0)
+        );
+        // Climbing 60° with n_max 0.4 < cos 60°: only the nose-lowering turn, kept by the
+        // exact test although n < |cos θ_m|.
+        let set = set_up_trials(&inputs(60.0, 0.4), &c);
+        assert_eq!(set.class, TrialClass::LowSpeedRecovery);
+        assert_eq!(set.trials().len(), 1);
+        let t = set.trials()[0];
+        assert!((t.rho_rad - core::f64::consts::PI).abs() < 1e-12 && t.load_factor == 0.4);
+        // Level at low speed: straight flight.
+        let set = set_up_trials(&inputs(0.0, 1.5), &c);
+        assert_eq!(set.trials()[0].kind, TrialKind::StraightUpright);
+        assert_eq!(set.trials().len(), 1);
+    }
+
+    #[test]
+    fn blackout_check_reduces_trials_that_would_black_out() {
+        let mut x = inputs(0.0, 9.0);
+        x.blackout = Some(BlackoutCheck {
+            level: 75.0,
+            decision_interval_s: 1.0,
+        });
+        let set = set_up_trials(&x, &TacticsConfig::default());
+        for t in set.trials() {
+            // 9 g: K̇ ≈ 9.6/s → 75 + 9.6 > 80 → 4.99 g; the 0.4·9 = 3.6 g trial is kept.
+            assert!(t.kind != TrialKind::Turn || t.load_factor <= 4.99 || t.load_factor == 3.6);
+        }
+        assert!(set.trials().iter().any(|t| t.load_factor == 4.99));
     }
 
     #[test]
