@@ -231,7 +231,8 @@ mod tests {
                 kind: "Air+FixedWing",
             },
         ];
-        let mut w = AcmiWriter::from_writer(Vec::new(), Path::new("m.acmi"), &header, objects).unwrap();
+        let mut w =
+            AcmiWriter::from_writer(Vec::new(), Path::new("m.acmi"), &header, objects).unwrap();
         // 1 km north is 1000/R rad of latitude = 0.0089932°; 1 km east at 60°N is twice the
         // degrees of longitude (cos 60° = 0.5): 0.0179864°.
         let s = |n, e| AcmiState {

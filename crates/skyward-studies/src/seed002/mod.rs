@@ -6,7 +6,6 @@
 //!   times, final state);
 //! - [`printouts`]: the report's Figures 11–13 as typed rows and text.
 
-pub mod aircraft;
 pub mod batch;
 pub mod error;
 pub mod file;

@@ -30,7 +30,6 @@
 use nalgebra::Vector3;
 use rand::Rng;
 use serde::Serialize;
-use skyward_aircraft::aml_fighter::Throttle as FormThrottle;
 use skyward_aml::command::{ManeuverCommand, ManeuverKind};
 use skyward_aml::dynamics::{self, blackout};
 use skyward_aml::geometry::{relative_geometry, Kinematics, PreviousDeviation, RelativeGeometry};
@@ -38,7 +37,6 @@ use skyward_aml::state::FighterState;
 use skyward_aml::tactics::meintl::EngagementTimes;
 use skyward_aml::tactics::statet::CellState;
 use skyward_aml::tactics::thrtl::{self, Throttle};
-use skyward_aml::tactics::trynxt::{PresentManeuver, TrialKind as TacticsTrialKind};
 use skyward_aml::tactics::{
     Decision, FlightCondition, OpponentState, OwnState, TacticalAircraft, Tactician,
 };
@@ -149,23 +147,10 @@ struct Snapshot {
 }
 
 fn snapshot(s: &FighterState, setup: &EngagementSetup) -> Result<Snapshot, AmlError> {
-    let h = s.altitude_m();
-    let air = setup.dynamics.atmosphere.at(h)?;
-    let v = s.speed_m_s();
     Ok(Snapshot {
-        kinematics: Kinematics {
-            position_ned_m: s.position_m,
-            velocity_ned_m_s: s.velocity_m_s,
-            dcm_body_from_ned: s.dcm_body_from_earth(),
-        },
+        kinematics: Kinematics::of(s),
         euler: s.euler(),
-        condition: FlightCondition {
-            mach: v / air.speed_of_sound_m_s,
-            altitude_m: h,
-            tas_m_s: v,
-            qbar_pa: 0.5 * air.density_kg_m3 * v * v,
-            weight_n: s.weight_n,
-        },
+        condition: FlightCondition::of(s, &setup.dynamics.atmosphere)?,
     })
 }
 
@@ -194,7 +179,7 @@ pub fn run_engagement<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
             state,
             tactician: Tactician::new(s.tactics, setup.pipeline, setup.dt_s, setup.t_start_s),
             command: s.initial.command,
-            throttle: tactics_throttle(s.initial.command.throttle),
+            throttle: s.initial.command.throttle,
             times: EngagementTimes::default(),
             cell: None,
             serial: 0,
@@ -252,14 +237,6 @@ fn empty_side() -> SideSummary {
     }
 }
 
-fn tactics_throttle(t: FormThrottle) -> Throttle {
-    match t {
-        FormThrottle::Idle => Throttle::Idle,
-        FormThrottle::Military => Throttle::Military,
-        FormThrottle::Afterburner => Throttle::Afterburner,
-    }
-}
-
 fn fail(i: usize, t_s: f64) -> impl Fn(AmlError) -> EngagementError {
     move |source| EngagementError::Aircraft {
         side: SIDE_NAMES[i],
@@ -311,7 +288,7 @@ fn fly<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
             let fire = side.times.accumulate(
                 &views[i].first,
                 geo.range_m,
-                &setup.sides[i].aircraft.weapons,
+                setup.sides[i].aircraft.weapons(),
                 dt,
             );
             side.fire = fire.weapons;
@@ -330,36 +307,25 @@ fn fly<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
                 euler: snap[i].euler,
                 condition: snap[i].condition,
                 throttle: sides[i].throttle,
-                present: present(&own_state.command),
-                blackout: own_state.blackout.enabled.then_some((
-                    own_state.blackout.k,
-                    blackout::blackout_rate_per_s as fn(f64) -> f64,
-                )),
+                present: skyward_aml::tactics::trynxt::PresentManeuver::of(&own_state.command),
+                blackout_level: own_state.blackout.enabled.then_some(own_state.blackout.k),
             };
-            let opp_limits = opp_ac
-                .limits(&snap[o].condition)
-                .map_err(|e| fail(o, t)(e.into()))?;
             let opponent = OpponentState {
                 kinematics: snap[o].kinematics,
                 roll_rad: snap[o].euler.roll_rad,
                 condition: snap[o].condition,
-                limits: opp_limits,
-                weapons: &opp_ac.weapons,
+                limits: opp_ac.limits(&snap[o].condition).map_err(fail(o, t))?,
+                weapons: opp_ac.weapons(),
             };
             let side = &mut sides[i];
             side.tactician.observe(t, &snap[o].kinematics);
             let decision = side
                 .tactician
                 .step(t, &own, &opponent, own_ac, rng)
-                .map_err(|e| fail(i, t)(e.into()))?;
+                .map_err(fail(i, t))?;
             if let Some(d) = decision {
                 side.serial += 1;
-                side.command = command_of(
-                    &d,
-                    side.serial,
-                    side.command,
-                    views[i].first.other_in_body_m.y,
-                );
+                side.command = d.command(side.throttle, side.serial);
                 side.cell = Some(d.chosen().cell);
                 summary.decisions += 1;
                 if setup.print_trials {
@@ -370,7 +336,7 @@ fn fly<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
         // 5–7 dynamics.
         let mut next = [sides[0].state, sides[1].state];
         for (i, n) in next.iter_mut().enumerate() {
-            let ac = &setup.sides[i].aircraft.aircraft;
+            let ac = &setup.sides[i].aircraft;
             *n = dynamics::step(ac, &sides[i].state, &sides[i].command, &setup.dynamics, dt)
                 .map_err(fail(i, t))?;
             sanity(ac, &sides[i].state, n, &snap[i]).map_err(fail(i, t))?;
@@ -401,7 +367,7 @@ fn fly<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
                 side.throttle,
                 setup.sides[i].tactics.throttle_latch,
             );
-            side.command.throttle = super::aircraft::form_throttle(side.throttle);
+            side.command.throttle = side.throttle;
         }
         commit(sides, next, summary, k, dt);
         if samples.stop_requested() || printouts.stop_requested() {
@@ -422,42 +388,6 @@ fn commit(
     sides[1].state = next[1];
     summary.steps = k + 1;
     summary.duration_s = (k + 1) as f64 * dt;
-}
-
-/// The maneuver being flown, as TRYNXT needs it.
-fn present(c: &ManeuverCommand) -> PresentManeuver {
-    match c.kind {
-        ManeuverKind::StraightUpright => PresentManeuver::StraightUpright,
-        ManeuverKind::StraightInverted => PresentManeuver::StraightInverted,
-        ManeuverKind::Turn => PresentManeuver::Turn {
-            normal_ned: c.plane_normal,
-        },
-    }
-}
-
-/// The command a decision installs (a new serial: a new plane and a transition roll).
-fn command_of(
-    d: &Decision,
-    serial: u64,
-    previous: ManeuverCommand,
-    opponent_y_m: f64,
-) -> ManeuverCommand {
-    let m = d.maneuver();
-    ManeuverCommand {
-        kind: match m.kind {
-            TacticsTrialKind::StraightUpright => ManeuverKind::StraightUpright,
-            TacticsTrialKind::StraightInverted => ManeuverKind::StraightInverted,
-            TacticsTrialKind::Turn => ManeuverKind::Turn,
-        },
-        rho_rad: m.rho_rad,
-        rho_increments: m.increments,
-        plane_normal: m.normal_ned,
-        load_factor_ratio: m.load_factor_ratio.clamp(0.0, 1.0),
-        throttle: previous.throttle,
-        speed_brake: previous.speed_brake,
-        opponent_body_y_m: opponent_y_m,
-        serial,
-    }
 }
 
 /// Relative tolerance of the sanity checks (rounding, not physics).
@@ -584,7 +514,7 @@ fn situation(
     for i in 0..2 {
         let s = &sides[i].state;
         let r = &next[i].readout;
-        let ac = &setup.sides[i].aircraft.aircraft;
+        let ac = &setup.sides[i].aircraft;
         let c = &snap[i].condition;
         let atm = &setup.dynamics.atmosphere;
         let uvw: Vector3<f64> = s.body_velocity_m_s();
@@ -678,9 +608,9 @@ fn trial_table(i: usize, d: &Decision) -> TrialTable {
             .iter()
             .map(|o| TrialRow {
                 kind: match o.trial.kind {
-                    TacticsTrialKind::StraightUpright => TrialKind::StraightUpright,
-                    TacticsTrialKind::StraightInverted => TrialKind::StraightInverted,
-                    TacticsTrialKind::Turn => TrialKind::Turn,
+                    ManeuverKind::StraightUpright => TrialKind::StraightUpright,
+                    ManeuverKind::StraightInverted => TrialKind::StraightInverted,
+                    ManeuverKind::Turn => TrialKind::Turn,
                 },
                 increments: o.trial.increments,
                 load_factor_g: o.trial.load_factor,

@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use nalgebra::Vector3;
+use skyward_aircraft::aml_fighter::AmlFighter;
 use skyward_aircraft::catalog::load_aml_fighter;
 use skyward_aml::command::ManeuverCommand;
 use skyward_aml::dynamics::{DynamicsSettings, QuaternionStep, TranslationStep, G_SEED002_M_S2};
@@ -15,7 +16,6 @@ use skyward_aml::tactics::{Pipeline, TacticsConfig};
 use skyward_atmos::{airspeed, AtmosphereModel};
 use skyward_core::units::{ft_to_m, kt_to_m_s, N_PER_LBF};
 
-use super::aircraft::{form_throttle, TacticalFighter};
 use super::error::EngagementError;
 use super::file::{EngagementFile, QuaternionIntegrator, SideSection, TranslationIntegrator};
 
@@ -25,8 +25,8 @@ pub const SIDE_NAMES: [&str; 2] = ["attacker", "target"];
 /// One side's setup, SI.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SideSetup {
-    /// The aircraft and its weapon envelopes.
-    pub aircraft: TacticalFighter,
+    /// The aircraft (its weapon envelopes included).
+    pub aircraft: AmlFighter,
     /// Initial conditions (with the initial command).
     pub initial: InitialConditions,
     /// Tactics configuration (RADIFY codes emptied when the engagement is not randomised).
@@ -86,8 +86,7 @@ impl EngagementSetup {
             blackout_hysteresis: false,
         };
         let side = |i: usize, s: &SideSection| -> Result<SideSetup, EngagementError> {
-            let aircraft =
-                TacticalFighter::new(load_aml_fighter(&aircraft_path(&s.aircraft, dir))?);
+            let aircraft = load_aml_fighter(&aircraft_path(&s.aircraft, dir))?;
             let mut tactics = TacticsSettings {
                 tactics: s.tactics.clone(),
                 questions: s.questions.clone(),
@@ -168,7 +167,7 @@ fn initial_conditions(
     let (sp, cp) = pitch.sin_cos();
     let velocity = Vector3::new(cp * ch, cp * sh, -sp) * speed_m_s;
     let t = &s.tactics;
-    let throttle = form_throttle(t.initial_throttle);
+    let throttle = t.initial_throttle.throttle();
     let command = match t.initial_maneuver {
         InitialManeuver::StraightUpright => ManeuverCommand::straight(true, throttle),
         InitialManeuver::StraightInverted => ManeuverCommand::straight(false, throttle),
