@@ -48,6 +48,10 @@ pub enum Command {
     /// sustained and instantaneous turns, the optimum nozzle angle.
     #[command(subcommand)]
     Perf(crate::commands::perf::PerfCommand),
+    /// One-on-one air combat with the Adaptive Maneuvering Logic (seed 002): engagements with
+    /// the report's printouts, CSV and Tacview replays, Monte Carlo, standard geometries.
+    #[command(subcommand)]
+    Combat(crate::commands::combat::CombatCommand),
     /// The main job on the bundled defaults: atmosphere and airspeeds, the 707 against the
     /// thesis' Table 5-1, thesis test 1A in closed loop; writes plots and index.html to --out.
     Demo(DemoArgs),

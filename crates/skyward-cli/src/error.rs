@@ -93,6 +93,9 @@ pub enum RunError {
         /// The trim failure.
         source: Box<skyward_sim::TrimFailure>,
     },
+    /// An air-combat engagement failed (an aircraft left its data's envelope, a sanity check).
+    #[error(transparent)]
+    Combat(Box<skyward_studies::seed002::EngagementError>),
     /// A point-performance computation failed.
     #[error(transparent)]
     Perf(skyward_perf::PerfError),

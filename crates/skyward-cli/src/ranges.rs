@@ -140,6 +140,9 @@ pub const TRIM_GAMMA_DEG: FlagRange = FlagRange::closed("--gamma-deg", -15.0, 15
 /// `b707 trim --bank-deg`.
 pub const TRIM_BANK_DEG: FlagRange = FlagRange::closed("--bank-deg", -60.0, 60.0, "deg");
 /// `nav batch --runs`.
+/// `combat matrix --weight-lb` (the engagement file's `weight_lb` range).
+pub const COMBAT_WEIGHT_LB: FlagRange = FlagRange::closed("--weight-lb", 5_000.0, 200_000.0, "lb");
+/// `nav batch --runs` and `combat batch --runs`.
 pub const NAV_RUNS: FlagRange = FlagRange::closed("--runs", 1.0, 1_000_000.0, "");
 
 /// `perf point --alt-ft`: pressure altitude, −1,000…100,000 ft (the span of fighter performance

@@ -2212,3 +2212,180 @@ mod fuzz_binary {
         }
     }
 }
+
+mod combat {
+    use super::*;
+
+    fn tmp(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("skyward-combat-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    #[test]
+    fn run_json_contract_csv_and_acmi() {
+        let csv = tmp("offensive.csv");
+        let acmi = tmp("offensive.acmi");
+        let v = json(&[
+            "combat",
+            "run",
+            &example_path("examples/combat/offensive.toml"),
+            "--json",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--acmi",
+            acmi.to_str().unwrap(),
+        ]);
+        assert_eq!(v["duration_s"], 120.0);
+        assert_eq!(v["completed"], true);
+        for side in ["attacker", "target"] {
+            for key in ["offensive_time_s", "final_altitude_ft", "final_mach"] {
+                assert!(v[side][key].is_f64(), "{side}.{key}: {v}");
+            }
+            assert_eq!(v[side]["weapon_time_s"].as_array().unwrap().len(), 3);
+        }
+        assert!(v["min_range_ft"].as_f64().unwrap() > 0.0);
+        // Offensive start: the attacker holds the advantage.
+        assert!(
+            v["attacker"]["offensive_time_s"].as_f64().unwrap()
+                > v["target"]["offensive_time_s"].as_f64().unwrap()
+        );
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = text.lines();
+        let header = lines.next().unwrap();
+        assert!(
+            header.starts_with("time_s,range_ft,range_rate_ft_s,a_x_ft"),
+            "{header}"
+        );
+        assert_eq!(lines.count(), 1921);
+        let replay = std::fs::read_to_string(&acmi).unwrap();
+        assert!(replay.starts_with("FileType=text/acmi/tacview\nFileVersion=2.2\n0,ReferenceTime="));
+        assert_eq!(replay.matches("\n#").count(), 1921);
+        assert!(replay
+            .contains("101,T=0|0|6096|0|0|0,Name=GENF (attacker),Color=Blue,Type=Air+FixedWing"));
+        assert!(replay.contains("Event=Message|101|"), "no envelope event");
+    }
+
+    #[test]
+    fn print_shows_the_three_figures() {
+        let (out, _) = run(
+            &[
+                "combat",
+                "run",
+                &example_path("examples/combat/offensive.toml"),
+                "--print",
+            ],
+            0,
+        );
+        assert_eq!(out.matches("AIRCRAFT DATA AT TIME = ").count(), 120);
+        assert_eq!(out.matches("TACTICAL SITUATION AT TIME = ").count(), 120);
+        assert!(out.contains("TRYNXT RETURNS KROTST, NTRYT, ROTST ="));
+        assert!(out.contains("TARGET SELECTS TRIAL MANEUVER NUMBER"));
+        assert!(out.contains("15 WILL I HAVE AN ENERGY ADVANTAGE"));
+    }
+
+    #[test]
+    fn bad_engagement_and_aircraft_files_exit_2_with_file_line_and_field() {
+        let text = std::fs::read_to_string(example_path("examples/combat/offensive.toml")).unwrap();
+        let bad = tmp("bad.toml");
+        std::fs::write(
+            &bad,
+            text.replace("heading_deg = 30.0", "heading_deg = 30.0\nbank = 1.0"),
+        )
+        .unwrap();
+        let (_, err) = run(&["combat", "run", bad.to_str().unwrap()], 2);
+        assert!(
+            err.contains("bad.toml:") && err.contains("field 'target.initial.bank'"),
+            "{err}"
+        );
+        std::fs::write(
+            &bad,
+            text.replacen("\"generic-fighter\"", "\"no-such.toml\"", 1),
+        )
+        .unwrap();
+        let (_, err) = run(&["combat", "run", bad.to_str().unwrap()], 2);
+        assert!(err.contains("no-such.toml"), "{err}");
+        let ac = tmp("broken-fighter.toml");
+        let fighter =
+            std::fs::read_to_string(example_path("data/aircraft/generic-fighter.toml")).unwrap();
+        std::fs::write(&ac, fighter.replacen("wing_area_ft2", "wing_area", 1)).unwrap();
+        std::fs::write(
+            &bad,
+            text.replacen("\"generic-fighter\"", "\"broken-fighter.toml\"", 1),
+        )
+        .unwrap();
+        let (_, err) = run(&["combat", "run", bad.to_str().unwrap()], 2);
+        assert!(
+            err.contains("broken-fighter.toml:") && err.contains("wing_area"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn leaving_the_data_envelope_exits_1_naming_the_table_and_keeps_the_rows() {
+        let text = std::fs::read_to_string(example_path("examples/combat/offensive.toml")).unwrap();
+        let slow = tmp("slow.toml");
+        std::fs::write(
+            &slow,
+            text.replacen(
+                "altitude_ft = 20000.0\nspeed = { mach = 0.9 }\nheading_deg = 0.0",
+                "altitude_ft = 45000.0\nspeed = { mach = 0.3 }\nheading_deg = 0.0\npitch_deg = 70.0",
+                1,
+            ),
+        )
+        .unwrap();
+        let csv = tmp("slow.csv");
+        let (_, err) = run(
+            &[
+                "combat",
+                "run",
+                slow.to_str().unwrap(),
+                "--csv",
+                csv.to_str().unwrap(),
+            ],
+            1,
+        );
+        assert!(
+            err.contains("attacker") && err.contains("outside table"),
+            "{err}"
+        );
+        assert!(err.contains("were kept"), "{err}");
+        let rows = std::fs::read_to_string(&csv).unwrap().lines().count();
+        assert!(rows > 2, "{rows}");
+    }
+
+    #[test]
+    fn batch_is_bit_identical_on_one_and_two_threads() {
+        let args = [
+            "combat",
+            "batch",
+            &example_path("examples/combat/offensive.toml"),
+            "--runs",
+            "40",
+            "--seed",
+            "1",
+            "--json",
+        ];
+        let one = skyward()
+            .env("RAYON_NUM_THREADS", "1")
+            .args(args)
+            .output()
+            .unwrap();
+        let two = skyward()
+            .env("RAYON_NUM_THREADS", "2")
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(one.status.code(), Some(0));
+        assert_eq!(one.stdout, two.stdout);
+        let v: Value = serde_json::from_slice(&one.stdout).unwrap();
+        assert_eq!(v["requested_runs"], 40);
+        let stats = v["statistics"].as_array().unwrap();
+        assert_eq!(stats.len(), 14);
+        assert_eq!(stats[0]["field"], "duration_s");
+        for s in stats {
+            assert!(s["min"].as_f64().unwrap() <= s["mean"].as_f64().unwrap());
+            assert!(s["mean"].as_f64().unwrap() <= s["max"].as_f64().unwrap() + 1e-9);
+        }
+    }
+}

@@ -6,6 +6,7 @@ pub mod aircraft;
 pub mod airspeed;
 pub mod atmos;
 pub mod b707;
+pub mod combat;
 pub mod common;
 pub mod demo;
 pub mod nav;

@@ -1,0 +1,119 @@
+//! `skyward combat batch`.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use skyward_studies::seed002::batch::run_combat_batch;
+use skyward_studies::seed002::file::EngagementFile;
+use skyward_studies::seed002::EngagementSetup;
+use skyward_studies::sink::BatchHooks;
+
+use crate::error::{CliError, RunError};
+use crate::interrupt::Interrupt;
+use crate::output::{print_json, Stdout};
+use crate::ranges::NAV_RUNS;
+use crate::writers::Progress;
+
+/// `skyward combat batch`.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Engagement TOML file (randomisation is switched on whatever its `randomize`).
+    engagement: PathBuf,
+    /// Number of engagements, 1…1,000,000.
+    #[arg(long, default_value_t = 1000)]
+    runs: usize,
+    /// Batch seed (default: the file's `seed`). Run i uses ChaCha8 stream i of this seed:
+    /// the same result bit for bit on any number of threads.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// The statistics as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// No progress bar (it is also hidden when stderr is not a terminal).
+    #[arg(long)]
+    quiet: bool,
+}
+
+pub fn run(a: &BatchArgs) -> Result<(), CliError> {
+    let mut file = EngagementFile::load(&a.engagement)?;
+    file.randomize = true;
+    NAV_RUNS.check(a.runs as f64)?;
+    let seed = a.seed.unwrap_or(file.seed);
+    let setup = EngagementSetup::new(
+        &file,
+        a.engagement.parent().unwrap_or(std::path::Path::new(".")),
+    )?;
+    let progress = Progress::new(a.runs as u64, a.quiet || a.json);
+    let callback = progress.callback();
+    let interrupt = Interrupt::install()?;
+    let stop = || interrupt.is_set();
+    let s = run_combat_batch(
+        &setup,
+        a.runs,
+        seed,
+        BatchHooks {
+            progress: Some(&callback),
+            stop: Some(&stop),
+        },
+    );
+    progress.finish();
+    if a.json {
+        print_json(&s)?;
+    } else {
+        let mut out = Stdout::new();
+        out.line(&format!(
+            "{}: {} engagements (seed {seed}), {} completed, {} failed{}",
+            a.engagement.display(),
+            s.requested_runs,
+            s.completed_runs,
+            s.failed_runs,
+            if s.skipped_runs > 0 {
+                format!(", {} not started (interrupted)", s.skipped_runs)
+            } else {
+                String::new()
+            }
+        ))?;
+        out.line(&format!(
+            "{:<28} {:>12} {:>12} {:>12} {:>12}",
+            "over the completed runs", "mean", "sd", "min", "max"
+        ))?;
+        for f in &s.statistics {
+            out.line(&format!(
+                "{:<28} {:>12.4} {:>12.4} {:>12.4} {:>12.4}",
+                f.field, f.mean, f.sd, f.min, f.max
+            ))?;
+        }
+        if let Some(share) = s.attacker_advantage_share {
+            out.line(&format!(
+                "attacker had more offensive time than the target in {:.1} % of the completed runs",
+                100.0 * share
+            ))?;
+        }
+        for g in &s.failures {
+            out.line(&format!(
+                "failed, {} run{}: {} (e.g. run {}: {})",
+                g.runs.len(),
+                if g.runs.len() == 1 { "" } else { "s" },
+                g.reason,
+                g.runs[0],
+                g.example
+            ))?;
+        }
+        out.finish()?;
+    }
+    if s.skipped_runs > 0 {
+        return Err(CliError::Interrupted(format!(
+            "after {} of {} runs",
+            s.requested_runs - s.skipped_runs,
+            s.requested_runs
+        )));
+    }
+    if s.failed_runs > 0 {
+        return Err(RunError::BatchFailures {
+            failed: s.failed_runs,
+            requested: s.requested_runs,
+        }
+        .into());
+    }
+    Ok(())
+}
