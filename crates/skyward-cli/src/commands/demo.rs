@@ -29,6 +29,7 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     tour(&mut out)?;
     let mut figures = b707_section(&mut out, &args.out)?;
     figures.extend(nav_section(&mut out, &args.out)?);
+    figures.extend(combat_section(&mut out, &args.out)?);
     let index = write_index(
         &args.out,
         "Skyward demo",
@@ -36,7 +37,9 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
          Boeing 707-320B six-degree-of-freedom model of the 1974 MIT thesis against the thesis' \
          deceleration table, and the thesis' time-controlled 4-D descent (test 1A: 35,000 ft, \
          125 nmi out, arrive at 10,000 ft and 250 KIAS at 22+00) flown in closed loop by the \
-         controller and a bug-following autopilot.",
+         controller and a bug-following autopilot. Last, an air-combat engagement of the 1975 \
+         Adaptive Maneuvering Logic (NASA CR-2583): two fighters, each flown by the same \
+         tactical logic.",
         &figures,
     )?;
     out.line("")?;
@@ -200,4 +203,99 @@ fn tour(out: &mut Stdout) -> Result<(), CliError> {
         ))?;
     }
     Ok(())
+}
+
+/// The air-combat part: the bundled offensive engagement, its ground track, altitudes,
+/// offensive times and the Tacview replay.
+fn combat_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
+    use crate::commands::combat::output::{AcmiStream, Tee};
+    use skyward_studies::seed002::file::EngagementFile;
+    use skyward_studies::seed002::{run_engagement, EngagementSample, EngagementSetup};
+    const FILE: &str = "examples/combat/offensive.toml";
+    let text = include_str!("../../../../examples/combat/offensive.toml");
+    let file = EngagementFile::parse(text, FILE)?;
+    let setup = EngagementSetup::new(&file, Path::new("."))?;
+    let ids = [
+        setup.sides[0].aircraft.id.clone(),
+        setup.sides[1].aircraft.id.clone(),
+    ];
+    let acmi_path = dir.join("engagement.acmi");
+    let acmi = AcmiStream::new(Some(&acmi_path), &setup.title, [&ids[0], &ids[1]])?;
+    let mut kept: Vec<EngagementSample> = Vec::new();
+    let mut tee = Tee(&mut kept, acmi);
+    let run = run_engagement(
+        &setup,
+        &mut skyward_batch::rng_for_run(setup.seed, 0),
+        &mut tee,
+        (),
+    );
+    let Tee(_, acmi) = tee;
+    acmi.finish()?;
+    if let Err(e) = run.outcome {
+        return Err(CliError::run_failed_keeping(
+            RunError::Combat(Box::new(e)),
+            run.samples,
+            "samples",
+        ));
+    }
+    let s = &run.summary;
+    out.line("")?;
+    out.line(&format!(
+        "5. Air combat, Adaptive Maneuvering Logic (seed 002, {FILE})"
+    ))?;
+    out.line(&format!(
+        "   {} s: attacker offensive {:.1} s, target {:.1} s; closest approach {:.0} ft; {} decisions",
+        s.duration_s, s.attacker.offensive_time_s, s.target.offensive_time_s, s.min_range_ft, s.decisions
+    ))?;
+    let ft = |m: f64| m / skyward_core::units::M_PER_FT;
+    let names = ["attacker", "target"];
+    let mut track = LineChart::new(
+        "AML engagement, ground track (the attacker starts at the origin, the target 6,000 ft north of it)",
+        "east, ft",
+        "north, ft",
+    );
+    let mut altitude = LineChart::new("AML engagement, altitude", "time, s", "altitude, ft");
+    let mut offensive = LineChart::new(
+        "AML engagement, accumulated offensive time (|deviation| and |angle off| < 60°)",
+        "time, s",
+        "offensive time, s",
+    );
+    for i in 0..2 {
+        let style = SeriesStyle::Solid { color: i };
+        track = track.with_series(
+            names[i],
+            kept.iter()
+                .map(|k| (ft(k.sides[i].position_m[1]), ft(k.sides[i].position_m[0])))
+                .collect(),
+            style,
+        );
+        altitude = altitude.with_series(
+            names[i],
+            kept.iter()
+                .map(|k| (k.t_s, -ft(k.sides[i].position_m[2])))
+                .collect(),
+            style,
+        );
+        offensive = offensive.with_series(
+            names[i],
+            kept.iter()
+                .map(|k| (k.t_s, k.sides[i].offensive_time_s))
+                .collect(),
+            style,
+        );
+    }
+    let mut figures = Vec::new();
+    for (name, chart, explanation) in [
+        ("ground_track.svg", &track, "Both aircraft seen from above. The attacker starts 6,000 ft behind a slower target that is turning away; each aircraft decides about once a second which of its trial maneuvers (turns in planes around its velocity, or straight flight) scores best on fifteen yes/no questions about the predicted geometry, and flies it. The Tacview replay of the same run is engagement.acmi (open it in Tacview)."),
+        ("altitude.svg", &altitude, "Altitude of both aircraft over the engagement: the logic trades speed for height and back as it turns, within the aircraft data's Mach range."),
+        ("offensive_time.svg", &offensive, "Accumulated offensive time of each aircraft (MEINTL): time with the opponent within 60° of its velocity and itself within 60° of the opponent's tail. The attacker keeps the advantage it starts with."),
+    ] {
+        write_svg(chart, &dir.join(name))?;
+        figures.push(Figure {
+            file: name.into(),
+            caption: chart.title.clone(),
+            explanation: explanation.into(),
+        });
+    }
+    Ok(figures)
 }
