@@ -271,3 +271,32 @@ fn validation_reports_every_problem_with_file_line_and_field() {
         other => panic!("expected Parse, got {other:?}"),
     }
 }
+
+/// The bundled F-4E-class tables against the seed's Figure 11 (t = 58 s): the aircraft-data
+/// values the sample prints at the two flight conditions (spec §10). The tables are a model
+/// fitted to these points among public figures, so they agree within the fit, not exactly.
+#[test]
+fn val_f4e_tables_against_figure_11() {
+    let a = f4e_file().to_si().unwrap();
+    // (Mach, altitude ft, n_max, n_sust, two-engine thrust lb, throttle) as printed.
+    let rows = [
+        ("attacker", 0.80, 18_096.4, 5.46, 3.64, 23_474.6, Throttle::Afterburner),
+        ("target", 0.63, 19_922.9, 4.00, 2.49, -617.8, Throttle::Idle),
+    ];
+    println!("Figure 11 vs data/aircraft/f4e.toml: n_max, n_sust, thrust (printed → ours)");
+    for (who, m, h_ft, n_max, n_sus, thrust, throttle) in rows {
+        let h = ft_to_m(h_ft);
+        let ours = (
+            a.load_factor_max(m, h).unwrap(),
+            a.load_factor_sustained(m, h).unwrap(),
+            a.thrust_n(throttle, m, h).unwrap() / N_PER_LBF,
+        );
+        println!(
+            "  {who:<8} M {m} / {h_ft} ft: n_max {n_max} → {:.2}, n_sust {n_sus} → {:.2}, T {thrust} → {:.1} lb",
+            ours.0, ours.1, ours.2
+        );
+        assert!((ours.0 - n_max).abs() < 0.35, "{who} n_max {}", ours.0);
+        assert!((ours.1 - n_sus).abs() < 0.45, "{who} n_sust {}", ours.1);
+        assert!((ours.2 - thrust).abs() < 0.05 * thrust.abs().max(10_000.0), "{who} T {}", ours.2);
+    }
+}
