@@ -5,20 +5,13 @@
 //! head -1`) ends the command quietly with 0, as ripgrep does: the reader has what it wanted.
 //! `main` only calls [`run`]; every command returns `Result<(), CliError>`.
 
-mod args;
-mod commands;
-mod error;
-mod interrupt;
-mod output;
-mod ranges;
-mod writers;
-
 use std::process::ExitCode;
 
 use clap::Parser;
 
-use crate::args::{Cli, Command};
-use crate::error::CliError;
+use skyward_cli::args::{Cli, Command};
+use skyward_cli::commands;
+use skyward_cli::error::CliError;
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {

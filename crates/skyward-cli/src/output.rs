@@ -12,6 +12,12 @@ pub struct Stdout {
     inner: BufWriter<StdoutLock<'static>>,
 }
 
+impl Default for Stdout {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl Stdout {
     /// Lock stdout for the command's lifetime.
     pub fn new() -> Self {
