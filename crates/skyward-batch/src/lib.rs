@@ -48,5 +48,5 @@ pub use error::BatchError;
 pub use outcome::{group_failures, reason_key, FailureGroup, Run};
 pub use rand_chacha::ChaCha8Rng;
 pub use random::{Normal, RandomInput, Sampler, Uniform};
-pub use runner::{rng_for_run, run_batch};
+pub use runner::{rng_for_run, run_batch, run_batch_range};
 pub use stats::Summary;

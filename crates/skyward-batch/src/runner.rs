@@ -58,8 +58,26 @@ where
     R: Send,
     F: Fn(usize, &mut ChaCha8Rng) -> R + Sync,
 {
+    run_batch_range(0..runs, seed, progress, f)
+}
+
+/// [`run_batch`] over the run indices `indices` only: run `i` gets the same generator
+/// [`rng_for_run`]`(seed, i)` as in the whole batch, so splitting `0..runs` into chunks (run on
+/// other processes or machines, e.g. a cluster engine's tasks) and concatenating the chunks'
+/// results in index order gives exactly `run_batch(runs, seed, …)`. `progress` counts the runs
+/// finished in this call (1…`indices.len()`).
+pub fn run_batch_range<R, F>(
+    indices: std::ops::Range<usize>,
+    seed: u64,
+    progress: Option<&(dyn Fn(usize) + Sync)>,
+    f: F,
+) -> Vec<R>
+where
+    R: Send,
+    F: Fn(usize, &mut ChaCha8Rng) -> R + Sync,
+{
     let finished = AtomicUsize::new(0);
-    (0..runs)
+    indices
         .into_par_iter()
         .map(|index| {
             let mut rng = rng_for_run(seed, index);
@@ -128,5 +146,16 @@ mod tests {
                 assert_eq!(a, b);
             }
         }
+    }
+
+    #[test]
+    fn chunks_concatenated_in_index_order_are_the_whole_batch() {
+        let f = |i: usize, rng: &mut ChaCha8Rng| (i, rng.random::<f64>());
+        let whole = run_batch(10, 42, None, f);
+        let mut chunks = run_batch_range(0..3, 42, None, f);
+        chunks.extend(run_batch_range(3..4, 42, None, f));
+        chunks.extend(run_batch_range(4..10, 42, None, f));
+        assert_eq!(chunks, whole);
+        assert!(run_batch_range(5..5, 42, None, f).is_empty());
     }
 }

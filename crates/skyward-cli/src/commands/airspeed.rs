@@ -17,7 +17,7 @@ use skyward_data::format::num;
 
 /// Convert the one given speed flag into all airspeeds; exit 2 outside the flag's range or
 /// when the result is faster than Mach 5.
-fn airspeeds_from_args(speed: &SpeedArg, air: &AirData) -> Result<Airspeeds, CliError> {
+pub fn airspeeds_from_args(speed: &SpeedArg, air: &AirData) -> Result<Airspeeds, CliError> {
     type Convert = fn(f64, &AirData) -> Result<Airspeeds, skyward_atmos::AtmosError>;
     let (value, range, convert): (f64, FlagRange, Convert) =
         match (speed.cas_kt, speed.eas_kt, speed.tas_kt, speed.mach) {

@@ -13,13 +13,13 @@ use skyward_core::units::{
 };
 use skyward_sim::{
     trim, Environment, JetTransportSim, SimError, SimSettings, TransportModel, TrimRequest,
-    TrimSpeed, TrimTurn,
+    TrimResult, TrimSpeed, TrimTurn,
 };
 use skyward_studies::seed000::climb::{
     max_thrust_climb, table_5_2_rows, ClimbSchedule, ClimbTableRow,
 };
 use skyward_studies::seed000::decel::{level_idle_deceleration, table_5_1_cases, DecelCase};
-use skyward_studies::seed000::fly::{fly, Sample, Scenario};
+use skyward_studies::seed000::fly::{fly, FlightRun, Sample, Scenario};
 use skyward_studies::seed000::vmax::level_max_speed;
 use skyward_studies::sink::RunEnd;
 
@@ -456,17 +456,17 @@ fn climb(a: &ClimbArgs) -> Result<(), CliError> {
 
 /// `b707 trim --json`: the trimmed state. Angles deg, forces lbf, throttle 0…1.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-struct TrimReport {
-    alpha_deg: f64,
-    theta_deg: f64,
-    elevator_deg: f64,
-    throttle: f64,
-    spoiler_deg: f64,
-    thrust_lbf: f64,
-    drag_lbf: f64,
+pub struct TrimReport {
+    pub alpha_deg: f64,
+    pub theta_deg: f64,
+    pub elevator_deg: f64,
+    pub throttle: f64,
+    pub spoiler_deg: f64,
+    pub thrust_lbf: f64,
+    pub drag_lbf: f64,
     /// Largest residual acceleration of any axis, g.
-    residual_g: f64,
-    converged: bool,
+    pub residual_g: f64,
+    pub converged: bool,
 }
 
 /// The trim speed from exactly one of `--mach`/`--cas-kt`/`--tas-kt`, checked.
@@ -482,7 +482,11 @@ fn trim_speed(s: &TrimSpeedArg) -> Result<TrimSpeed, CliError> {
     }
 }
 
-fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
+/// `b707 trim`: the checked inputs trimmed, as the report and the trim itself.
+///
+/// # Errors
+/// Exit-2 errors naming the flag outside its range; a trim that cannot be computed.
+pub fn trim_report(a: &TrimArgs) -> Result<(TrimReport, TrimResult), CliError> {
     B707_ALT_FT.check(a.alt_ft)?;
     let speed = trim_speed(&a.speed)?;
     TRIM_GAMMA_DEG.check(a.gamma_deg)?;
@@ -504,6 +508,11 @@ fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
         residual_g: t.residual_g.iter().fold(0.0f64, |m, r| m.max(r.abs())),
         converged: t.converged,
     };
+    Ok((report, t))
+}
+
+fn trim_cmd(a: &TrimArgs) -> Result<(), CliError> {
+    let (report, t) = trim_report(a)?;
     if a.json {
         return print_json(&report);
     }
@@ -574,7 +583,7 @@ fn vmax(a: &VmaxArgs) -> Result<(), CliError> {
 
 /// CSV columns of `b707 fly --csv`: name and value together, unit-suffixed; the heading in
 /// 0…360°.
-const FLY_COLUMNS: Columns<Sample> = &[
+pub const FLY_COLUMNS: Columns<Sample> = &[
     ("time_s", |s| s.t_s),
     ("north_m", |s| s.north_m),
     ("east_m", |s| s.east_m),
@@ -599,15 +608,40 @@ const FLY_COLUMNS: Columns<Sample> = &[
 
 /// `b707 fly --json`: the run's end state. Time s, altitude ft, CAS kt, climb rate ft/min.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-struct FlyReport {
-    samples: usize,
-    final_time_s: Option<f64>,
-    final_altitude_ft: Option<f64>,
-    final_cas_kt: Option<f64>,
-    final_mach: Option<f64>,
-    final_climb_rate_ft_min: Option<f64>,
-    completed: bool,
-    error: Option<String>,
+pub struct FlyReport {
+    pub samples: usize,
+    pub final_time_s: Option<f64>,
+    pub final_altitude_ft: Option<f64>,
+    pub final_cas_kt: Option<f64>,
+    pub final_mach: Option<f64>,
+    pub final_climb_rate_ft_min: Option<f64>,
+    pub completed: bool,
+    pub error: Option<String>,
+}
+
+impl FlyReport {
+    /// The report of a `fly` run.
+    pub fn new(run: &FlightRun) -> Self {
+        let last = run.last.as_ref();
+        let stopped_at = match run.outcome {
+            Ok(RunEnd::Stopped { t_s }) => Some(t_s),
+            _ => None,
+        };
+        FlyReport {
+            samples: run.samples,
+            final_time_s: last.map(|s| s.t_s),
+            final_altitude_ft: last.map(|s| m_to_ft(s.altitude_m)),
+            final_cas_kt: last.map(|s| m_s_to_kt(s.cas_m_s)),
+            final_mach: last.map(|s| s.mach),
+            final_climb_rate_ft_min: last.map(|s| m_s_to_ft_min(s.climb_rate_m_s)),
+            completed: run.completed(),
+            error: match (&run.outcome, stopped_at) {
+                (Err(e), _) => Some(e.to_string()),
+                (_, Some(t_s)) => Some(format!("interrupted at t = {t_s:.1} s")),
+                _ => None,
+            },
+        }
+    }
 }
 
 fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
@@ -619,25 +653,11 @@ fn fly_cmd(a: &FlyArgs) -> Result<(), CliError> {
     let run = fly(&model, &scenario, &mut stream)?;
     let interrupted = stream.interrupted();
     let (rows, _) = stream.finish()?;
-    let last = run.last.as_ref();
     let stopped_at = match run.outcome {
         Ok(RunEnd::Stopped { t_s }) => Some(t_s),
         _ => None,
     };
-    let report = FlyReport {
-        samples: run.samples,
-        final_time_s: last.map(|s| s.t_s),
-        final_altitude_ft: last.map(|s| m_to_ft(s.altitude_m)),
-        final_cas_kt: last.map(|s| m_s_to_kt(s.cas_m_s)),
-        final_mach: last.map(|s| s.mach),
-        final_climb_rate_ft_min: last.map(|s| m_s_to_ft_min(s.climb_rate_m_s)),
-        completed: run.completed(),
-        error: match (&run.outcome, stopped_at) {
-            (Err(e), _) => Some(e.to_string()),
-            (_, Some(t_s)) => Some(format!("interrupted at t = {t_s:.1} s")),
-            _ => None,
-        },
-    };
+    let report = FlyReport::new(&run);
     if a.json {
         print_json(&report)?;
     } else {

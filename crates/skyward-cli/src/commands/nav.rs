@@ -323,25 +323,44 @@ fn table_cmd(a: &Table53Args) -> Result<(), CliError> {
 /// `nav batch --json`: the Monte Carlo summary. Errors s (over the completed runs; `null`
 /// when none completed).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-struct BatchReport {
+pub struct BatchReport {
     /// Runs that reached the waypoint (summarised); = `completed_runs`.
-    runs: usize,
+    pub runs: usize,
     /// Runs asked for.
-    requested_runs: usize,
+    pub requested_runs: usize,
     /// Runs that reached the waypoint.
-    completed_runs: usize,
+    pub completed_runs: usize,
     /// Runs that failed (not summarised).
-    failed_runs: usize,
+    pub failed_runs: usize,
     /// Runs never started because the batch was interrupted (exit 130).
-    skipped_runs: usize,
+    pub skipped_runs: usize,
     /// The failures grouped by reason, with their run indices (`--replay INDEX`).
-    failures: Vec<FailureGroup>,
+    pub failures: Vec<FailureGroup>,
     /// The batch seed.
-    seed: u64,
-    mean_error_s: Option<f64>,
-    sd_error_s: Option<f64>,
-    worst_error_s: Option<f64>,
-    within_10s_fraction: Option<f64>,
+    pub seed: u64,
+    pub mean_error_s: Option<f64>,
+    pub sd_error_s: Option<f64>,
+    pub worst_error_s: Option<f64>,
+    pub within_10s_fraction: Option<f64>,
+}
+
+impl BatchReport {
+    /// The report of a Monte Carlo summary flown with `seed`.
+    pub fn new(s: skyward_studies::seed000::closed_loop::MonteCarloSummary, seed: u64) -> Self {
+        BatchReport {
+            runs: s.runs,
+            requested_runs: s.requested_runs,
+            completed_runs: s.completed_runs,
+            failed_runs: s.failed_runs,
+            skipped_runs: s.skipped_runs,
+            failures: s.failures,
+            seed,
+            mean_error_s: s.mean_error_s,
+            sd_error_s: s.sd_error_s,
+            worst_error_s: s.worst_error_s,
+            within_10s_fraction: s.within_10s_fraction,
+        }
+    }
 }
 
 /// `nav batch --replay INDEX --json`: one run of a batch, alone.
@@ -358,17 +377,32 @@ struct ReplayReport {
     report: NavRunReport,
 }
 
-fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
-    let scenario = NavScenario::load(&a.scenario)?;
+/// The number of runs and the seed of a `nav batch`: the flags', else the scenario's
+/// `[random]` table's, else 100 runs and seed 0; `label` names the scenario in the error.
+///
+/// # Errors
+/// A scenario without `[random]` inputs, or a run count outside [`NAV_RUNS`] (exit 2).
+pub fn batch_size_and_seed(
+    scenario: &NavScenario,
+    label: &str,
+    runs: Option<usize>,
+    seed: Option<u64>,
+) -> Result<(usize, u64), CliError> {
     if scenario.random.is_empty() {
         return Err(CliError::BadArgument {
-            argument: a.scenario.display().to_string(),
+            argument: label.to_string(),
             reason: "the scenario has no [random] inputs (wind_error_kt, airspeed_noise_kt, position_noise_ft, pilot_delay_s, weight_lb)".into(),
         });
     }
-    let runs = a.runs.or(scenario.random.runs).unwrap_or(100);
+    let runs = runs.or(scenario.random.runs).unwrap_or(100);
     NAV_RUNS.check(runs as f64)?;
-    let seed = a.seed.or(scenario.random.seed).unwrap_or(0);
+    Ok((runs, seed.or(scenario.random.seed).unwrap_or(0)))
+}
+
+fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
+    let scenario = NavScenario::load(&a.scenario)?;
+    let (runs, seed) =
+        batch_size_and_seed(&scenario, &a.scenario.display().to_string(), a.runs, a.seed)?;
     let setup = scenario.setup(a.scenario.parent().unwrap_or(Path::new(".")))?;
     if let Some(index) = a.replay {
         return replay_cmd(a, &scenario, &setup, seed, index);
@@ -383,19 +417,7 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
     };
     let s = run_monte_carlo(&setup, &scenario.random, runs, seed, hooks)?;
     progress.finish();
-    let report = BatchReport {
-        runs: s.runs,
-        requested_runs: s.requested_runs,
-        completed_runs: s.completed_runs,
-        failed_runs: s.failed_runs,
-        skipped_runs: s.skipped_runs,
-        failures: s.failures,
-        seed,
-        mean_error_s: s.mean_error_s,
-        sd_error_s: s.sd_error_s,
-        worst_error_s: s.worst_error_s,
-        within_10s_fraction: s.within_10s_fraction,
-    };
+    let report = BatchReport::new(s, seed);
     if a.json {
         print_json(&report)?;
     } else {

@@ -251,6 +251,14 @@ impl Scenario {
         Ok(skyward_aircraft::load_toml(path)?)
     }
 
+    /// Parses and validates a scenario from TOML text; `file` names it in error messages.
+    ///
+    /// # Errors
+    /// As [`Scenario::load`].
+    pub fn parse(text: &str, file: &str) -> Result<Self, SimError> {
+        Ok(skyward_data::parse_toml(text, file)?)
+    }
+
     /// Loads the scenario's aircraft at its weight (see [`ScenarioAircraft::load`]).
     ///
     /// # Errors

@@ -16,8 +16,8 @@
 use rand::RngCore;
 use serde::Serialize;
 use skyward_batch::{
-    group_failures, rng_for_run, run_batch, BatchError, ChaCha8Rng, FailureGroup, RandomInput, Run,
-    Summary,
+    group_failures, rng_for_run, run_batch_range, BatchError, ChaCha8Rng, FailureGroup,
+    RandomInput, Run, Summary,
 };
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 use skyward_sim::PilotImperfections;
@@ -303,17 +303,49 @@ pub fn run_monte_carlo(
     seed: u64,
     hooks: BatchHooks<'_>,
 ) -> Result<MonteCarloSummary, ClosedLoopError> {
+    let maybe = monte_carlo_runs(base, random, seed, 0..runs, hooks)?;
+    summarise_monte_carlo(runs, maybe)
+}
+
+/// The runs `indices` of the Monte Carlo [`run_monte_carlo`] would fly with `seed`, in index
+/// order (`None` for a run not started because `hooks.stop` asked to stop). Run `i` draws from
+/// the same stream as in the whole batch, so chunks flown apart (other processes, a cluster's
+/// tasks) and concatenated in index order give [`summarise_monte_carlo`] exactly the whole
+/// batch's runs.
+///
+/// # Errors
+/// Bad random inputs or setup (checked before any run, [`check_random`]).
+pub fn monte_carlo_runs(
+    base: &ClosedLoopSetup,
+    random: &RandomSection,
+    seed: u64,
+    indices: std::ops::Range<usize>,
+    hooks: BatchHooks<'_>,
+) -> Result<Vec<Option<Run<DrawnInputs, f64>>>, ClosedLoopError> {
     check_random(random)?;
     base.check()?;
-    let maybe: Vec<Option<Run<DrawnInputs, f64>>> =
-        run_batch(runs, seed, hooks.progress, |i, rng| {
-            one_run(base, random, i, rng, hooks.stop)
-        });
-    let skipped_runs = maybe.iter().filter(|r| r.is_none()).count();
+    Ok(run_batch_range(indices, seed, hooks.progress, |i, rng| {
+        one_run(base, random, i, rng, hooks.stop)
+    }))
+}
+
+/// The summary of a Monte Carlo of `runs` runs from its runs `maybe` (all of `0..runs`, in
+/// index order; `None` for a run not started).
+///
+/// # Errors
+/// A statistic that cannot be formed (non-finite arrival errors).
+pub fn summarise_monte_carlo(
+    runs: usize,
+    maybe: Vec<Option<Run<DrawnInputs, f64>>>,
+) -> Result<MonteCarloSummary, ClosedLoopError> {
+    let skipped_runs =
+        maybe.iter().filter(|r| r.is_none()).count() + runs.saturating_sub(maybe.len());
     let mut errors_s = vec![None; runs];
     let all: Vec<Run<DrawnInputs, f64>> = maybe.into_iter().flatten().collect();
     for r in &all {
-        errors_s[r.index] = r.outcome.as_ref().ok().copied();
+        if let Some(slot) = errors_s.get_mut(r.index) {
+            *slot = r.outcome.as_ref().ok().copied();
+        }
     }
     let results: Vec<Result<f64, &String>> =
         all.iter().map(|r| r.outcome.as_ref().copied()).collect();

@@ -22,8 +22,8 @@ pub mod setup;
 pub mod table;
 
 pub use batch::{
-    check_random, replay_run, run_monte_carlo, sample_setup, BatchHooks, DrawnInputs,
-    MonteCarloSummary,
+    check_random, monte_carlo_runs, replay_run, run_monte_carlo, sample_setup,
+    summarise_monte_carlo, BatchHooks, DrawnInputs, MonteCarloSummary,
 };
 pub use error::ClosedLoopError;
 pub use feasibility::{FeasibilityWatch, PREDICTED_MISS_TOLERANCE_S};

@@ -1,0 +1,36 @@
+"""Skyward from Python: the Rust engine behind the ``skyward`` command, with the CLI's checks,
+messages, JSON keys and CSV column names.
+
+* ``skyward.atmosphere(altitude_m, model="us1976", isa_dev_k=0.0)`` and
+  ``skyward.airspeed(altitude_m, cas_kt=…|mach=…|tas_kt=…|eas_kt=…)``: vectorised over numpy
+  arrays, returning a dict of arrays.
+* ``skyward.b707.trim(...)``, ``skyward.b707.fly(scenario)``: the Boeing 707-320B (seed 000).
+* ``skyward.nav.run(scenario)``, ``skyward.nav.batch(scenario, runs, seed)``: the 4-D
+  controller; ``skyward.distributed.nav_batch(...)`` runs the batch on a Ray cluster with the
+  local batch's result bit for bit.
+
+A scenario is a path, TOML text, or a dict (``skyward.load_toml(path)`` gives one to edit);
+it is validated on use. Summaries are dicts with the CLI's JSON keys; time histories are
+dicts of numpy arrays keyed by the CLI's CSV column names (``pandas.DataFrame(h)``).
+
+Errors: bad input raises :class:`DataError` (a ``ValueError``) with the CLI's message
+(file:line:col and field); a failed run raises :class:`RunError` with ``rows`` (the history
+computed so far) and ``summary`` attached.
+"""
+
+from . import _skyward
+from ._errors import DataError, RunError
+from ._source import load_toml
+from ._vector import airspeed, atmosphere
+from . import b707, nav, distributed
+
+__all__ = [
+    "DataError",
+    "RunError",
+    "airspeed",
+    "atmosphere",
+    "b707",
+    "distributed",
+    "load_toml",
+    "nav",
+]

@@ -1,0 +1,38 @@
+"""The Boeing 707-320B (seed 000): trim and scenario flights, as ``skyward b707 …``."""
+
+import json
+
+from . import _skyward
+from ._errors import raise_run_error
+from ._flags import to_flags
+from ._source import source_args
+
+__all__ = ["fly", "trim"]
+
+
+def trim(alt_ft, mach=None, cas_kt=None, tas_kt=None, gamma_deg=None, bank_deg=None, **model):
+    """Steady-state trim (``skyward b707 trim --json``): a dict with the CLI's keys
+    ``alpha_deg, theta_deg, elevator_deg, throttle, spoiler_deg, thrust_lbf, drag_lbf,
+    residual_g, converged``.
+
+    ``model`` takes the CLI's model options by their flag names (``aircraft=``,
+    ``atmosphere="us1976"``, ``weight_lb=``, …). Out-of-range values raise DataError with
+    the CLI's message.
+    """
+    flags = to_flags(dict(alt_ft=alt_ft, mach=mach, cas_kt=cas_kt, tas_kt=tas_kt,
+                          gamma_deg=gamma_deg, bank_deg=bank_deg, **model))
+    return json.loads(_skyward.b707_trim(flags))
+
+
+def fly(scenario, base_dir=None):
+    """Fly a scenario (``skyward b707 fly``): ``(summary, history)``.
+
+    ``summary`` has the keys of ``b707 fly --json``; ``history`` is a dict of numpy arrays
+    keyed by the ``--csv`` column names. A failed run raises RunError with ``rows`` and
+    ``summary`` attached.
+    """
+    report, rows, error = _skyward.b707_fly(*source_args(scenario, base_dir))
+    summary = json.loads(report)
+    if error is not None:
+        raise_run_error(error, summary, rows)
+    return summary, rows

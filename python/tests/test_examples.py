@@ -1,0 +1,26 @@
+"""The examples in examples/python run and say what they claim."""
+
+import importlib.util
+
+import pytest
+
+
+def load(root, name):
+    spec = importlib.util.spec_from_file_location(name, root / "examples" / "python" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_monte_carlo_example_plots(root, tmp_path):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "mc.png"
+    summary = load(root, "monte_carlo").main(runs=8, out=str(out))
+    assert summary["completed_runs"] == 8
+    assert out.stat().st_size > 10_000
+
+
+def test_ray_example_matches_local(root):
+    pytest.importorskip("ray")
+    local, on_ray = load(root, "ray_batch").main(runs=8)
+    assert local == on_ray
