@@ -18,6 +18,7 @@ use pyo3::create_exception;
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use rayon::prelude::*;
 
 use clap::Parser;
 use clap::ValueEnum;
@@ -150,6 +151,35 @@ fn atmosphere_model(
     model_from_args(arg, isa_dev_k)
 }
 
+/// `f` at every input on all cores, as five columns in input order; the first error in input
+/// order is returned (each value is computed alone, so the values do not depend on the
+/// thread count).
+fn in_parallel<X: Sync>(
+    inputs: &[X],
+    f: impl Fn(&X) -> Result<[f64; 5], CliError> + Sync,
+) -> Result<[Vec<f64>; 5], CliError> {
+    const CHUNK: usize = 8192;
+    let parts: Vec<Result<[Vec<f64>; 5], CliError>> = inputs
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut out: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(chunk.len()));
+            for x in chunk {
+                for (column, value) in out.iter_mut().zip(f(x)?) {
+                    column.push(value);
+                }
+            }
+            Ok(out)
+        })
+        .collect();
+    let mut all: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(inputs.len()));
+    for part in parts {
+        for (column, values) in all.iter_mut().zip(part?) {
+            column.extend(values);
+        }
+    }
+    Ok(all)
+}
+
 /// The standard atmosphere at each altitude (geometric, m): the four arrays
 /// `temperature_k, pressure_pa, density_kg_m3, speed_of_sound_m_s`, plus
 /// `dynamic_viscosity_pa_s`. Every altitude is checked against the model's range first.
@@ -164,20 +194,20 @@ fn atmosphere<'py>(
     let model = atmosphere_model(model, isa_dev_k).map_err(py_err)?;
     let h: Vec<f64> = altitude_m.as_array().iter().copied().collect();
     let columns = py
-        .detach(|| -> Result<[Vec<f64>; 5], CliError> {
-            let mut out: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(h.len()));
-            for &v in &h {
+        .detach(|| {
+            in_parallel(&h, |&v| {
                 let a = air_at(
                     &model,
                     checked_altitude_m(&model, v, AltitudeUnit::M, "altitude_m")?,
                 )?;
-                out[0].push(a.temperature_k);
-                out[1].push(a.pressure_pa);
-                out[2].push(a.density_kg_m3);
-                out[3].push(a.speed_of_sound_m_s);
-                out[4].push(a.dynamic_viscosity_pa_s());
-            }
-            Ok(out)
+                Ok([
+                    a.temperature_k,
+                    a.pressure_pa,
+                    a.density_kg_m3,
+                    a.speed_of_sound_m_s,
+                    a.dynamic_viscosity_pa_s(),
+                ])
+            })
         })
         .map_err(py_err)?;
     let d = PyDict::new(py);
@@ -237,22 +267,23 @@ fn airspeed<'py>(
             x.len()
         )));
     }
+    let pairs: Vec<(f64, f64)> = h.into_iter().zip(x).collect();
     let columns = py
-        .detach(|| -> Result<[Vec<f64>; 5], CliError> {
-            let mut out: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(h.len()));
-            for (&hm, &v) in h.iter().zip(&x) {
+        .detach(|| {
+            in_parallel(&pairs, |&(hm, v)| {
                 let air = air_at(
                     &model,
                     checked_altitude_m(&model, hm, AltitudeUnit::M, "altitude_m")?,
                 )?;
                 let s = airspeeds_from_args(&speed(v)?, &air)?;
-                out[0].push(m_s_to_kt(s.tas_m_s));
-                out[1].push(m_s_to_kt(s.eas_m_s));
-                out[2].push(m_s_to_kt(s.cas_m_s));
-                out[3].push(s.mach);
-                out[4].push(s.qbar_pa);
-            }
-            Ok(out)
+                Ok([
+                    m_s_to_kt(s.tas_m_s),
+                    m_s_to_kt(s.eas_m_s),
+                    m_s_to_kt(s.cas_m_s),
+                    s.mach,
+                    s.qbar_pa,
+                ])
+            })
         })
         .map_err(py_err)?;
     let d = PyDict::new(py);
