@@ -557,3 +557,29 @@ fn idle_deploys_the_speed_brakes_to_sbdef() {
         a.speed_brake_cd_full(out.readout.mach).unwrap() * out.readout.qbar_pa * a.wing_area_m2;
     assert!((out.readout.drag_n - out2.readout.drag_n - inc).abs() < 1e-6);
 }
+
+#[test]
+fn adams_bashforth_option_builds_its_history_and_matches_taylor_for_slow_accelerations() {
+    let a = f4e();
+    let cmd = ManeuverCommand::straight(true, Throttle::Military);
+    let s0 = level(0.8, 20_000.0, cmd);
+    let taylor = DynamicsSettings::default();
+    let ab3 = DynamicsSettings {
+        translation: TranslationStep::AdamsBashforth3,
+        ..taylor
+    };
+    let (mut st, mut sa) = (s0, s0);
+    for k in 0..32 {
+        st = step(&a, &st, &cmd, &taylor, DT).unwrap();
+        sa = step(&a, &sa, &cmd, &ab3, DT).unwrap();
+        assert_eq!(usize::from(sa.history_len), (k + 1).min(2));
+    }
+    // AB3 with a constant acceleration history is v + a·dt ((23 − 16 + 5)/12 = 1); in level
+    // flight the acceleration changes slowly, so both schemes stay within millimetres per second.
+    assert!(
+        (st.velocity_m_s - sa.velocity_m_s).norm() < 5e-3,
+        "{}",
+        (st.velocity_m_s - sa.velocity_m_s).norm()
+    );
+    assert_eq!(st.history_len, 0);
+}
