@@ -7,14 +7,26 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use skyward_daveml::Model;
 use std::hint::black_box;
+use std::path::PathBuf;
 
-const F16_AERO: &str = "../../../shared/data/nesc/models/f16/F16_aero.dml";
-const F16_PROP: &str = "../../../shared/data/nesc/models/f16/F16_prop.dml";
+/// `shared/data/nesc/models/f16/NAME` beside the repository (or under `SKYWARD_NESC_DATA`).
+fn f16(name: &str) -> PathBuf {
+    let base = match std::env::var("SKYWARD_NESC_DATA") {
+        Ok(dir) => PathBuf::from(dir),
+        Err(_) => PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .ancestors()
+            .map(|a| a.join("shared/data/nesc"))
+            .find(|p| p.is_dir())
+            .expect("shared/data/nesc not found above the crate (set SKYWARD_NESC_DATA)"),
+    };
+    base.join("models/f16").join(name)
+}
 
 fn evaluate(c: &mut Criterion) {
     let mut g = c.benchmark_group("daveml");
     g.throughput(Throughput::Elements(1));
-    if let Ok(aero) = Model::from_file(F16_AERO) {
+    let aero = Model::from_file(f16("F16_aero.dml")).expect("F16_aero.dml");
+    {
         let mut ws = aero.workspace();
         let mut inputs = vec![0.0; aero.inputs().len()];
         for (name, value) in [
@@ -36,16 +48,18 @@ fn evaluate(c: &mut Criterion) {
             b.iter(|| black_box(aero.evaluate(black_box(&inputs), &mut ws))[0])
         });
     }
-    if let Ok(prop) = Model::from_file(F16_PROP) {
+    let prop = Model::from_file(f16("F16_prop.dml")).expect("F16_prop.dml");
+    {
         let mut ws = prop.workspace();
         let inputs = [70.0, 23_000.0, 0.55];
         g.bench_function("f16_prop_evaluate", |b| {
             b.iter(|| black_box(prop.evaluate(black_box(&inputs), &mut ws))[0])
         });
     }
-    if let Ok(aero) = std::fs::read_to_string(F16_AERO) {
+    let text = std::fs::read_to_string(f16("F16_aero.dml")).expect("F16_aero.dml");
+    {
         g.bench_function("f16_aero_read_and_compile", |b| {
-            b.iter(|| Model::from_str(black_box(&aero), "F16_aero.dml").map(|m| m.step_count()))
+            b.iter(|| Model::from_str(black_box(&text), "F16_aero.dml").map(|m| m.step_count()))
         });
     }
     g.finish();

@@ -84,6 +84,15 @@ fn run_shots(rel: &str, expected_shots: usize) -> f64 {
         for s in &shot.internal {
             assert!(s.passed(), "{rel} `{}` internal value: {s:?}", shot.name);
         }
+        if let Some(wi) = shot.worst_internal() {
+            println!(
+                "    worst internal value {} = {} vs {} (error {:.3e})",
+                wi.signal,
+                wi.actual,
+                wi.expected,
+                wi.error()
+            );
+        }
         worst = worst.max(w.fraction_of_tolerance());
     }
     assert!(report.passed());
