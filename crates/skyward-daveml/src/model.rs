@@ -13,7 +13,7 @@
 
 use crate::check::StaticShot;
 use crate::expr::Expr;
-use crate::table::Lookup;
+use crate::table::{Axis, Lookup};
 
 /// One `variableDef`.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,7 +75,10 @@ pub struct Port {
 pub(crate) enum Step {
     /// `values[var] = expr(values)`.
     Calculate { var: usize, expr: Expr },
-    /// `values[var] = lookups[lookup](values)`.
+    /// `located[slot] = axes[slot].locate(values)`: an argument's segment and weight, once
+    /// per evaluation for all the tables that share it (placed before the first of them).
+    Locate { slot: usize },
+    /// `values[var] = lookups[lookup](located)`.
     LookUp { var: usize, lookup: usize },
 }
 
@@ -89,10 +92,11 @@ pub struct Model {
     pub(crate) outputs: Vec<Port>,
     pub(crate) steps: Vec<Step>,
     pub(crate) lookups: Vec<Lookup>,
+    /// The distinct table arguments (located-argument slots).
+    pub(crate) axes: Vec<Axis>,
     /// `(variable, min, max)` for every variable with a `minValue` or `maxValue`.
     pub(crate) limits: Vec<Option<(f64, f64)>>,
     pub(crate) shots: Vec<StaticShot>,
-    pub(crate) max_dims: usize,
 }
 
 /// The values of one evaluation: every variable, the inputs as set, the outputs as computed,
@@ -102,7 +106,7 @@ pub struct Workspace {
     values: Vec<f64>,
     inputs: Vec<f64>,
     outputs: Vec<f64>,
-    weights: Vec<f64>,
+    located: Vec<(usize, f64)>,
 }
 
 impl Workspace {
@@ -211,7 +215,7 @@ impl Model {
             inputs: self.inputs.iter().map(|p| values[p.variable]).collect(),
             values,
             outputs: vec![f64::NAN; self.outputs.len()],
-            weights: vec![0.0; self.max_dims.max(1)],
+            located: vec![(0, 0.0); self.axes.len()],
         }
     }
 
@@ -239,7 +243,7 @@ impl Model {
         if ws.values.len() != self.variables.len()
             || ws.inputs.len() != self.inputs.len()
             || ws.outputs.len() != self.outputs.len()
-            || ws.weights.len() < self.max_dims
+            || ws.located.len() != self.axes.len()
         {
             *ws = self.workspace();
         }
@@ -252,10 +256,12 @@ impl Model {
         for step in &self.steps {
             let (var, x) = match step {
                 Step::Calculate { var, expr } => (*var, expr.eval(&ws.values)),
-                Step::LookUp { var, lookup } => (
-                    *var,
-                    self.lookups[*lookup].eval(&ws.values, &mut ws.weights),
-                ),
+                Step::Locate { slot } => {
+                    let axis = &self.axes[*slot];
+                    ws.located[*slot] = axis.locate(ws.values[axis.var]);
+                    continue;
+                }
+                Step::LookUp { var, lookup } => (*var, self.lookups[*lookup].eval(&ws.located)),
             };
             ws.values[var] = limit(x, self.limits[var]);
         }

@@ -212,14 +212,20 @@ fn read_model(src: Source) -> Result<Model, DaveError> {
         })
         .collect();
     let order = topological_order(src, &var_nodes, &variables, &deps)?;
-    let steps = order
-        .into_iter()
-        .filter_map(|var| match definitions[var].take() {
-            Some(Definition::Calculation(expr)) => Some(Step::Calculate { var, expr }),
-            Some(Definition::Function { lookup, .. }) => Some(Step::LookUp { var, lookup }),
-            None => None,
-        })
-        .collect();
+    let mut axes = Vec::new();
+    let mut steps = Vec::new();
+    for var in order {
+        match definitions[var].take() {
+            Some(Definition::Calculation(expr)) => steps.push(Step::Calculate { var, expr }),
+            Some(Definition::Function { lookup, .. }) => {
+                let known = axes.len();
+                lookups[lookup].share_axes(&mut axes);
+                steps.extend((known..axes.len()).map(|slot| Step::Locate { slot }));
+                steps.push(Step::LookUp { var, lookup });
+            }
+            None => {}
+        }
+    }
 
     let port = |(i, v): (usize, &Variable)| Port {
         var_id: v.var_id.clone(),
@@ -258,7 +264,6 @@ fn read_model(src: Source) -> Result<Model, DaveError> {
             (lo, hi) => Some((lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY))),
         })
         .collect();
-    let max_dims = lookups.iter().map(Lookup::dims).max().unwrap_or(0);
     let mut model = Model {
         file: src.file.to_string(),
         name,
@@ -267,9 +272,9 @@ fn read_model(src: Source) -> Result<Model, DaveError> {
         outputs,
         steps,
         lookups,
+        axes,
         limits,
         shots: Vec::new(),
-        max_dims,
     };
     for node in check_nodes {
         let shots = read_check_data(src, node, &model)?;

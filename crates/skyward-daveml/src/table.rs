@@ -33,7 +33,7 @@ impl Axis {
     /// Segment start `i` and weight `t` (the query is `points[i] + t·(points[i+1] − points[i])`;
     /// `t` outside `[0, 1]` only when extrapolating). A one-point axis gives `(0, 0)`.
     #[inline]
-    fn locate(&self, x: f64) -> (usize, f64) {
+    pub fn locate(&self, x: f64) -> (usize, f64) {
         let p = &self.points;
         let n = p.len();
         if n < 2 {
@@ -65,12 +65,18 @@ impl Axis {
 }
 
 /// A compiled `function`: its arguments and its table's data.
+///
+/// The arguments are located (segment and weight, [`Axis::locate`]) by the model's
+/// `Locate` steps into shared slots, so an argument used by many tables with the same
+/// breakpoints and rules (the F-16's α in 17 tables) is searched once per evaluation.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Lookup {
     /// The arguments, in the table's dimension order.
     pub axes: Vec<Axis>,
+    /// The located-argument slot of each axis (identity until [`Lookup::share_axes`]).
+    pub slots: Vec<usize>,
     /// Values, last axis fastest; length = product of the axis lengths.
-    pub values: Vec<f64>,
+    values: Vec<f64>,
     /// Offset of one step along each axis (0 for a one-point axis, so its "upper" corner is
     /// the same value).
     steps: Vec<usize>,
@@ -94,6 +100,7 @@ impl Lookup {
             .map(|(a, &s)| if a.points.len() < 2 { 0 } else { s })
             .collect();
         Lookup {
+            slots: (0..axes.len()).collect(),
             axes,
             values,
             steps,
@@ -101,43 +108,70 @@ impl Lookup {
         }
     }
 
-    /// Number of dimensions.
-    pub fn dims(&self) -> usize {
-        self.axes.len()
+    /// Point each axis at a slot of `shared`, adding the axes not yet there (equal axes —
+    /// same variable, breakpoints, limits and rules — share a slot).
+    pub fn share_axes(&mut self, shared: &mut Vec<Axis>) {
+        for (axis, slot) in self.axes.iter().zip(self.slots.iter_mut()) {
+            *slot = match shared.iter().position(|a| a == axis) {
+                Some(i) => i,
+                None => {
+                    shared.push(axis.clone());
+                    shared.len() - 1
+                }
+            };
+        }
     }
 
-    /// The table's value at the arguments `vars[axis.var]`; `weights` is scratch of at least
-    /// [`Lookup::dims`] entries. Allocates nothing.
+    /// The table's value from the located arguments (`located[slot]` = segment, weight).
+    /// Allocates nothing.
     #[inline]
-    pub fn eval(&self, vars: &[f64], weights: &mut [f64]) -> f64 {
-        let dims = self.axes.len();
-        let mut base = 0;
-        for (d, axis) in self.axes.iter().enumerate() {
-            let (i, t) = axis.locate(vars[axis.var]);
-            base += i * self.strides[d];
-            weights[d] = t;
-        }
-        if dims == 1 {
-            let t = weights[0];
-            let a = self.values[base];
-            let b = self.values[base + self.steps[0]];
-            return a + t * (b - a);
-        }
-        let mut sum = 0.0;
-        for corner in 0..(1usize << dims) {
-            let mut w = 1.0;
-            let mut offset = base;
-            for (d, &t) in weights[..dims].iter().enumerate() {
-                if corner >> d & 1 == 1 {
-                    w *= t;
-                    offset += self.steps[d];
-                } else {
-                    w *= 1.0 - t;
-                }
+    pub fn eval(&self, located: &[(usize, f64)]) -> f64 {
+        let v = &self.values;
+        match self.slots.as_slice() {
+            [a] => {
+                let (i, t) = located[*a];
+                let lo = v[i];
+                lo + t * (v[i + self.steps[0]] - lo)
             }
-            sum += w * self.values[offset];
+            [a, b] => {
+                let ((i, t), (j, u)) = (located[*a], located[*b]);
+                let base = i * self.strides[0] + j;
+                let (di, dj) = (self.steps[0], self.steps[1]);
+                let lo = v[base] + u * (v[base + dj] - v[base]);
+                let hi = v[base + di] + u * (v[base + di + dj] - v[base + di]);
+                lo + t * (hi - lo)
+            }
+            slots => {
+                let base: usize = slots
+                    .iter()
+                    .zip(&self.strides)
+                    .map(|(&s, &stride)| located[s].0 * stride)
+                    .sum();
+                let mut sum = 0.0;
+                for corner in 0..(1usize << slots.len()) {
+                    let mut w = 1.0;
+                    let mut offset = base;
+                    for (d, &s) in slots.iter().enumerate() {
+                        let t = located[s].1;
+                        if corner >> d & 1 == 1 {
+                            w *= t;
+                            offset += self.steps[d];
+                        } else {
+                            w *= 1.0 - t;
+                        }
+                    }
+                    sum += w * v[offset];
+                }
+                sum
+            }
         }
-        sum
+    }
+
+    /// Locate every axis from the variables and evaluate (tests; slots must be the identity).
+    #[cfg(test)]
+    fn at(&self, vars: &[f64]) -> f64 {
+        let located: Vec<_> = self.axes.iter().map(|a| a.locate(vars[a.var])).collect();
+        self.eval(&located)
     }
 }
 
@@ -162,23 +196,22 @@ mod tests {
             vec![axis(0, &[0.0, 1.0, 3.0], false, false)],
             vec![0.0, 2.0, 3.0],
         );
-        let mut w = [0.0];
-        assert_eq!(hold.eval(&[0.5], &mut w), 1.0);
-        assert_eq!(hold.eval(&[2.0], &mut w), 2.5);
-        assert_eq!(hold.eval(&[-1.0], &mut w), 0.0);
-        assert_eq!(hold.eval(&[9.0], &mut w), 3.0);
+        assert_eq!(hold.at(&[0.5]), 1.0);
+        assert_eq!(hold.at(&[2.0]), 2.5);
+        assert_eq!(hold.at(&[-1.0]), 0.0);
+        assert_eq!(hold.at(&[9.0]), 3.0);
         let both = Lookup::new(
             vec![axis(0, &[0.0, 1.0, 3.0], true, true)],
             vec![0.0, 2.0, 3.0],
         );
-        assert_eq!(both.eval(&[-1.0], &mut w), -2.0);
-        assert_eq!(both.eval(&[5.0], &mut w), 4.0);
+        assert_eq!(both.at(&[-1.0]), -2.0);
+        assert_eq!(both.at(&[5.0]), 4.0);
         let low_only = Lookup::new(
             vec![axis(0, &[0.0, 1.0, 3.0], true, false)],
             vec![0.0, 2.0, 3.0],
         );
-        assert_eq!(low_only.eval(&[-1.0], &mut w), -2.0);
-        assert_eq!(low_only.eval(&[5.0], &mut w), 3.0);
+        assert_eq!(low_only.at(&[-1.0]), -2.0);
+        assert_eq!(low_only.at(&[5.0]), 3.0);
     }
 
     #[test]
@@ -187,9 +220,8 @@ mod tests {
         a.min = -0.5;
         a.max = 2.0;
         let t = Lookup::new(vec![a], vec![0.0, 10.0]);
-        let mut w = [0.0];
-        assert_eq!(t.eval(&[-3.0], &mut w), -5.0);
-        assert_eq!(t.eval(&[7.0], &mut w), 20.0);
+        assert_eq!(t.at(&[-3.0]), -5.0);
+        assert_eq!(t.at(&[7.0]), 20.0);
     }
 
     #[test]
@@ -213,14 +245,13 @@ mod tests {
             ],
             values,
         );
-        let mut w = [0.0; 3];
         for (x, y, z) in [
             (0.3, 0.1, 0.7),
             (2.5, -0.5, 2.0),
             (4.0, 2.0, 3.0),
             (0.0, -1.0, 0.0),
         ] {
-            let got = t.eval(&[y, z, x], &mut w);
+            let got = t.at(&[y, z, x]);
             assert!((got - f(x, y, z)).abs() < 1e-12, "{got} vs {}", f(x, y, z));
         }
     }
@@ -234,7 +265,6 @@ mod tests {
             ],
             vec![2.0, 4.0],
         );
-        let mut w = [0.0; 2];
-        assert_eq!(t.eval(&[-100.0, 0.25], &mut w), 2.5);
+        assert_eq!(t.at(&[-100.0, 0.25]), 2.5);
     }
 }
