@@ -2,7 +2,10 @@
 fn main() {
     let mut args = std::env::args().skip(1);
     let file = args.next().expect("FILE");
-    let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(1_000_000);
+    let n: usize = args
+        .next()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1_000_000);
     let m = skyward_daveml::Model::from_file(&file).unwrap_or_else(|e| panic!("{e}"));
     let mut ws = m.workspace();
     let mut inputs = vec![0.0; m.inputs().len()];

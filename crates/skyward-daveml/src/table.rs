@@ -57,8 +57,9 @@ impl Axis {
             }
             n - 2
         } else {
-            // Last breakpoint ≤ x, inside (0, n − 1).
-            p.partition_point(|&b| b <= x) - 1
+            // Last breakpoint ≤ x, inside (0, n − 1); a NaN argument falls through the
+            // comparisons above and gets segment 0 with a NaN weight: the result is NaN.
+            p.partition_point(|&b| b <= x).saturating_sub(1)
         };
         (i, (x - p[i]) / (p[i + 1] - p[i]))
     }
@@ -212,6 +213,23 @@ mod tests {
         );
         assert_eq!(low_only.at(&[-1.0]), -2.0);
         assert_eq!(low_only.at(&[5.0]), 3.0);
+    }
+
+    #[test]
+    fn nan_argument_gives_nan_not_a_panic() {
+        let t = Lookup::new(
+            vec![axis(0, &[0.0, 1.0, 3.0], true, true)],
+            vec![0.0, 2.0, 3.0],
+        );
+        assert!(t.at(&[f64::NAN]).is_nan());
+        let t2 = Lookup::new(
+            vec![
+                axis(0, &[0.0, 1.0], false, false),
+                axis(1, &[0.0, 1.0, 2.0], false, false),
+            ],
+            vec![0.0; 6],
+        );
+        assert!(t2.at(&[0.5, f64::NAN]).is_nan());
     }
 
     #[test]

@@ -889,3 +889,40 @@ fn bad_xml_root_and_missing_file() {
         "{err}"
     );
 }
+
+/// Seeded mutations (deleted, duplicated, swapped lines, extreme numbers, junk bytes) of the
+/// NESC files: every result is a model or an error with the file named, never a panic; a
+/// model that loads evaluates and runs its shots without panicking, at NaN inputs too.
+#[test]
+fn mutated_files_never_panic() {
+    use skyward_data::mutate::mutate;
+    let mut outcomes = [0usize; 2];
+    for (rel, cases) in [
+        ("brick_aero.dml", 300u64),
+        ("f16/F16_prop.dml", 300),
+        ("f16/F16_aero.dml", 100),
+    ] {
+        let text = std::fs::read_to_string(nesc_data().join("models").join(rel)).unwrap();
+        for seed in 0..cases {
+            let (bad, what) = mutate(&text, seed);
+            match Model::from_str(&bad, rel) {
+                Ok(m) => {
+                    outcomes[0] += 1;
+                    m.run_static_shots();
+                    let mut ws = m.workspace();
+                    m.evaluate(&vec![f64::NAN; m.inputs().len()], &mut ws);
+                    m.evaluate(&vec![1e300; m.inputs().len()], &mut ws);
+                }
+                Err(e) => {
+                    outcomes[1] += 1;
+                    assert!(
+                        e.to_string().starts_with(&format!("{rel}:")),
+                        "seed {seed} {what:?}: {e}"
+                    );
+                }
+            }
+        }
+    }
+    println!("mutations: {} loaded, {} refused", outcomes[0], outcomes[1]);
+    assert!(outcomes[1] > 50, "{outcomes:?}");
+}
