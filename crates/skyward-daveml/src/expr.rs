@@ -96,6 +96,17 @@ fn is_true(x: f64) -> bool {
     x != 0.0
 }
 
+/// A sub-expression's value, with constants and variables (most of the leaves) read inline
+/// instead of through a recursive call.
+#[inline(always)]
+fn arg(e: &Expr, values: &[f64]) -> f64 {
+    match e {
+        Expr::Const(c) => *c,
+        Expr::Var(i) => values[*i],
+        _ => e.eval(values),
+    }
+}
+
 impl Expr {
     /// The expression's value with variable `i` taking `values[i]`.
     pub fn eval(&self, values: &[f64]) -> f64 {
@@ -103,7 +114,7 @@ impl Expr {
             Expr::Const(c) => *c,
             Expr::Var(i) => values[*i],
             Expr::Unary(f, a) => {
-                let a = a.eval(values);
+                let a = arg(a, values);
                 match f {
                     Func1::Neg => -a,
                     Func1::Abs => a.abs(),
@@ -128,8 +139,8 @@ impl Expr {
                 }
             }
             Expr::Binary(f, a, b) => {
-                let a = a.eval(values);
-                let b = b.eval(values);
+                let a = arg(a, values);
+                let b = arg(b, values);
                 match f {
                     Func2::Sub => a - b,
                     Func2::Div => a / b,
@@ -148,7 +159,7 @@ impl Expr {
                 }
             }
             Expr::Nary(f, args) => {
-                let mut it = args.iter().map(|e| e.eval(values));
+                let mut it = args.iter().map(|e| arg(e, values));
                 let first = it.next().unwrap_or(f64::NAN);
                 match f {
                     FuncN::Sum => it.fold(first, |s, x| s + x),
@@ -162,12 +173,12 @@ impl Expr {
             }
             Expr::Piecewise(pieces, otherwise) => {
                 for (value, condition) in pieces {
-                    if is_true(condition.eval(values)) {
-                        return value.eval(values);
+                    if is_true(arg(condition, values)) {
+                        return arg(value, values);
                     }
                 }
                 match otherwise {
-                    Some(e) => e.eval(values),
+                    Some(e) => arg(e, values),
                     None => f64::NAN,
                 }
             }
