@@ -7,7 +7,7 @@ use crate::error::{DaveError, Problem};
 use crate::expr::Expr;
 use crate::mathml::{calculation_of, MathReader};
 use crate::model::{Model, Port, Role, Step, Variable};
-use crate::table::{Axis, Lookup};
+use crate::table::{Axis, Interpolation, Lookup};
 use crate::xml::{self, child, elements, Source};
 use roxmltree::Node;
 use std::collections::HashMap;
@@ -421,19 +421,21 @@ fn read_axis(
                 ))
             }
         };
-    match node.attribute("interpolate").unwrap_or("linear") {
-        "linear" => {}
+    let interpolation = match node.attribute("interpolate").unwrap_or("linear") {
+        "linear" => Interpolation::Linear,
+        "floor" => Interpolation::Floor,
+        "ceiling" => Interpolation::Ceiling,
         other => {
             return Err(src.error(
                 node,
                 Problem::BadAttribute {
                     attribute: "interpolate",
                     value: other.to_string(),
-                    supported: "linear",
+                    supported: "linear, floor, ceiling",
                 },
             ))
         }
-    }
+    };
     Ok(Axis {
         var,
         points,
@@ -441,6 +443,7 @@ fn read_axis(
         max,
         extrapolate_low,
         extrapolate_high,
+        interpolation,
     })
 }
 

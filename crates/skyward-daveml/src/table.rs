@@ -4,13 +4,26 @@
 //! DAVE-ML 2.0 `independentVarRef`: the argument is first limited to `[min, max]` (when given);
 //! then, outside the breakpoints, `extrapolate="neither"` (the default) holds the edge value,
 //! `"min"` extrapolates linearly below the first breakpoint, `"max"` above the last, `"both"`
-//! both ways (from the end segment). Inside, the table is multilinear over the 2ᴺ corners of
+//! both ways (from the end segment). `interpolate="floor"` / `"ceiling"` make an argument a
+//! step (the value at the breakpoint at or below / at or above it; never extrapolated).
+//! Inside, the table is multilinear over the 2ᴺ corners of
 //! the cell; a one-point axis is constant along that axis. The data are stored with the last
 //! breakpoint set varying fastest (DAVE-ML's order).
 //!
 //! Why not `skyward_core::table`: core's tables are 1-, 2- and 3-D and never extrapolate (their
 //! `OutOfRange` is clamp or error); a DAVE-ML file needs any dimension count and per-argument,
 //! per-side linear extrapolation, so the lookup is written here once for every dimension.
+
+/// How a table varies between two breakpoints of one argument (`interpolate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Interpolation {
+    /// Linearly (the default).
+    Linear,
+    /// Steps: the value at the breakpoint at or below the argument.
+    Floor,
+    /// Steps: the value at the breakpoint at or above the argument.
+    Ceiling,
+}
 
 /// One argument of a table look-up.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,11 +40,14 @@ pub(crate) struct Axis {
     pub extrapolate_low: bool,
     /// Extrapolate linearly above the last breakpoint (else hold).
     pub extrapolate_high: bool,
+    /// Between breakpoints.
+    pub interpolation: Interpolation,
 }
 
 impl Axis {
     /// Segment start `i` and weight `t` (the query is `points[i] + t·(points[i+1] − points[i])`;
-    /// `t` outside `[0, 1]` only when extrapolating). A one-point axis gives `(0, 0)`.
+    /// `t` outside `[0, 1]` only when extrapolating; 0 or 1 for the step interpolations, which
+    /// never extrapolate). A one-point axis gives `(0, 0)`.
     #[inline]
     pub fn locate(&self, x: f64) -> (usize, f64) {
         let p = &self.points;
@@ -61,7 +77,14 @@ impl Axis {
             // comparisons above and gets segment 0 with a NaN weight: the result is NaN.
             p.partition_point(|&b| b <= x).saturating_sub(1)
         };
-        (i, (x - p[i]) / (p[i + 1] - p[i]))
+        let t = (x - p[i]) / (p[i + 1] - p[i]);
+        let t = match self.interpolation {
+            Interpolation::Linear => t,
+            Interpolation::Floor if t < 1.0 => 0.0,
+            Interpolation::Ceiling if t <= 0.0 => 0.0,
+            Interpolation::Floor | Interpolation::Ceiling => 1.0,
+        };
+        (i, t)
     }
 }
 
@@ -188,7 +211,21 @@ mod tests {
             max: f64::INFINITY,
             extrapolate_low: low,
             extrapolate_high: high,
+            interpolation: Interpolation::Linear,
         }
+    }
+
+    #[test]
+    fn floor_and_ceiling_are_steps_that_never_extrapolate() {
+        let mut a = axis(0, &[0.0, 1.0, 3.0], true, true);
+        a.interpolation = Interpolation::Floor;
+        let floor = Lookup::new(vec![a.clone()], vec![0.0, 2.0, 3.0]);
+        a.interpolation = Interpolation::Ceiling;
+        let ceiling = Lookup::new(vec![a], vec![0.0, 2.0, 3.0]);
+        let at = |t: &Lookup, xs: [f64; 6]| xs.map(|x| t.at(&[x]));
+        let xs = [-1.0, 0.0, 0.5, 1.0, 2.9, 7.0];
+        assert_eq!(at(&floor, xs), [0.0, 0.0, 0.0, 2.0, 2.0, 3.0]);
+        assert_eq!(at(&ceiling, xs), [0.0, 0.0, 2.0, 2.0, 3.0, 3.0]);
     }
 
     #[test]

@@ -292,6 +292,15 @@ fn cannonball_aero_and_inertia_are_their_constants() {
     assert!(m.outputs().iter().any(|p| p.name == "totalMass"));
 }
 
+/// A model can be shared between threads (behind an `Arc` in a batch run); each thread
+/// owns its workspace.
+#[test]
+fn model_is_send_and_sync() {
+    fn shared<T: Send + Sync>() {}
+    shared::<Model>();
+    shared::<skyward_daveml::Workspace>();
+}
+
 /// The workspace is reused: a second evaluation with other inputs gives the other answer,
 /// and a fresh workspace gives the same bits.
 #[test]
@@ -730,7 +739,7 @@ fn bad_references_ids_numbers_and_shapes() {
             Problem::BadAttribute {
                 attribute: "interpolate",
                 value: "quadraticSpline".into(),
-                supported: "linear",
+                supported: "linear, floor, ceiling",
             },
         ),
         (
