@@ -208,15 +208,69 @@ fn f16_inertia_constants_and_cg_transfer() {
     assert_close(v("DXCG"), 0.01 * 11.32 * 5.0, 1e-15, "DXCG at 30 % MAC");
 }
 
-/// The F-16 control-law and guidance files (MathML only) compile.
+/// F16_control.dml with stability augmentation and autopilot off is the stick-to-surface
+/// mixer the file documents: δe = −25·sat(δ_long,trim + δ_long), δa = −21.5·sat(δ_lat),
+/// δr = −30·sat(δ_ped) + 0.008·δa, PLA = 100·sat₀₁(throttle_trim + throttle), with sat the
+/// ±1 limits (`minValue`/`maxValue`) of the total commands. The guidance file's circle course
+/// checks the `atan2` csymbol's argument order.
 #[test]
-fn f16_control_and_gnc_compile() {
-    for (file, vars) in [("f16/F16_control.dml", 81), ("f16/F16_gnc.dml", 94)] {
-        let m = model(file);
-        assert_eq!(m.variables().len(), vars, "{file}");
-        assert!(m.step_count() > 30, "{file}: {} steps", m.step_count());
-        assert!(m.check_cases().is_empty());
+fn f16_control_mixer_with_sas_and_autopilot_off() {
+    let m = model("f16/F16_control.dml");
+    assert_eq!(m.variables().len(), 81);
+    let (long_trim, throttle_trim) = (0.1296382327486013, 0.1390191130965607);
+    let sat = |x: f64, lo: f64| x.clamp(lo, 1.0);
+    for (long, lat, ped, thr) in [
+        (0.2, -0.3, 0.1, 0.4),
+        (0.95, 1.0, -1.0, 0.9),
+        (-1.0, 0.05, 0.0, 0.0),
+    ] {
+        let v = eval(
+            &m,
+            &[
+                ("sasOn", 0.0),
+                ("apOn", 0.0),
+                ("longStk", long),
+                ("latStk", lat),
+                ("pedal", ped),
+                ("throttle", thr),
+            ],
+        );
+        let ail = -21.5 * sat(lat, -1.0);
+        assert_close(
+            v("el"),
+            -25.0 * sat(long_trim + long, -1.0),
+            1e-13,
+            "elevator",
+        );
+        assert_close(v("ail"), ail, 1e-13, "aileron");
+        assert_close(
+            v("rdr"),
+            -30.0 * sat(ped, -1.0) + 0.008 * ail,
+            1e-13,
+            "rudder",
+        );
+        assert_close(
+            v("PWR"),
+            100.0 * sat(throttle_trim + thr, 0.0),
+            1e-12,
+            "power lever",
+        );
     }
+    let gnc = model("f16/F16_gnc.dml");
+    assert_eq!(gnc.variables().len(), 94);
+    // The guidance's course for a counter-clockwise circle about the equator/date-line
+    // point is −atan2(N, E)·180/π: the csymbol's first argument is y. North-west of the
+    // point (N > 0, E < 0, i.e. west of the date line) the course is −(90° … 180°).
+    let v = eval(&gnc, &[("ownshipN_deg", 0.01), ("ownshipE_deg", 179.99)]);
+    let (n, e) = (v("ownshipN_ft"), v("ownshipE_ft"));
+    let pi_file: f64 = "3.14159265".parse().unwrap(); // the file's own truncated π
+    assert_close(n, 0.01 * v("deg_to_ft"), 1e-9, "N ft");
+    assert_close(
+        v("baseChiCmdEquatorIDL"),
+        -n.atan2(e) * 180.0 / pi_file,
+        1e-12,
+        "course",
+    );
 }
 
 // ---------------------------------------------------------------------------------------
