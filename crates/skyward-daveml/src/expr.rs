@@ -37,6 +37,10 @@ pub(crate) enum Func1 {
 /// Two-argument functions (`a op b` in argument order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Func2 {
+    /// `plus` of two arguments (as a binary node: no loop).
+    Add,
+    /// `times` of two arguments.
+    Mul,
     Sub,
     Div,
     Pow,
@@ -142,6 +146,8 @@ impl Expr {
                 let a = arg(a, values);
                 let b = arg(b, values);
                 match f {
+                    Func2::Add => a + b,
+                    Func2::Mul => a * b,
                     Func2::Sub => a - b,
                     Func2::Div => a / b,
                     Func2::Pow => a.powf(b),

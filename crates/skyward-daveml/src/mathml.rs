@@ -170,15 +170,21 @@ impl MathReader<'_, '_, '_> {
                 .iter()
                 .map(|a| self.expr(*a))
                 .collect::<Result<Vec<_>, _>>()?;
-            Ok(
-                if list.len() == 1
-                    && matches!(f, FuncN::Sum | FuncN::Product | FuncN::Min | FuncN::Max)
-                {
-                    list.remove(0)
-                } else {
-                    Expr::Nary(f, list)
-                },
-            )
+            // One argument: the argument itself; two of `plus`/`times`: a binary node (same
+            // operation, no loop); else the n-ary fold, left to right.
+            Ok(match (f, list.len()) {
+                (FuncN::Sum | FuncN::Product | FuncN::Min | FuncN::Max, 1) => list.remove(0),
+                (FuncN::Sum | FuncN::Product, 2) => {
+                    let b = list.pop().map(Box::new);
+                    let a = list.pop().map(Box::new);
+                    match (a, b) {
+                        (Some(a), Some(b)) if f == FuncN::Sum => Expr::Binary(Func2::Add, a, b),
+                        (Some(a), Some(b)) => Expr::Binary(Func2::Mul, a, b),
+                        _ => Expr::Nary(f, list),
+                    }
+                }
+                _ => Expr::Nary(f, list),
+            })
         };
         match name {
             "plus" => many(FuncN::Sum),

@@ -90,6 +90,9 @@ pub struct Model {
     pub(crate) variables: Vec<Variable>,
     pub(crate) inputs: Vec<Port>,
     pub(crate) outputs: Vec<Port>,
+    /// `(output position, variable)` of the outputs that are not constants (constants are
+    /// written once, by [`Model::workspace`]).
+    pub(crate) output_copies: Vec<(usize, usize)>,
     pub(crate) steps: Vec<Step>,
     pub(crate) lookups: Vec<Lookup>,
     /// The distinct table arguments (located-argument slots).
@@ -199,7 +202,7 @@ impl Model {
     }
 
     /// A workspace for this model: constants set, inputs at their defaults (`initialValue`,
-    /// else NaN), outputs NaN until the first evaluation.
+    /// else NaN), computed outputs NaN until the first evaluation.
     pub fn workspace(&self) -> Workspace {
         let values = self
             .variables
@@ -213,8 +216,8 @@ impl Model {
             .collect::<Vec<_>>();
         Workspace {
             inputs: self.inputs.iter().map(|p| values[p.variable]).collect(),
+            outputs: self.outputs.iter().map(|p| values[p.variable]).collect(),
             values,
-            outputs: vec![f64::NAN; self.outputs.len()],
             located: vec![(0, 0.0); self.axes.len()],
         }
     }
@@ -265,8 +268,8 @@ impl Model {
             };
             ws.values[var] = limit(x, self.limits[var]);
         }
-        for (out, port) in ws.outputs.iter_mut().zip(&self.outputs) {
-            *out = ws.values[port.variable];
+        for &(out, var) in &self.output_copies {
+            ws.outputs[out] = ws.values[var];
         }
     }
 }

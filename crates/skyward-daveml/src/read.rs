@@ -245,7 +245,7 @@ fn read_model(src: Source) -> Result<Model, DaveError> {
         deps.iter().flatten().for_each(|&i| read[i] = true);
         read
     };
-    let outputs = variables
+    let outputs: Vec<Port> = variables
         .iter()
         .enumerate()
         .filter(|(i, v)| {
@@ -256,6 +256,12 @@ fn read_model(src: Source) -> Result<Model, DaveError> {
             }
         })
         .map(port)
+        .collect();
+    let output_copies = outputs
+        .iter()
+        .enumerate()
+        .filter(|(_, p): &(usize, &Port)| variables[p.variable].role != Role::Constant)
+        .map(|(k, p)| (k, p.variable))
         .collect();
     let limits = variables
         .iter()
@@ -270,6 +276,7 @@ fn read_model(src: Source) -> Result<Model, DaveError> {
         variables,
         inputs,
         outputs,
+        output_copies,
         steps,
         lookups,
         axes,
