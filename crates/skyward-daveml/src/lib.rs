@@ -9,7 +9,9 @@
 //!
 //! | module | concept |
 //! |---|---|
-//! | `read` | document → [`Model`]: definitions, references resolved, evaluation order |
+//! | `read` | document → [`Model`]: variables, references resolved, ports, steps |
+//! | `function` | `breakpointDef`, `griddedTableDef`, `function` → table look-ups |
+//! | `order` | the evaluation order (topological sort; cycles named) |
 //! | `mathml` | MathML-content `calculation` → expression tree (the supported subset) |
 //! | `expr` | expression trees over variable indices; constant folding |
 //! | `table` | N-dimensional multilinear look-up with per-side extrapolation |
@@ -60,8 +62,10 @@
 pub mod check;
 pub mod error;
 mod expr;
+mod function;
 mod mathml;
 pub mod model;
+mod order;
 mod read;
 mod table;
 mod xml;
