@@ -280,7 +280,15 @@ fn val_f4e_tables_against_figure_11() {
     let a = f4e_file().to_si().unwrap();
     // (Mach, altitude ft, n_max, n_sust, two-engine thrust lb, throttle) as printed.
     let rows = [
-        ("attacker", 0.80, 18_096.4, 5.46, 3.64, 23_474.6, Throttle::Afterburner),
+        (
+            "attacker",
+            0.80,
+            18_096.4,
+            5.46,
+            3.64,
+            23_474.6,
+            Throttle::Afterburner,
+        ),
         ("target", 0.63, 19_922.9, 4.00, 2.49, -617.8, Throttle::Idle),
     ];
     println!("Figure 11 vs data/aircraft/f4e.toml: n_max, n_sust, thrust (printed → ours)");
@@ -297,6 +305,10 @@ fn val_f4e_tables_against_figure_11() {
         );
         assert!((ours.0 - n_max).abs() < 0.35, "{who} n_max {}", ours.0);
         assert!((ours.1 - n_sus).abs() < 0.45, "{who} n_sust {}", ours.1);
-        assert!((ours.2 - thrust).abs() < 0.05 * thrust.abs().max(10_000.0), "{who} T {}", ours.2);
+        assert!(
+            (ours.2 - thrust).abs() < 0.05 * thrust.abs().max(10_000.0),
+            "{who} T {}",
+            ours.2
+        );
     }
 }
