@@ -260,24 +260,24 @@ fn combat_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError>
         "time, s",
         "offensive time, s",
     );
-    for i in 0..2 {
+    for (i, name) in names.into_iter().enumerate() {
         let style = SeriesStyle::Solid { color: i };
         track = track.with_series(
-            names[i],
+            name,
             kept.iter()
                 .map(|k| (ft(k.sides[i].position_m[1]), ft(k.sides[i].position_m[0])))
                 .collect(),
             style,
         );
         altitude = altitude.with_series(
-            names[i],
+            name,
             kept.iter()
                 .map(|k| (k.t_s, -ft(k.sides[i].position_m[2])))
                 .collect(),
             style,
         );
         offensive = offensive.with_series(
-            names[i],
+            name,
             kept.iter()
                 .map(|k| (k.t_s, k.sides[i].offensive_time_s))
                 .collect(),
