@@ -32,6 +32,32 @@ pub enum PerfError {
         /// The value given.
         load_factor: f64,
     },
+    /// A grid axis that is not a finite, increasing range of at least two values.
+    #[error("{axis} axis {min}…{max} with {count} values: expected finite min < max and at least 2 values")]
+    InvalidAxis {
+        /// The axis, unit-suffixed (`mach`, `pressure_altitude_m`).
+        axis: &'static str,
+        /// First value.
+        min: f64,
+        /// Last value.
+        max: f64,
+        /// Number of values.
+        count: usize,
+    },
+    /// A point of a grid failed; the point and the cause.
+    #[error("at Mach {mach}, pressure altitude {pressure_altitude_m} m, n {load_factor}, case {case}: {source}")]
+    AtPoint {
+        /// Mach number.
+        mach: f64,
+        /// Pressure altitude, m.
+        pressure_altitude_m: f64,
+        /// Load factor.
+        load_factor: f64,
+        /// Case number (1–3).
+        case: u8,
+        /// What failed.
+        source: Box<PerfError>,
+    },
     /// The atmosphere rejected the altitude.
     #[error(transparent)]
     Atmos(#[from] AtmosError),

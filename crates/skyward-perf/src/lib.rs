@@ -16,6 +16,10 @@
 //!        ▼
 //! optimise            — the nozzle angle δN*: Brent (default) or the seed's equal-interval
 //!                       search + three-point quadratic (eqs 88–97); best of all samples
+//!        ▼
+//! grid / envelope /   — P_s on a Mach × altitude grid (parallel, deterministic), the
+//! doghouse              sustained envelope (P_s = 0, refined by bisection) per load factor,
+//!                       turn rate vs Mach at an altitude (sustained, lift, structure, corner)
 //! ```
 //!
 //! | seed 001 | here |
@@ -41,8 +45,11 @@
 #![warn(missing_docs)]
 
 pub mod case;
+pub mod doghouse;
+pub mod envelope;
 pub mod equations;
 pub mod error;
+pub mod grid;
 pub mod optimise;
 pub mod point;
 pub mod quantities;

@@ -158,17 +158,15 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         nozzle_rad: f64,
         case: Case,
     ) -> Result<(Option<f64>, Constraint), PerfError> {
-        let mach = self.point.mach;
-        let limits = self.aircraft.limits();
-        let cl_max = self.aircraft.cl_max(mach);
-        let n_max = limits.load_factor_max;
-        let (mut n_cap, mut cap) = (n_max, Constraint::LoadFactor);
-        if self.balance(n_max, nozzle_rad, case)?.cl_aero > cl_max {
-            let root = bisect(1e-6, n_max, LOAD_FACTOR_TOLERANCE, |n| {
-                Ok::<_, PerfError>(self.balance(n, nozzle_rad, case)?.cl_aero - cl_max)
-            })?;
-            (n_cap, cap) = (root.x, Constraint::ClMax);
-        }
+        let n_max = self.aircraft.limits().load_factor_max;
+        // The n at C_Lmax in closed form (not a solve at n_max, which has no α root where
+        // even α = 80° cannot lift n_max, at low q).
+        let n_cl = self.load_factor_at_cl_max(nozzle_rad, case);
+        let (n_cap, cap) = if n_cl < n_max {
+            (n_cl, Constraint::ClMax)
+        } else {
+            (n_max, Constraint::LoadFactor)
+        };
         if self.balance(n_cap, nozzle_rad, case)?.axial_n >= 0.0 {
             return Ok((Some(n_cap), cap));
         }
@@ -191,8 +189,13 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Case::Traditional | Case::Complete => (0.0, false),
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
+                // Where not even 1 g is sustained the score is 1 + axial(1 g)/W < 1, so the
+                // search still climbs towards the angles that sustain (a flat 0 would not).
                 let best = maximise(self.optimiser.method, lo, hi, |d| {
-                    Ok(self.sustained_at(d, case)?.0.unwrap_or(0.0))
+                    Ok(match self.sustained_at(d, case)?.0 {
+                        Some(n) => n,
+                        None => 1.0 + self.balance(1.0, d, case)?.axial_n / self.weight_n,
+                    })
                 })?;
                 (best.x_rad, best.at_bound)
             }
@@ -209,25 +212,30 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         })
     }
 
+    /// The load factor at the aerodynamic C_Lmax with nozzle deflection `nozzle_rad`:
+    /// (q̄·S·C_Lmax + F_g·sin(δN + τ + α_max))/W in Cases 2–3, q̄·S·C_Lmax/W in Case 1.
+    pub fn load_factor_at_cl_max(&self, nozzle_rad: f64, case: Case) -> f64 {
+        let mach = self.point.mach;
+        let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
+        let cl_max = self.aircraft.cl_max(mach);
+        let thrust_lift = match case {
+            Case::Traditional => 0.0,
+            Case::Complete | Case::Vectored => {
+                let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
+                self.thrust().gross_n
+                    * (nozzle_rad + self.aircraft.thrust_angle_rad() + alpha_max).sin()
+            }
+        };
+        (qs * cl_max + thrust_lift) / self.weight_n
+    }
+
     /// The lift-limited load factor (C_Lmax; Cases 2–3 plus the thrust lift F_g sin ε at the
     /// α of C_Lmax), uncapped, and the nozzle angle (Case 3 maximises n over δN).
     ///
     /// # Errors
     /// A solver's error.
     pub fn lift_limited_load_factor(&self, case: Case) -> Result<(f64, f64), PerfError> {
-        let mach = self.point.mach;
-        let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
-        let cl_max = self.aircraft.cl_max(mach);
-        let thrust = self.thrust();
-        let tau = self.aircraft.thrust_angle_rad();
-        let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
-        let n_of = |nozzle_rad: f64| -> f64 {
-            let thrust_lift = match case {
-                Case::Traditional => 0.0,
-                _ => thrust.gross_n * (nozzle_rad + tau + alpha_max).sin(),
-            };
-            (qs * cl_max + thrust_lift) / self.weight_n
-        };
+        let n_of = |nozzle_rad: f64| self.load_factor_at_cl_max(nozzle_rad, case);
         let nozzle_rad = match case {
             Case::Traditional | Case::Complete => 0.0,
             Case::Vectored => {

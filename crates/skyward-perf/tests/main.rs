@@ -9,6 +9,9 @@ use skyward_core::units::{M_PER_FT, N_PER_LBF};
 use skyward_perf::quantities::PerfPoint;
 use skyward_perf::{Case, Constraint, FlightPoint, Method, NozzleBounds, OptimiserSettings};
 
+/// Grids, envelope and doghouse (issue 10 items 5–6).
+mod grids;
+
 const FT_S_PER_M_S: f64 = 1.0 / M_PER_FT;
 /// Spec §13.3 suggested tolerance, relative.
 const REL: f64 = 5e-4;

@@ -72,7 +72,8 @@ const BRENT_TOLERANCE_RAD: f64 = 1e-9;
 /// Brent iteration cap.
 const BRENT_MAX_ITERATIONS: usize = 200;
 
-/// Maximise `f` over `lower_rad…upper_rad` with `method`, returning the best point evaluated.
+/// Maximise `f` over `lower_rad…upper_rad` with `method`, returning the best point evaluated
+/// (δN = 0 included whenever it lies in the bounds).
 ///
 /// # Errors
 /// `f`'s error or the solver's ([`PerfError::Solve`]).
@@ -100,6 +101,10 @@ where
         }
         Ok(v)
     };
+    // δN = 0 (Case 2) is always a candidate, so Case 3 is never worse than Case 2.
+    if lower_rad <= 0.0 && 0.0 <= upper_rad {
+        tracked(0.0)?;
+    }
     match method {
         Method::Brent => {
             minimise(
