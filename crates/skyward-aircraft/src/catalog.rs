@@ -13,6 +13,7 @@ use serde::Deserialize;
 
 use crate::fighter_tvc::simple::{self, FighterTvcSimple, FighterTvcSimpleFile};
 use crate::jet_transport::{self, JetTransport};
+use crate::performance::PerfAircraft;
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
 use skyward_data::error::DataError;
 use skyward_data::load::{parse_toml, parse_toml_unvalidated};
@@ -54,6 +55,18 @@ impl Aircraft {
             Aircraft::PointMass(a) => &a.aircraft.name,
             Aircraft::JetTransport(a) => &a.name,
             Aircraft::FighterTvcSimple(a) => &a.name,
+        }
+    }
+
+    /// This aircraft through its point-performance interface, if its model form implements
+    /// [`crate::PointPerformance`] (`fighter_tvc_simple`, `fighter_tvc`); `Err(self)` otherwise.
+    ///
+    /// # Errors
+    /// The aircraft itself, unchanged, when its form has no point-performance model.
+    pub fn into_point_performance(self) -> Result<PerfAircraft, Self> {
+        match self {
+            Aircraft::FighterTvcSimple(a) => Ok(a),
+            other => Err(other),
         }
     }
 
@@ -137,6 +150,50 @@ pub fn load_aircraft(name_or_path: &str) -> Result<Aircraft, DataError> {
     parse_aircraft(&text, &file)
 }
 
+/// The model forms that implement [`crate::PointPerformance`].
+pub const POINT_PERFORMANCE_FORMS: &[&str] = &[simple::MODEL_FORM];
+
+/// The bundled aircraft whose model form implements [`crate::PointPerformance`], by name.
+pub fn bundled_point_performance_names() -> Vec<&'static str> {
+    BUNDLED
+        .iter()
+        .filter(|(_, file, text)| {
+            matches!(
+                parse_aircraft(text, file).map(Aircraft::into_point_performance),
+                Ok(Ok(_))
+            )
+        })
+        .map(|(name, _, _)| *name)
+        .collect()
+}
+
+/// Load any aircraft whose model form implements [`crate::PointPerformance`] (the resolver every
+/// `skyward perf` command uses): a bundled name or a TOML file path.
+///
+/// # Errors
+/// As [`load_aircraft`], plus [`DataError::Parse`] naming `aircraft.model` if the file is a
+/// model form without point performance.
+pub fn load_point_performance(name_or_path: &str) -> Result<PerfAircraft, DataError> {
+    let (file, text) = aircraft_source(name_or_path)?;
+    parse_aircraft(&text, &file)?
+        .into_point_performance()
+        .map_err(|other| {
+            let (line, column) =
+                skyward_data::load::locate(&text, "aircraft.model").unwrap_or((0, 0));
+            DataError::Parse {
+                file,
+                line,
+                column,
+                field: "aircraft.model".into(),
+                message: format!(
+                    "\"{}\" has no point-performance model; expected one of \"{}\"",
+                    other.model_form(),
+                    POINT_PERFORMANCE_FORMS.join("\", \"")
+                ),
+            }
+        })
+}
+
 /// Load a jet transport (6-DOF) aircraft by bundled name or path.
 ///
 /// # Errors
@@ -200,6 +257,18 @@ mod tests {
     fn missing_file_is_an_io_error_naming_the_path() {
         let err = load_aircraft("no/such/plane.toml").unwrap_err();
         assert!(err.to_string().contains("no/such/plane.toml"), "{err}");
+    }
+
+    #[test]
+    fn point_performance_resolver_takes_perf_forms_only() {
+        let f15 = load_point_performance("f15-stol-simple").unwrap();
+        assert_eq!(f15.name(), "F-15 STOL/MTD simple model");
+        // 608 ft² (spec §4.3).
+        assert!((f15.wing_area_m2() - 56.4851).abs() < 1e-4);
+        let err = load_point_performance("b707-320b").unwrap_err();
+        assert!(err.to_string().contains("fighter_tvc_simple"), "{err}");
+        assert!(bundled_point_performance_names().contains(&"f15-stol-simple"));
+        assert!(!bundled_point_performance_names().contains(&"b707-320b"));
     }
 
     #[test]

@@ -46,8 +46,13 @@ pub mod performance;
 pub mod point_mass;
 pub mod schema;
 
-pub use catalog::{load_aircraft, load_jet_transport, parse_aircraft, Aircraft};
-pub use performance::{PerformanceLimits, PointPerformance, PowerSetting, Thrust};
+pub use catalog::{
+    bundled_point_performance_names, load_aircraft, load_jet_transport, load_point_performance,
+    parse_aircraft, Aircraft,
+};
+pub use performance::{
+    DataRange, PerfAircraft, PerformanceLimits, PointPerformance, PowerSetting, Thrust,
+};
 pub use point_mass::{PointMassAircraft, EXAMPLE_GLIDER_TOML};
 pub use skyward_data::{load_toml, parse_toml, parse_toml_unvalidated, DataError};
 pub use skyward_data::{Problem, Validate, ValidationReport};

@@ -58,7 +58,7 @@ pub struct PerformanceLimits {
 /// The aerodynamic coefficients are on [`PointPerformance::wing_area_m2`]; the lift coefficient
 /// is the *aerodynamic* one (no thrust lift), as spec §14 item 11 recommends for the C_Lmax
 /// limit.
-pub trait PointPerformance {
+pub trait PointPerformance: core::fmt::Debug {
     /// Display name.
     fn name(&self) -> &str;
     /// Reference wing area S, m².
@@ -85,4 +85,37 @@ pub trait PointPerformance {
     fn cl_max(&self, mach: f64) -> f64;
     /// The structural, q, Mach and nozzle limits.
     fn limits(&self) -> PerformanceLimits;
+
+    /// Whether the model has data for `power` (a tabular model may lack a power setting).
+    /// Default: every setting.
+    fn has_power(&self, power: PowerSetting) -> bool {
+        let _ = power;
+        true
+    }
+
+    /// The Mach × pressure-altitude span of the model's data at `power`, outside which its
+    /// quantities would be extrapolated; `None` (the default) for a model defined everywhere
+    /// (an analytic model such as the simple form).
+    fn data_range(&self, power: PowerSetting) -> Option<DataRange> {
+        let _ = power;
+        None
+    }
 }
+
+/// The span of a tabular model's data (its table axes), in which every quantity is defined
+/// without extrapolation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DataRange {
+    /// Lowest Mach number.
+    pub mach_min: f64,
+    /// Highest Mach number.
+    pub mach_max: f64,
+    /// Lowest pressure altitude, m.
+    pub pressure_altitude_min_m: f64,
+    /// Highest pressure altitude, m.
+    pub pressure_altitude_max_m: f64,
+}
+
+/// A loaded aircraft seen through its point-performance interface (what
+/// [`crate::catalog::load_point_performance`] returns), shareable across threads.
+pub type PerfAircraft = Box<dyn PointPerformance + Send + Sync>;

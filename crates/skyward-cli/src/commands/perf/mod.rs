@@ -2,15 +2,17 @@
 //! number, pressure altitude and power setting, for one Case (default 3, the optimum nozzle
 //! angle), as text or JSON (issue 10 item 5; the JSON keys are a contract).
 //!
-//! Inputs are checked before anything is computed: `--mach` on 0 < M ≤ the aircraft's Mach
-//! limit, `--alt-ft` on [`ranges::PERF_ALT_FT`], `--weight-lb` on [`ranges::PERF_WEIGHT_LB`],
+//! Inputs are checked before anything is computed ([`aircraft`]): `--mach` and `--alt-ft` on
+//! the aircraft's data span (tabular forms) or 0 < M ≤ its Mach limit and [`ranges::PERF_ALT_FT`], `--weight-lb` on [`ranges::PERF_WEIGHT_LB`],
 //! the point against the aircraft's q limit (exit 2 naming the flags), `--case` 1…3 by clap.
 
 use std::collections::BTreeMap;
 
+pub mod aircraft;
+
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
-use skyward_aircraft::{load_aircraft, Aircraft, PointPerformance, PowerSetting};
+use skyward_aircraft::{PointPerformance, PowerSetting};
 use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF, PA_PER_PSF};
 use skyward_perf::quantities::PerfPoint;
 use skyward_perf::{
@@ -19,7 +21,7 @@ use skyward_perf::{
 
 use crate::error::{CliError, RunError};
 use crate::output::{print_json, Stdout};
-use crate::ranges::{self, FlagRange};
+use crate::ranges;
 use skyward_data::format::num;
 
 /// Load factors of the `ps_fps` object.
@@ -66,7 +68,8 @@ pub enum NozzleArg {
 /// `skyward perf point`.
 #[derive(Debug, Args)]
 pub struct PointArgs {
-    /// Aircraft: a bundled name (`f15-stol-simple`) or a `fighter_tvc_simple` TOML file.
+    /// Aircraft: a bundled point-performance aircraft (`f15-stol-simple`, `f15-stol`) or a
+    /// `fighter_tvc`/`fighter_tvc_simple` TOML file.
     #[arg(long, default_value = "f15-stol-simple")]
     pub aircraft: String,
     /// Mach number, 0 < M ≤ the aircraft's Mach limit (2.5 for the F-15).
@@ -151,26 +154,14 @@ fn perf_error(e: PerfError) -> CliError {
 }
 
 fn point(args: &PointArgs) -> Result<(), CliError> {
-    let aircraft = match load_aircraft(&args.aircraft)? {
-        Aircraft::FighterTvcSimple(a) => *a,
-        other => {
-            return Err(CliError::bad_argument(
-                "--aircraft",
-                format!(
-                    "\"{}\" is a {} aircraft; perf needs a fighter_tvc_simple one (e.g. f15-stol-simple)",
-                    args.aircraft,
-                    other.model_form()
-                ),
-            ))
-        }
-    };
+    let aircraft = aircraft::resolve_aircraft(&args.aircraft)?;
     let limits = aircraft.limits();
-    let mach_range = FlagRange {
-        min_open: true,
-        ..FlagRange::closed("--mach", 0.0, limits.mach_max, "")
+    let power = match args.power {
+        PowerArg::Mil => PowerSetting::Military,
+        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
     };
-    let mach = mach_range.check(args.mach)?;
-    let alt_ft = ranges::PERF_ALT_FT.check(args.alt_ft)?;
+    aircraft::check_power(&aircraft, power)?;
+    let (mach, alt_ft) = aircraft::check_point(&aircraft, power, args.mach, args.alt_ft)?;
     let weight_n = match args.weight_lb {
         Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
         None => aircraft.weight_n(),
@@ -178,12 +169,8 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
     let flight_point = FlightPoint::new(mach, ft_to_m(alt_ft)).map_err(perf_error)?;
     flight_point.check_envelope(&limits).map_err(perf_error)?;
     let case = Case::from_number(args.case).unwrap_or(Case::Vectored);
-    let power = match args.power {
-        PowerArg::Mil => PowerSetting::Military,
-        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
-    };
     let p = PerfPoint {
-        aircraft: &aircraft,
+        aircraft: aircraft.as_ref(),
         point: flight_point,
         power,
         weight_n,
@@ -206,7 +193,7 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
 }
 
 fn report(
-    p: &PerfPoint<'_, skyward_aircraft::fighter_tvc::FighterTvcSimple>,
+    p: &PerfPoint<'_, dyn PointPerformance + Send + Sync>,
     alt_ft: f64,
     case_number: u8,
     case: Case,
