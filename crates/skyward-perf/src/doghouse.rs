@@ -11,7 +11,7 @@ use skyward_aircraft::PointPerformance;
 
 use crate::case::{Case, Constraint};
 use crate::error::PerfError;
-use crate::grid::{ps_sample, Axis, PointSettings, Progress};
+use crate::grid::{is_no_balance, ps_sample, Axis, PointSettings, Progress};
 use crate::point::FlightPoint;
 use crate::quantities::{turn_rate_rad_s, SustainedTurn};
 use crate::G_M_S2;
@@ -127,7 +127,15 @@ pub fn doghouse<A: PointPerformance + Sync + ?Sized>(
         let (case, mach) = (spec.cases[i / n_mach], spec.mach.value(i % n_mach));
         let point = FlightPoint::new(mach, altitude_m).map_err(|e| at(mach, 1.0, case, e))?;
         let p = spec.settings.at(aircraft, point);
-        let sustained = p.sustained_turn(case).map_err(|e| at(mach, 1.0, case, e))?;
+        let sustained = match p.sustained_turn(case) {
+            Err(e) if is_no_balance(&e) => SustainedTurn {
+                load_factor: None,
+                turn_rate_rad_s: 0.0,
+                nozzle_rad: 0.0,
+                limited_by: Constraint::ClMax,
+            },
+            other => other.map_err(|e| at(mach, 1.0, case, e))?,
+        };
         let (n_lift, _) = p
             .lift_limited_load_factor(case)
             .map_err(|e| at(mach, 1.0, case, e))?;

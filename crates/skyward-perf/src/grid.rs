@@ -120,6 +120,9 @@ pub struct PsSample {
     pub ps_m_s: f64,
     /// Nozzle deflection, rad (δN* in Case 3, else 0).
     pub nozzle_rad: f64,
+    /// The lift-limited load factor at the point (C_Lmax plus, in Cases 2–3, the thrust lift;
+    /// Case 3 at the nozzle angle maximising it), independent of the sample's load factor.
+    pub lift_limit_load_factor: f64,
     /// The limit the point breaks ([`Constraint::Mach`], [`Constraint::DynamicPressure`],
     /// [`Constraint::ClMax`], [`Constraint::LoadFactor`]), or [`Constraint::Nozzle`] when δN*
     /// sits on a search bound (attainable), or `None`.
@@ -168,6 +171,14 @@ impl PsGrid {
             .collect()
     }
 
+    /// The lift-limited load factor of each cell of [`PsGrid::field`] for Case `case` (the
+    /// lift-limit line at n g is its isoline at n).
+    pub fn lift_limit_field(&self, case: usize) -> Vec<f64> {
+        self.cells()
+            .map(|(a, m)| self.sample(a, m, 0, case).lift_limit_load_factor)
+            .collect()
+    }
+
     /// Whether each cell of [`PsGrid::field`] is attainable ([`PsSample::attainable`]).
     pub fn attainable(&self, load: usize, case: usize) -> Vec<bool> {
         self.cells()
@@ -179,6 +190,13 @@ impl PsGrid {
         let n_mach = self.spec.mach.count;
         (0..self.spec.pressure_altitude_m.count * n_mach).map(move |i| (i / n_mach, i % n_mach))
     }
+}
+
+/// Whether `e` says that no angle of attack in the solver's bracket balances the lift: the
+/// load factor cannot be flown at the point (at very low q the lift balance, dominated by the
+/// thrust's sin ε, may have no root), as opposed to a failure.
+pub fn is_no_balance(e: &PerfError) -> bool {
+    matches!(e, PerfError::Solve(SolveError::NotBracketed { .. }))
 }
 
 /// P_s of `aircraft` at one point for one load factor and Case, marked with the limit it breaks
@@ -195,22 +213,18 @@ pub fn ps_sample<A: PointPerformance + ?Sized>(
         Case::Traditional | Case::Complete => p.load_factor_at_cl_max(0.0, case),
         Case::Vectored => p.lift_limited_load_factor(case)?.0,
     };
+    let unattainable = PsSample {
+        ps_m_s: f64::NAN,
+        nozzle_rad: 0.0,
+        lift_limit_load_factor: n_lift,
+        limited_by: Some(Constraint::ClMax),
+    };
     if !(load_factor <= n_lift) {
-        return Ok(PsSample {
-            ps_m_s: f64::NAN,
-            nozzle_rad: 0.0,
-            limited_by: Some(Constraint::ClMax),
-        });
+        return Ok(unattainable);
     }
     let ps = match p.specific_excess_power(load_factor, case) {
         // A nozzle angle tried by the Case-3 search that cannot lift n g at any α.
-        Err(PerfError::Solve(SolveError::NotBracketed { .. })) => {
-            return Ok(PsSample {
-                ps_m_s: f64::NAN,
-                nozzle_rad: 0.0,
-                limited_by: Some(Constraint::ClMax),
-            })
-        }
+        Err(e) if is_no_balance(&e) => return Ok(unattainable),
         other => other?,
     };
     let envelope = match p.point.check_envelope(&p.aircraft.limits()) {
@@ -220,6 +234,7 @@ pub fn ps_sample<A: PointPerformance + ?Sized>(
     Ok(PsSample {
         ps_m_s: ps.ps_m_s,
         nozzle_rad: ps.nozzle_rad,
+        lift_limit_load_factor: n_lift,
         limited_by: envelope.or(ps.limited_by),
     })
 }

@@ -5,6 +5,7 @@
 
 use skyward_aircraft::{PointPerformance, PowerSetting, Thrust};
 use skyward_core::solve::bisect::bisect;
+use skyward_core::SolveError;
 
 use crate::case::{Case, Constraint};
 use crate::equations::{balance, Balance};
@@ -13,6 +14,9 @@ use crate::optimise::{maximise, NozzleBounds, OptimiserSettings, UNCONSTRAINED_N
 use crate::point::FlightPoint;
 use crate::G_M_S2;
 
+/// Score of a nozzle angle at which no α balances 1 g (below every 1 + axial/W of a point
+/// that flies).
+const NO_BALANCE_SCORE: f64 = -1e3;
 /// Load-factor root tolerance of the sustained-turn solve.
 const LOAD_FACTOR_TOLERANCE: f64 = 1e-12;
 
@@ -167,6 +171,10 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         } else {
             (n_max, Constraint::LoadFactor)
         };
+        if n_cap <= 0.0 {
+            // The nozzle pushes down harder than C_Lmax lifts: no level flight at all.
+            return Ok((None, Constraint::ClMax));
+        }
         if self.balance(n_cap, nozzle_rad, case)?.axial_n >= 0.0 {
             return Ok((Some(n_cap), cap));
         }
@@ -194,7 +202,14 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
                 let best = maximise(self.optimiser.method, lo, hi, |d| {
                     Ok(match self.sustained_at(d, case)?.0 {
                         Some(n) => n,
-                        None => 1.0 + self.balance(1.0, d, case)?.axial_n / self.weight_n,
+                        None => match self.balance(1.0, d, case) {
+                            Ok(b) => 1.0 + b.axial_n / self.weight_n,
+                            // No α lifts 1 g at this angle: the worst candidate.
+                            Err(PerfError::Solve(SolveError::NotBracketed { .. })) => {
+                                NO_BALANCE_SCORE
+                            }
+                            Err(e) => return Err(e),
+                        },
                     })
                 })?;
                 (best.x_rad, best.at_bound)

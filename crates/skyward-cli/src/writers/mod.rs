@@ -2,6 +2,7 @@
 //! and a progress bar for long batches. They live in the CLI, not in the physics crates
 //! (style §1); every error is a [`crate::error::CliError::Output`] naming the file.
 
+pub mod contour;
 pub mod csv;
 pub mod html;
 pub mod progress;
@@ -12,7 +13,7 @@ pub use self::csv::{Columns, RecordCsv};
 pub use self::html::{write_index, Figure};
 pub use self::progress::Progress;
 pub use self::stream::CsvStream;
-pub use self::svg::{write_svg, LegendCorner, LineChart, SeriesStyle};
+pub use self::svg::{write_svg, LegendCorner, LineChart, SeriesStyle, TextLabel};
 
 use crate::error::CliError;
 

@@ -6,7 +6,8 @@
 //! `skyward_batch::run_batch`, which reports the count of finished runs from worker threads.
 
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -16,6 +17,9 @@ pub struct Progress {
     /// Highest completed count reported so far; callbacks from worker threads can arrive
     /// slightly out of order, and the bar must never step back.
     done: AtomicU64,
+    /// A bar drawn only once the work has run this long ([`Progress::delayed`]): when it
+    /// started, the delay, and whether it is shown yet.
+    delay: Option<(Instant, Duration, AtomicBool)>,
 }
 
 impl Progress {
@@ -39,7 +43,20 @@ impl Progress {
         Progress {
             bar,
             done: AtomicU64::new(0),
+            delay: None,
         }
+    }
+
+    /// A bar over `total` units that appears only when the work is still running after
+    /// `delay` (so quick runs print nothing); hidden as [`Progress::new`] otherwise.
+    pub fn delayed(total: u64, quiet: bool, delay: Duration) -> Self {
+        let visible = !quiet && std::io::stderr().is_terminal();
+        let mut p = Self::with_visibility(total, visible);
+        if visible {
+            p.bar.set_draw_target(ProgressDrawTarget::hidden());
+            p.delay = Some((Instant::now(), delay, AtomicBool::new(false)));
+        }
+        p
     }
 
     /// `true` when the bar is drawn.
@@ -52,6 +69,11 @@ impl Progress {
     /// parallel workers never move the bar back).
     pub fn set_done(&self, done: u64) {
         let previous = self.done.fetch_max(done, Ordering::Relaxed);
+        if let Some((start, delay, shown)) = &self.delay {
+            if start.elapsed() >= *delay && !shown.swap(true, Ordering::Relaxed) {
+                self.bar.set_draw_target(ProgressDrawTarget::stderr());
+            }
+        }
         if done > previous {
             self.bar.set_position(done);
         }

@@ -52,13 +52,31 @@ pub enum SeriesStyle {
         /// Palette index.
         color: usize,
     },
+    /// Dotted line (a third line kind beside solid and dashed, e.g. a third Case).
+    Dotted {
+        /// Palette index.
+        color: usize,
+    },
+    /// Thin (1 px) continuous line: isolines and other background curves.
+    Thin {
+        /// Palette index.
+        color: usize,
+    },
+    /// Large filled diamonds (a few marked points, e.g. corner speeds).
+    Markers {
+        /// Palette index.
+        color: usize,
+    },
 }
 
 impl SeriesStyle {
     fn color(self) -> RGBColor {
         let (SeriesStyle::Solid { color }
         | SeriesStyle::Dashed { color }
-        | SeriesStyle::Points { color }) = self;
+        | SeriesStyle::Points { color }
+        | SeriesStyle::Dotted { color }
+        | SeriesStyle::Thin { color }
+        | SeriesStyle::Markers { color }) = self;
         PALETTE[color % PALETTE.len()]
     }
 }
@@ -93,6 +111,22 @@ pub struct LineChart {
     pub y_range: Option<(f64, f64)>,
     /// Corner of the legend box (default upper right).
     pub legend: LegendCorner,
+    /// Text placed at data coordinates (isoline values, limit names), drawn last.
+    pub labels: Vec<TextLabel>,
+}
+
+/// A text label near a data point `(x, y)` of the chart: its left end 4 px right of and 7 px
+/// above the point, so it does not cover the line it names.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextLabel {
+    /// x, in the chart's x unit.
+    pub x: f64,
+    /// y, in the chart's y unit.
+    pub y: f64,
+    /// The text.
+    pub text: String,
+    /// Palette index of the text colour.
+    pub color: usize,
 }
 
 /// Where the legend box goes.
@@ -101,8 +135,12 @@ pub enum LegendCorner {
     /// Upper right (default).
     #[default]
     UpperRight,
-    /// Upper left (add the lower corners when a chart needs them).
+    /// Upper left.
     UpperLeft,
+    /// Lower right.
+    LowerRight,
+    /// Lower left.
+    LowerLeft,
 }
 
 impl LineChart {
@@ -117,6 +155,7 @@ impl LineChart {
             x_range: None,
             y_range: None,
             legend: LegendCorner::UpperRight,
+            labels: Vec::new(),
         }
     }
 
@@ -241,6 +280,20 @@ fn draw<DB: DrawingBackend>(
                     pts.into_iter()
                         .map(|p| Circle::new(p, 3, ShapeStyle::from(&color).filled())),
                 )?,
+                SeriesStyle::Dotted { .. } => {
+                    ctx.draw_series(DashedLineSeries::new(pts, 2, 4, line))?
+                }
+                SeriesStyle::Thin { .. } => ctx.draw_series(LineSeries::new(
+                    pts,
+                    ShapeStyle::from(&color).stroke_width(1),
+                ))?,
+                SeriesStyle::Markers { .. } => ctx.draw_series(pts.into_iter().map(|p| {
+                    EmptyElement::at(p)
+                        + Polygon::new(
+                            [(0, -7), (7, 0), (0, 7), (-7, 0)],
+                            ShapeStyle::from(&color).filled(),
+                        )
+                }))?,
             };
             if !labelled && !series.label.is_empty() {
                 labelled = true;
@@ -259,15 +312,55 @@ fn draw<DB: DrawingBackend>(
                     SeriesStyle::Points { .. } => anno.legend(move |(x, y)| {
                         Circle::new((x + 10, y), 3, ShapeStyle::from(&color).filled())
                     }),
+                    SeriesStyle::Dotted { .. } => anno.legend(move |(x, y)| {
+                        EmptyElement::at((x, y))
+                            + PathElement::new([(0, 0), (2, 0)], line)
+                            + PathElement::new([(6, 0), (8, 0)], line)
+                            + PathElement::new([(12, 0), (14, 0)], line)
+                            + PathElement::new([(18, 0), (20, 0)], line)
+                    }),
+                    SeriesStyle::Thin { .. } => anno.legend(move |(x, y)| {
+                        PathElement::new(
+                            [(x, y), (x + 20, y)],
+                            ShapeStyle::from(&color).stroke_width(1),
+                        )
+                    }),
+                    SeriesStyle::Markers { .. } => anno.legend(move |(x, y)| {
+                        EmptyElement::at((x + 10, y))
+                            + Polygon::new(
+                                [(0, -6), (6, 0), (0, 6), (-6, 0)],
+                                ShapeStyle::from(&color).filled(),
+                            )
+                    }),
                 };
             }
         }
+    }
+    for label in &chart.labels {
+        if !(label.x.is_finite() && label.y.is_finite()) {
+            continue;
+        }
+        let color = PALETTE[label.color % PALETTE.len()];
+        let style = TextStyle::from(("sans-serif", 13).into_font())
+            .color(&color)
+            .pos(plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Left,
+                plotters::style::text_anchor::VPos::Center,
+            ));
+        // 4 px right of and 7 px above the point, so the text does not sit on the line it
+        // names (a minus sign would vanish into it).
+        ctx.draw_series(std::iter::once(
+            EmptyElement::at((sign * label.x, label.y))
+                + Text::new(label.text.clone(), (4, -7), style),
+        ))?;
     }
     if any_label {
         ctx.configure_series_labels()
             .position(match chart.legend {
                 LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
                 LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
+                LegendCorner::LowerRight => SeriesLabelPosition::LowerRight,
+                LegendCorner::LowerLeft => SeriesLabelPosition::LowerLeft,
             })
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)

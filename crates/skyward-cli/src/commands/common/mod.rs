@@ -5,3 +5,4 @@
 pub mod atmosphere;
 pub mod nav_run;
 pub mod paths;
+pub mod perf_charts;

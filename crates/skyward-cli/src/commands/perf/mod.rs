@@ -9,6 +9,7 @@
 use std::collections::BTreeMap;
 
 pub mod aircraft;
+pub mod envelope;
 
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
@@ -36,6 +37,10 @@ pub enum PerfCommand {
     /// turn rate, instantaneous turn rate, corner speed, thrust required for a 3 g sustained
     /// turn, the optimum nozzle angle and the limiting constraint.
     Point(PointArgs),
+    /// P_s on a Mach × pressure-altitude grid for several load factors and Cases 1–3, the
+    /// sustained envelope (P_s = 0) per load factor and turn-rate-vs-Mach doghouse charts, as
+    /// text, CSV and SVG.
+    Envelope(envelope::EnvelopeArgs),
 }
 
 /// Power setting flag.
@@ -129,6 +134,7 @@ struct PointReport {
 pub fn run(cmd: &PerfCommand) -> Result<(), CliError> {
     match cmd {
         PerfCommand::Point(args) => point(args),
+        PerfCommand::Envelope(args) => envelope::run(args),
     }
 }
 
