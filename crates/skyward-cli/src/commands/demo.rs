@@ -1,4 +1,6 @@
-//! `skyward demo`: a short tour of what is built, on the bundled defaults.
+//! `skyward demo`: a short tour of what is built, on the bundled defaults: atmosphere and
+//! airspeeds, the 707 against Table 5-1, test 1A in closed loop, and the thrust-vectoring
+//! fighter's energy-maneuverability charts (seed 001).
 
 use skyward_atmos::{Airspeeds, AtmosphereModel};
 use skyward_core::units::{ft_to_m, kt_to_m_s, m_s_to_kt};
@@ -11,10 +13,16 @@ use skyward_studies::seed000::closed_loop::NavScenario;
 use skyward_studies::seed000::decel::table_5_1;
 use skyward_studies::sink::RunEnd;
 
+use skyward_aircraft::{load_point_performance, PowerSetting};
+use skyward_perf::doghouse::{doghouse, DoghouseSpec};
+use skyward_perf::grid::{ps_grid, Axis, PointSettings, PsGridSpec};
+use skyward_perf::{Case, OptimiserSettings};
+
 use crate::args::DemoArgs;
 use crate::commands::common::atmosphere::air_at;
 use crate::commands::common::nav_run::{fly_scenario, history_stream, write_plots, NavRunReport};
 use crate::commands::common::paths::prepare_output_dir;
+use crate::commands::common::perf_charts::{case_label, doghouse_chart, ps_map_chart};
 use crate::error::{CliError, RunError};
 use crate::interrupt::Interrupt;
 use crate::output::Stdout;
@@ -29,6 +37,7 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     tour(&mut out)?;
     let mut figures = b707_section(&mut out, &args.out)?;
     figures.extend(nav_section(&mut out, &args.out)?);
+    figures.extend(perf_section(&mut out, &args.out)?);
     let index = write_index(
         &args.out,
         "Skyward demo",
@@ -36,7 +45,9 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
          Boeing 707-320B six-degree-of-freedom model of the 1974 MIT thesis against the thesis' \
          deceleration table, and the thesis' time-controlled 4-D descent (test 1A: 35,000 ft, \
          125 nmi out, arrive at 10,000 ft and 250 KIAS at 22+00) flown in closed loop by the \
-         controller and a bug-following autopilot.",
+         controller and a bug-following autopilot; and the energy-maneuverability charts of the \
+         thrust-vectoring F-15 STOL/MTD of seed 001 (turn rates at 10,000 ft, specific excess \
+         power with and without vectoring).",
         &figures,
     )?;
     out.line("")?;
@@ -144,6 +155,149 @@ fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
         return Err(CliError::run_failed_keeping(e, run.samples, "history rows"));
     }
     write_plots(dir, &history, run.arrival, ata_s)
+}
+
+/// The aircraft of the performance section.
+const PERF_DEMO_AIRCRAFT: &str = "f15-stol-simple";
+/// Load factor of the demo's P_s maps.
+const PERF_DEMO_LOAD_FACTOR: f64 = 3.0;
+/// Altitude of the demo's doghouse, ft.
+const PERF_DEMO_DOGHOUSE_FT: f64 = 10_000.0;
+
+/// Section 5: point performance with thrust vectoring (seed 001) on a small grid, so the demo
+/// stays quick: the doghouse at 10,000 ft (Cases 1–3) and the P_s map at 3 g without (Case 2)
+/// and with (Case 3) vectoring.
+fn perf_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
+    let aircraft = load_point_performance(PERF_DEMO_AIRCRAFT)?;
+    let limits = aircraft.limits();
+    let settings = PointSettings {
+        power: PowerSetting::MaxAfterburner,
+        weight_n: aircraft.weight_n(),
+        optimiser: OptimiserSettings::default(),
+    };
+    let axis = |name, lo, hi, n| Axis::new(name, lo, hi, n).map_err(RunError::Perf);
+    let cases = [Case::Traditional, Case::Complete, Case::Vectored];
+    let dog = doghouse(
+        &*aircraft,
+        DoghouseSpec {
+            pressure_altitude_m: ft_to_m(PERF_DEMO_DOGHOUSE_FT),
+            mach: axis("mach", 0.1, 1.6, 60)?,
+            turn_rate_count: 40,
+            cases: cases.to_vec(),
+            settings,
+        },
+        None,
+    )
+    .map_err(RunError::Perf)?;
+    let grid = ps_grid(
+        &*aircraft,
+        PsGridSpec {
+            mach: axis("mach", 0.1, limits.mach_max, 48)?,
+            pressure_altitude_m: axis("pressure_altitude_m", 0.0, ft_to_m(70_000.0), 36)?,
+            load_factors: vec![PERF_DEMO_LOAD_FACTOR],
+            cases: vec![Case::Complete, Case::Vectored],
+            settings,
+        },
+        None,
+    )
+    .map_err(RunError::Perf)?;
+    out.line("")?;
+    out.line(&format!(
+        "5. Point performance with thrust vectoring (seed 001): {}, max A/B, {:.0} lb",
+        aircraft.name(),
+        settings.weight_n / skyward_core::units::N_PER_LBF
+    ))?;
+    out.line(&format!(
+        "   at {PERF_DEMO_DOGHOUSE_FT:.0} ft: max sustained turn rate, corner speed, per Case"
+    ))?;
+    for cd in &dog.cases {
+        let best = cd
+            .points
+            .iter()
+            .filter(|p| p.outside.is_none())
+            .max_by(|a, b| {
+                a.sustained
+                    .turn_rate_rad_s
+                    .total_cmp(&b.sustained.turn_rate_rad_s)
+            });
+        out.line(&format!(
+            "     {:<26} {:>6.2} deg/s at M {:.2}; corner {}",
+            case_label(cd.case),
+            best.map_or(0.0, |p| p.sustained.turn_rate_rad_s.to_degrees()),
+            best.map_or(f64::NAN, |p| p.mach),
+            cd.corner.map_or("none".to_string(), |k| format!(
+                "M {:.3}, {:.1} deg/s",
+                k.mach,
+                k.turn_rate_rad_s.to_degrees()
+            ))
+        ))?;
+    }
+    let gain_fps = (0..grid.spec.pressure_altitude_m.count)
+        .flat_map(|a| (0..grid.spec.mach.count).map(move |m| (a, m)))
+        .filter(|&(a, m)| grid.sample(a, m, 0, 0).attainable())
+        .map(|(a, m)| grid.sample(a, m, 0, 1).ps_m_s - grid.sample(a, m, 0, 0).ps_m_s)
+        .fold(0.0_f64, f64::max)
+        / skyward_core::units::M_PER_FT;
+    out.line(&format!(
+        "   P_s at {PERF_DEMO_LOAD_FACTOR} g: vectoring (Case 3) gains up to {gain_fps:.1} ft/s over Case 2"
+    ))?;
+    let tail = format!("{}, max-ab", aircraft.name());
+    let dog_file = "perf_doghouse_10000ft.svg";
+    let dog_path = dir.join(dog_file);
+    let dog_chart = doghouse_chart(
+        &dog_path,
+        &format!("Turn rate vs Mach at {PERF_DEMO_DOGHOUSE_FT:.0} ft: {tail}"),
+        &dog,
+    )?;
+    write_svg(&dog_chart, &dog_path)?;
+    let mut figures = vec![Figure {
+        file: dog_file.into(),
+        caption: dog_chart.title.clone(),
+        explanation: "The doghouse of an energy-maneuverability chart: how fast the fighter can \
+            turn at each Mach number, 10,000 ft, full afterburner. The thick lines are the \
+            sustained turn (thrust equals drag, P_s = 0): dotted Case 1 (the traditional \
+            equations, thrust along the flight path), dashed Case 2 (complete equations, no \
+            vectoring), solid Case 3 (the nozzle at its optimum angle). Above them the aircraft \
+            bleeds energy: the thin lines are P_s isolines every 200 ft/s (labelled, negative \
+            above the sustained line), bounded on the left by the lift limit (C_Lmax 1.6, plus \
+            the thrust lift in Cases 2–3) and on top by the 9 g structural limit; the diamonds \
+            are the corner speeds where the two meet, the dashed vertical line is the 2131 \
+            lb/ft² dynamic-pressure limit. Vectoring adds a little sustained turn rate at low \
+            speed and moves the corner to a lower speed with a higher turn rate. The aircraft is \
+            the seed's simple model (linear lift, parabolic polar, constant thrust)."
+            .into(),
+    }];
+    for (c, case, what) in [
+        (0, Case::Complete, "without vectoring (Case 2)"),
+        (1, Case::Vectored, "with the nozzle at its optimum (Case 3)"),
+    ] {
+        let file = format!("perf_ps_map_3g_case{}.svg", case.number());
+        let path = dir.join(&file);
+        let chart = ps_map_chart(
+            &path,
+            &format!("P_s at {PERF_DEMO_LOAD_FACTOR} g {what}: {tail}"),
+            &grid,
+            0,
+            c,
+            &limits,
+        )?;
+        write_svg(&chart, &path)?;
+        figures.push(Figure {
+            file,
+            caption: chart.title.clone(),
+            explanation: format!(
+                "Specific excess power P_s = V·(T − D)/W in a sustained 3 g level turn, over Mach \
+                 number and pressure altitude, {what}. Blue isolines: the aircraft still \
+                 accelerates or climbs (P_s > 0, ft/s); orange: it loses energy; the red line \
+                 P_s = 0 is the 3 g sustained envelope. Left of the purple dashed line 3 g needs \
+                 more than C_Lmax; right of the grey dashed line the dynamic pressure exceeds \
+                 its 2131 lb/ft² limit; Mach 2.5 is the Mach limit. Compare the two maps: \
+                 vectoring widens the 3 g envelope slightly (up to {gain_fps:.1} ft/s more P_s \
+                 on this grid), most at low speed where the angle of attack is high."
+            ),
+        });
+    }
+    Ok(figures)
 }
 
 /// Sections 1 and 2: atmosphere and airspeeds.

@@ -135,12 +135,8 @@ pub enum LegendCorner {
     /// Upper right (default).
     #[default]
     UpperRight,
-    /// Upper left.
+    /// Upper left (add the lower corners when a chart needs them).
     UpperLeft,
-    /// Lower right.
-    LowerRight,
-    /// Lower left.
-    LowerLeft,
 }
 
 impl LineChart {
@@ -359,8 +355,6 @@ fn draw<DB: DrawingBackend>(
             .position(match chart.legend {
                 LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
                 LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
-                LegendCorner::LowerRight => SeriesLabelPosition::LowerRight,
-                LegendCorner::LowerLeft => SeriesLabelPosition::LowerLeft,
             })
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
