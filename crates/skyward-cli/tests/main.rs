@@ -1721,6 +1721,9 @@ fn architecture_lists_every_workspace_crate() {
 
 /// `skyward perf point` (issue 10 item 5, first slice): the JSON contract keys with spec
 /// perf-tvc §13.3's reference values for the simple model, and exit 2 naming the flag.
+/// `perf envelope` and the demo's performance section (issue 10 item 5).
+mod perf_envelope;
+
 mod perf {
     use super::*;
 
