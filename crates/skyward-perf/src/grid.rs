@@ -219,7 +219,7 @@ pub fn ps_sample<A: PointPerformance + ?Sized>(
         lift_limit_load_factor: n_lift,
         limited_by: Some(Constraint::ClMax),
     };
-    if !(load_factor <= n_lift) {
+    if load_factor > n_lift || n_lift.is_nan() {
         return Ok(unattainable);
     }
     let ps = match p.specific_excess_power(load_factor, case) {

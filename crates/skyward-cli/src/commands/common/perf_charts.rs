@@ -242,7 +242,8 @@ pub fn ps_map_chart(
 }
 
 /// The outline of a sustained envelope: low ends upwards, then high ends downwards, in
-/// (Mach, ft); empty where nothing is sustained.
+/// (Mach, ft); empty where nothing is sustained. Where the envelope reaches the grid's top
+/// the two sides are not joined (the top row is the grid's end, not a ceiling).
 fn envelope_outline(env: &SustainedEnvelope) -> Vec<(f64, f64)> {
     let rows: Vec<_> = env
         .rows
@@ -253,6 +254,10 @@ fn envelope_outline(env: &SustainedEnvelope) -> Vec<(f64, f64)> {
         .iter()
         .map(|r| (r.intervals[0].low.mach, r.pressure_altitude_m / M_PER_FT))
         .collect();
+    let top_row = env.rows.last().map(|r| r.pressure_altitude_m);
+    if rows.last().map(|r| r.pressure_altitude_m) == top_row {
+        out.push((f64::NAN, f64::NAN));
+    }
     out.extend(rows.iter().rev().map(|r| {
         let last = r.intervals[r.intervals.len() - 1];
         (last.high.mach, r.pressure_altitude_m / M_PER_FT)
@@ -289,12 +294,25 @@ pub fn envelope_chart(
             continue;
         }
         if env.case == *spec.cases.last().unwrap_or(&Case::Vectored) {
-            // On the low-speed boundary, half-way up.
-            let at = outline[outline.len() / 4];
+            // On the low-speed boundary, half-way up, with what bounds the envelope there
+            // and at the high-speed end of the same row.
+            let rows: Vec<_> = env
+                .rows
+                .iter()
+                .filter(|r| !r.intervals.is_empty())
+                .collect();
+            let row = rows[rows.len() / 2];
+            let (low, high) = (
+                row.intervals[0].low,
+                row.intervals[row.intervals.len() - 1].high,
+            );
+            let name = |b: skyward_perf::envelope::Boundary| {
+                b.limited_by.map_or("grid end", |c| c.as_str())
+            };
             chart.labels.push(TextLabel {
-                x: at.0,
-                y: at.1,
-                text: format!("{} g", env.load_factor),
+                x: low.mach,
+                y: row.pressure_altitude_m / M_PER_FT,
+                text: format!("{} g: {} / {}", env.load_factor, name(low), name(high)),
                 color: load,
             });
         }
@@ -324,10 +342,12 @@ pub fn doghouse_chart(path: &Path, title: &str, d: &Doghouse) -> Result<LineChar
     chart.x_range = Some((mach.min, x_max));
     // Head room above the highest instantaneous turn rate (the field's top is 1.1 × it) for
     // the legend.
-    chart.y_range = Some((0.0, 1.45 / 1.1 * rate.max.to_degrees()));
+    let y_top = 1.45 / 1.1 * rate.max.to_degrees();
+    chart.y_range = Some((0.0, y_top));
     let m_q = d.qbar_limit_mach.unwrap_or(f64::INFINITY);
+    // Points beyond the q limit or above the chart are left out (no line along the border).
     let cut = |m: f64, v: f64| {
-        if m <= m_q {
+        if m <= m_q && v <= y_top {
             (m, v)
         } else {
             (f64::NAN, f64::NAN)

@@ -40,7 +40,7 @@ pub enum PerfCommand {
     /// P_s on a Mach × pressure-altitude grid for several load factors and Cases 1–3, the
     /// sustained envelope (P_s = 0) per load factor and turn-rate-vs-Mach doghouse charts, as
     /// text, CSV and SVG.
-    Envelope(envelope::EnvelopeArgs),
+    Envelope(Box<envelope::EnvelopeArgs>),
 }
 
 /// Power setting flag.
