@@ -29,13 +29,17 @@ impl Progress {
     }
 
     fn with_visibility(total: u64, visible: bool) -> Self {
+        Self::with_unit(total, visible, "runs", ProgressDrawTarget::stderr())
+    }
+
+    /// A bar drawn to `target` when `visible` (else hidden for good).
+    fn with_unit(total: u64, visible: bool, unit: &str, target: ProgressDrawTarget) -> Self {
         let bar = if visible {
-            let style = ProgressStyle::with_template(
-                "{bar:40.cyan/blue} {pos}/{len} runs  {elapsed_precise} (eta {eta})",
-            )
+            let style = ProgressStyle::with_template(&format!(
+                "{{bar:40.cyan/blue}} {{pos}}/{{len}} {unit}  {{elapsed_precise}} (eta {{eta}})"
+            ))
             .unwrap_or_else(|_| ProgressStyle::default_bar());
-            ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-                .with_style(style)
+            ProgressBar::with_draw_target(Some(total), target).with_style(style)
         } else {
             ProgressBar::hidden()
         };
@@ -47,13 +51,14 @@ impl Progress {
         }
     }
 
-    /// A bar over `total` units that appears only when the work is still running after
-    /// `delay` (so quick runs print nothing); hidden as [`Progress::new`] otherwise.
-    pub fn delayed(total: u64, quiet: bool, delay: Duration) -> Self {
+    /// A bar over `total` `unit`s (`"points"`) that appears only when the work is still
+    /// running after `delay` (so quick runs print nothing); hidden as [`Progress::new`]
+    /// otherwise.
+    pub fn delayed(total: u64, quiet: bool, delay: Duration, unit: &str) -> Self {
         let visible = !quiet && std::io::stderr().is_terminal();
-        let mut p = Self::with_visibility(total, visible);
+        // Drawn nowhere until the delay has passed (set_done switches it to stderr).
+        let mut p = Self::with_unit(total, visible, unit, ProgressDrawTarget::hidden());
         if visible {
-            p.bar.set_draw_target(ProgressDrawTarget::hidden());
             p.delay = Some((Instant::now(), delay, AtomicBool::new(false)));
         }
         p

@@ -624,6 +624,7 @@ pub fn run(args: &EnvelopeArgs) -> Result<(), CliError> {
         work_units(&request) as u64,
         args.quiet,
         Duration::from_secs(1),
+        "points",
     );
     let results = compute(&*aircraft, &request, &progress)?;
     progress.finish();
