@@ -6,12 +6,14 @@
 //! | `point_mass` | [`PointMassAircraft`] | point-mass performance |
 //! | `jet_transport_seed000` | [`crate::jet_transport::JetTransportFile`] | 6-DOF (seed 000 model form) |
 //! | `fighter_tvc_simple` | [`crate::fighter_tvc::FighterTvcSimpleFile`] | point performance with thrust vectoring (seed 001 simple model) |
+//! | `fighter_tvc` | [`crate::fighter_tvc::FighterTvcFile`] | point performance with thrust vectoring and canard trim (seed 001 tables, f15-stol) |
 
 use std::path::Path;
 
 use serde::Deserialize;
 
 use crate::fighter_tvc::simple::{self, FighterTvcSimple, FighterTvcSimpleFile};
+use crate::fighter_tvc::tabular::{self, FighterTvc, FighterTvcFile};
 use crate::jet_transport::{self, JetTransport};
 use crate::performance::PerfAircraft;
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
@@ -30,6 +32,7 @@ pub const BUNDLED: &[(&str, &str, &str)] = &[
         "data/aircraft/example-glider.toml",
         EXAMPLE_GLIDER_TOML,
     ),
+    ("f15-stol", tabular::F15_STOL_FILE, tabular::F15_STOL_TOML),
     (
         "f15-stol-simple",
         simple::F15_STOL_SIMPLE_FILE,
@@ -46,6 +49,8 @@ pub enum Aircraft {
     JetTransport(Box<JetTransport>),
     /// A fighter with thrust-vector control in the seed-001 simple model form.
     FighterTvcSimple(Box<FighterTvcSimple>),
+    /// A fighter with thrust-vector control and canard trim in the tabular form (f15-stol).
+    FighterTvc(Box<FighterTvc>),
 }
 
 impl Aircraft {
@@ -55,6 +60,7 @@ impl Aircraft {
             Aircraft::PointMass(a) => &a.aircraft.name,
             Aircraft::JetTransport(a) => &a.name,
             Aircraft::FighterTvcSimple(a) => &a.name,
+            Aircraft::FighterTvc(a) => &a.name,
         }
     }
 
@@ -66,6 +72,7 @@ impl Aircraft {
     pub fn into_point_performance(self) -> Result<PerfAircraft, Self> {
         match self {
             Aircraft::FighterTvcSimple(a) => Ok(a),
+            Aircraft::FighterTvc(a) => Ok(a),
             other => Err(other),
         }
     }
@@ -76,6 +83,7 @@ impl Aircraft {
             Aircraft::PointMass(_) => point_mass::MODEL_FORM,
             Aircraft::JetTransport(_) => jet_transport::MODEL_FORM,
             Aircraft::FighterTvcSimple(_) => simple::MODEL_FORM,
+            Aircraft::FighterTvc(_) => tabular::MODEL_FORM,
         }
     }
 }
@@ -122,6 +130,18 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
         simple::MODEL_FORM => Ok(Aircraft::FighterTvcSimple(Box::new(
             parse_toml::<FighterTvcSimpleFile>(text, file)?.to_si(),
         ))),
+        tabular::MODEL_FORM => {
+            let model = parse_toml::<FighterTvcFile>(text, file)?
+                .to_si()
+                .map_err(|e| DataError::Parse {
+                    file: file.to_string(),
+                    line: 0,
+                    column: 0,
+                    field: "(tables)".into(),
+                    message: e.to_string(),
+                })?;
+            Ok(Aircraft::FighterTvc(Box::new(model)))
+        }
         other => {
             let (line, column) =
                 skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
@@ -131,10 +151,11 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
                 column,
                 field: "aircraft.model".into(),
                 message: format!(
-                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\"",
+                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\", \"{}\"",
                     point_mass::MODEL_FORM,
                     jet_transport::MODEL_FORM,
-                    simple::MODEL_FORM
+                    simple::MODEL_FORM,
+                    tabular::MODEL_FORM
                 ),
             })
         }
@@ -151,7 +172,7 @@ pub fn load_aircraft(name_or_path: &str) -> Result<Aircraft, DataError> {
 }
 
 /// The model forms that implement [`crate::PointPerformance`].
-pub const POINT_PERFORMANCE_FORMS: &[&str] = &[simple::MODEL_FORM];
+pub const POINT_PERFORMANCE_FORMS: &[&str] = &[tabular::MODEL_FORM, simple::MODEL_FORM];
 
 /// The bundled aircraft whose model form implements [`crate::PointPerformance`], by name.
 pub fn bundled_point_performance_names() -> Vec<&'static str> {

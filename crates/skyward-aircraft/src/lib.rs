@@ -51,7 +51,8 @@ pub use catalog::{
     parse_aircraft, Aircraft,
 };
 pub use performance::{
-    DataRange, PerfAircraft, PerformanceLimits, PointPerformance, PowerSetting, Thrust,
+    CanardTrim, DataRange, PerfAircraft, PerformanceLimits, PointPerformance, PowerSetting, Thrust,
+    TrimError,
 };
 pub use point_mass::{PointMassAircraft, EXAMPLE_GLIDER_TOML};
 pub use skyward_data::{load_toml, parse_toml, parse_toml_unvalidated, DataError};

@@ -86,6 +86,56 @@ pub trait PointPerformance: core::fmt::Debug {
     /// The structural, q, Mach and nozzle limits.
     fn limits(&self) -> PerformanceLimits;
 
+    /// Drag coefficient of the wing–body at aerodynamic lift coefficient `cl`, `mach` and
+    /// `pressure_altitude_m` (m), including any altitude-dependent correction (the seed's
+    /// Reynolds-number ΔC_D, Appendix A table A01). Default: [`Self::drag_coefficient`].
+    fn drag_coefficient_at(&self, cl: f64, mach: f64, pressure_altitude_m: f64) -> f64 {
+        let _ = pressure_altitude_m;
+        self.drag_coefficient(cl, mach)
+    }
+
+    /// Fuel flow, kg/s, at net thrust `thrust_n` (N), throttle `throttle` (π, 0…1 of the
+    /// setting's maximum), `power`, `mach` and `pressure_altitude_m` (m), for a model whose
+    /// specific fuel consumption varies over the envelope. Default:
+    /// [`Self::fuel_flow_kg_s`].
+    fn fuel_flow_at_kg_s(
+        &self,
+        thrust_n: f64,
+        throttle: f64,
+        power: PowerSetting,
+        mach: f64,
+        pressure_altitude_m: f64,
+    ) -> f64 {
+        let _ = (throttle, mach, pressure_altitude_m);
+        self.fuel_flow_kg_s(thrust_n, power)
+    }
+
+    /// The canard trim of seed 001 eq 26 at a point: the canard lift and drag (N, on the wind
+    /// axes) whose pitching moment about the centre of gravity cancels the nozzle's, at angle
+    /// of attack `alpha_rad`, dynamic pressure `qbar_pa`, gross thrust `gross_thrust_n` and
+    /// thrust deflection from the body reference `thrust_deflection_rad` (δN + τ). `Ok(None)`
+    /// (the default) for a model without canard trim (the simple form, spec §13.3).
+    ///
+    /// # Errors
+    /// [`TrimError`] when no canard lift balances the moment.
+    fn canard_trim(
+        &self,
+        mach: f64,
+        qbar_pa: f64,
+        alpha_rad: f64,
+        gross_thrust_n: f64,
+        thrust_deflection_rad: f64,
+    ) -> Result<Option<CanardTrim>, TrimError> {
+        let _ = (
+            mach,
+            qbar_pa,
+            alpha_rad,
+            gross_thrust_n,
+            thrust_deflection_rad,
+        );
+        Ok(None)
+    }
+
     /// Whether the model has data for `power` (a tabular model may lack a power setting).
     /// Default: every setting.
     fn has_power(&self, power: PowerSetting) -> bool {
@@ -114,6 +164,27 @@ pub struct DataRange {
     pub pressure_altitude_min_m: f64,
     /// Highest pressure altitude, m.
     pub pressure_altitude_max_m: f64,
+}
+
+/// The canard forces that trim a point (seed 001 eq 26), on the wind axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CanardTrim {
+    /// Canard lift L_c, N (positive up, normal to the velocity).
+    pub lift_n: f64,
+    /// Canard drag D_c, N.
+    pub drag_n: f64,
+    /// Canard deflection δc that gives this lift, rad (the canard lift curve).
+    pub deflection_rad: f64,
+}
+
+/// No canard lift balances the pitching moment of the nozzle (eq 26 has no real root).
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the canard cannot trim the nozzle moment {moment_n_m} N·m at Mach {mach}")]
+pub struct TrimError {
+    /// The nozzle's pitching moment about the centre of gravity, N·m (nose-up positive).
+    pub moment_n_m: f64,
+    /// Mach number of the point.
+    pub mach: f64,
 }
 
 /// A loaded aircraft seen through its point-performance interface (what

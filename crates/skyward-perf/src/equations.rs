@@ -6,7 +6,7 @@
 //! F_g along the deflected nozzle, at the thrust angle of attack ε = δN + τ + α (eq 19), and the
 //! difference F_g − F_N (ram drag) acts along the flight path (eqs 81–87, spec §14 item 8).
 
-use skyward_aircraft::{PointPerformance, Thrust};
+use skyward_aircraft::{CanardTrim, PointPerformance, Thrust};
 use skyward_core::solve::bisect::bisect;
 
 use crate::case::Case;
@@ -25,10 +25,14 @@ pub struct Balance {
     pub alpha_rad: f64,
     /// Thrust angle of attack ε = δN + τ + α, rad (Case 1: 0, the thrust along the path).
     pub thrust_aoa_rad: f64,
-    /// Aerodynamic lift coefficient C_L (no thrust lift).
+    /// Aerodynamic lift coefficient C_L = C_L,WB + C_L,c (no thrust lift; eq 15).
     pub cl_aero: f64,
-    /// Aerodynamic drag D = q̄·S·C_D(C_L), N.
+    /// Wing–body lift coefficient C_L,WB.
+    pub cl_wing_body: f64,
+    /// Aerodynamic drag D = q̄·S·C_D,WB(C_L,WB) + D_c, N (eq 16).
     pub drag_n: f64,
+    /// The canard trim of eq 26 (`None`: no canard trim, Case 1 or a model without one).
+    pub canard: Option<CanardTrim>,
     /// Force along the flight path: Case 1 F_N − D (eq 45); Cases 2–3
     /// F_g cos ε − D − (F_g − F_N) (eqs 41/66/72 with eqs 81–87), N.
     pub axial_n: f64,
@@ -59,23 +63,46 @@ pub fn balance<A: PointPerformance + ?Sized>(
     let qs = point.qbar_pa * aircraft.wing_area_m2();
     let lift_n = load_factor * weight_n;
     let mach = point.mach;
+    let altitude_m = point.pressure_altitude_m;
     match case {
         Case::Traditional => {
             let cl_aero = lift_n / qs;
-            let drag_n = qs * aircraft.drag_coefficient(cl_aero, mach);
+            let drag_n = qs * aircraft.drag_coefficient_at(cl_aero, mach, altitude_m);
             Ok(Balance {
                 alpha_rad: aircraft.alpha_rad(cl_aero, mach),
                 thrust_aoa_rad: 0.0,
                 cl_aero,
+                cl_wing_body: cl_aero,
                 drag_n,
+                canard: None,
                 axial_n: thrust.net_n - drag_n,
             })
         }
         Case::Complete | Case::Vectored => {
             let tau_rad = aircraft.thrust_angle_rad();
+            let deflection_rad = nozzle_rad + tau_rad;
+            // Eq 26 at α: the canard lift and drag that trim the nozzle moment.
+            let trim = |alpha_rad: f64| -> Result<Option<CanardTrim>, PerfError> {
+                Ok(aircraft.canard_trim(
+                    mach,
+                    point.qbar_pa,
+                    alpha_rad,
+                    thrust.gross_n,
+                    deflection_rad,
+                )?)
+            };
+            // Where the canard cannot trim (large α with a large nozzle moment, where its drag
+            // moment outgrows its lift moment) the residual takes the sign of α: the lift
+            // balance grows with α, so the bisection still closes on a trimmed root.
             let residual = |alpha_rad: f64| -> Result<f64, PerfError> {
+                let canard_lift_n = match trim(alpha_rad) {
+                    Ok(c) => c.map_or(0.0, |c| c.lift_n),
+                    Err(PerfError::Trim(_)) => return Ok(alpha_rad.signum() * f64::MAX),
+                    Err(e) => return Err(e),
+                };
                 Ok(qs * aircraft.lift_coefficient(alpha_rad, mach)
-                    + thrust.gross_n * (nozzle_rad + tau_rad + alpha_rad).sin()
+                    + canard_lift_n
+                    + thrust.gross_n * (deflection_rad + alpha_rad).sin()
                     - lift_n)
             };
             let root = bisect(
@@ -85,16 +112,22 @@ pub fn balance<A: PointPerformance + ?Sized>(
                 residual,
             )?;
             let alpha_rad = root.x;
-            let thrust_aoa_rad = nozzle_rad + tau_rad + alpha_rad;
-            let cl_aero = aircraft.lift_coefficient(alpha_rad, mach);
-            let drag_n = qs * aircraft.drag_coefficient(cl_aero, mach);
+            let thrust_aoa_rad = deflection_rad + alpha_rad;
+            let canard = trim(alpha_rad)?;
+            let cl_wing_body = aircraft.lift_coefficient(alpha_rad, mach);
+            let (canard_lift_n, canard_drag_n) =
+                canard.map_or((0.0, 0.0), |c| (c.lift_n, c.drag_n));
+            let drag_n =
+                qs * aircraft.drag_coefficient_at(cl_wing_body, mach, altitude_m) + canard_drag_n;
             let axial_n =
                 thrust.gross_n * thrust_aoa_rad.cos() - drag_n - (thrust.gross_n - thrust.net_n);
             Ok(Balance {
                 alpha_rad,
                 thrust_aoa_rad,
-                cl_aero,
+                cl_aero: cl_wing_body + canard_lift_n / qs,
+                cl_wing_body,
                 drag_n,
+                canard,
                 axial_n,
             })
         }

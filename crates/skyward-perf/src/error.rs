@@ -32,6 +32,9 @@ pub enum PerfError {
         /// The value given.
         load_factor: f64,
     },
+    /// The canard cannot trim the point (eq 26).
+    #[error(transparent)]
+    Trim(#[from] skyward_aircraft::TrimError),
     /// The atmosphere rejected the altitude.
     #[error(transparent)]
     Atmos(#[from] AtmosError),

@@ -220,22 +220,35 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         let cl_max = self.aircraft.cl_max(mach);
         let thrust = self.thrust();
         let tau = self.aircraft.thrust_angle_rad();
-        let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
-        let n_of = |nozzle_rad: f64| -> f64 {
-            let thrust_lift = match case {
-                Case::Traditional => 0.0,
-                _ => thrust.gross_n * (nozzle_rad + tau + alpha_max).sin(),
-            };
-            (qs * cl_max + thrust_lift) / self.weight_n
+        // C_Lmax bounds the aerodynamic C_L = C_L,WB + C_L,c (spec §14 item 11): with canard
+        // trim the wing–body carries C_Lmax − L_c/(q̄S); three passes settle α and L_c.
+        let n_of = |nozzle_rad: f64| -> Result<f64, PerfError> {
+            let mut alpha = self.aircraft.alpha_rad(cl_max, mach);
+            if case == Case::Traditional {
+                return Ok(qs * cl_max / self.weight_n);
+            }
+            for _ in 0..3 {
+                let canard = self.aircraft.canard_trim(
+                    mach,
+                    self.point.qbar_pa,
+                    alpha,
+                    thrust.gross_n,
+                    nozzle_rad + tau,
+                )?;
+                let Some(c) = canard else { break };
+                alpha = self.aircraft.alpha_rad(cl_max - c.lift_n / qs, mach);
+            }
+            let thrust_lift = thrust.gross_n * (nozzle_rad + tau + alpha).sin();
+            Ok((qs * cl_max + thrust_lift) / self.weight_n)
         };
         let nozzle_rad = match case {
             Case::Traditional | Case::Complete => 0.0,
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
-                maximise(self.optimiser.method, lo, hi, |d| Ok(n_of(d)))?.x_rad
+                maximise(self.optimiser.method, lo, hi, n_of)?.x_rad
             }
         };
-        Ok((n_of(nozzle_rad), nozzle_rad))
+        Ok((n_of(nozzle_rad)?, nozzle_rad))
     }
 
     /// The maximum instantaneous turn (§6.8): the lift-limited load factor
@@ -294,6 +307,20 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         load_factor: f64,
         case: Case,
     ) -> Result<Option<f64>, PerfError> {
+        Ok(self
+            .throttle_required_with_nozzle(load_factor, case)?
+            .map(|(throttle, _)| throttle))
+    }
+
+    /// [`Self::throttle_required`] with the nozzle angle, rad, that needs it (0 in Cases 1–2).
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn throttle_required_with_nozzle(
+        &self,
+        load_factor: f64,
+        case: Case,
+    ) -> Result<Option<(f64, f64)>, PerfError> {
         let at_nozzle = |nozzle_rad: f64| -> Result<Option<f64>, PerfError> {
             let full = self.thrust();
             let axial = |throttle: f64| -> Result<f64, PerfError> {
@@ -321,14 +348,14 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Ok(Some(bisect(0.0, 1.0, 1e-12, axial)?.x))
         };
         match case {
-            Case::Traditional | Case::Complete => at_nozzle(0.0),
+            Case::Traditional | Case::Complete => Ok(at_nozzle(0.0)?.map(|t| (t, 0.0))),
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
                 // Infeasible angles score below every feasible throttle (−π ≥ −1).
                 let best = maximise(self.optimiser.method, lo, hi, |d| {
                     Ok(at_nozzle(d)?.map_or(-2.0, |t| -t))
                 })?;
-                Ok((best.value >= -1.0).then_some(-best.value))
+                Ok((best.value >= -1.0).then_some((-best.value, best.x_rad)))
             }
         }
     }

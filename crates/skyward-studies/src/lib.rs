@@ -13,11 +13,13 @@
 //! | 000 §7.2 | level V_max (thrust = drag) | [`seed000::vmax`] |
 //! | 000 (scenario) | free flight of a scenario file with the autopilot | [`seed000::fly`] |
 //! | 000 Chapter V, Table 5-3 | the 4-D controller flown by the 707 (closed loop), Table 5-3, Monte Carlo | [`seed000::closed_loop`], [`seed000::table_5_3`] |
+//! | 001 Tables I–IX | thrust-vector point performance, seed vs ours, acceptance, Case-1 calibration | [`seed001`] |
 //!
-//! Coming: `seed001` (thrust-vector point performance, Tables I–IX), `seed002` (AML
+//! Coming: `seed002` (AML
 //! engagements), `nesc` (the NASA check-cases).
 #![warn(missing_docs)]
 
 pub mod scenario;
 pub mod seed000;
+pub mod seed001;
 pub mod sink;

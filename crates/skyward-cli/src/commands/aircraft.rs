@@ -51,6 +51,16 @@ pub fn run(cmd: &AircraftCommand) -> Result<(), CliError> {
                         a.thrust_max_ab_n / N_PER_LBF
                     ))?;
                 }
+                Aircraft::FighterTvc(a) => {
+                    let mach = &a.max_afterburner.range;
+                    out.line(&format!(
+                        "  wing area {:.2} m², weight {:.0} lb, tables Mach {}…{} (max A/B), canard trim on",
+                        a.wing_area_m2,
+                        a.weight_n / N_PER_LBF,
+                        mach.mach_min,
+                        mach.mach_max
+                    ))?;
+                }
             }
         }
     }

@@ -67,6 +67,9 @@ pub struct Optimum {
     pub evaluations: usize,
 }
 
+/// Objective value of an untrimmable nozzle angle.
+pub const INFEASIBLE: f64 = -1e30;
+
 /// Brent tolerance on the angle, rad.
 const BRENT_TOLERANCE_RAD: f64 = 1e-9;
 /// Brent iteration cap.
@@ -92,7 +95,12 @@ where
         evaluations: 0,
     };
     let mut tracked = |x: f64| -> Result<f64, PerfError> {
-        let v = f(x)?;
+        // A nozzle angle the canard cannot trim is infeasible: it scores below every
+        // feasible one (a finite value, so Brent's parabolic steps stay finite).
+        let v = match f(x) {
+            Err(PerfError::Trim(_)) => INFEASIBLE,
+            other => other?,
+        };
         best.evaluations += 1;
         if v > best.value {
             best.value = v;

@@ -9,6 +9,8 @@
 use std::collections::BTreeMap;
 
 pub mod aircraft;
+pub mod calibrate;
+pub mod tables;
 
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
@@ -36,6 +38,12 @@ pub enum PerfCommand {
     /// turn rate, instantaneous turn rate, corner speed, thrust required for a 3 g sustained
     /// turn, the optimum nozzle angle and the limiting constraint.
     Point(PointArgs),
+    /// The seed's Tables I–IX, every row and Case, seed vs ours side by side, and the
+    /// acceptance checks with every entry that misses and why.
+    Tables(tables::TablesArgs),
+    /// Fit a tabular fighter's drag polar on Case 1 of Tables I–IX; print the fitted
+    /// parameters and the residuals; `--write FILE` writes the calibrated aircraft file.
+    Calibrate(calibrate::CalibrateArgs),
 }
 
 /// Power setting flag.
@@ -129,6 +137,8 @@ struct PointReport {
 pub fn run(cmd: &PerfCommand) -> Result<(), CliError> {
     match cmd {
         PerfCommand::Point(args) => point(args),
+        PerfCommand::Tables(args) => tables::run(args),
+        PerfCommand::Calibrate(args) => calibrate::run(args),
     }
 }
 
