@@ -58,6 +58,9 @@ pub enum PerfError {
         /// What failed.
         source: Box<PerfError>,
     },
+    /// The canard cannot trim the point (eq 26).
+    #[error(transparent)]
+    Trim(#[from] skyward_aircraft::TrimError),
     /// The atmosphere rejected the altitude.
     #[error(transparent)]
     Atmos(#[from] AtmosError),

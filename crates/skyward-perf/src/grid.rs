@@ -210,7 +210,7 @@ pub fn ps_sample<A: PointPerformance + ?Sized>(
     case: Case,
 ) -> Result<PsSample, PerfError> {
     let n_lift = match case {
-        Case::Traditional | Case::Complete => p.load_factor_at_cl_max(0.0, case),
+        Case::Traditional | Case::Complete => p.load_factor_at_cl_max(0.0, case)?,
         Case::Vectored => p.lift_limited_load_factor(case)?.0,
     };
     let unattainable = PsSample {

@@ -165,7 +165,7 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         let n_max = self.aircraft.limits().load_factor_max;
         // The n at C_Lmax in closed form (not a solve at n_max, which has no α root where
         // even α = 80° cannot lift n_max, at low q).
-        let n_cl = self.load_factor_at_cl_max(nozzle_rad, case);
+        let n_cl = self.load_factor_at_cl_max(nozzle_rad, case)?;
         let (n_cap, cap) = if n_cl < n_max {
             (n_cl, Constraint::ClMax)
         } else {
@@ -229,19 +229,34 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
 
     /// The load factor at the aerodynamic C_Lmax with nozzle deflection `nozzle_rad`:
     /// (q̄·S·C_Lmax + F_g·sin(δN + τ + α_max))/W in Cases 2–3, q̄·S·C_Lmax/W in Case 1.
-    pub fn load_factor_at_cl_max(&self, nozzle_rad: f64, case: Case) -> f64 {
+    /// C_Lmax bounds the aerodynamic C_L = C_L,WB + C_L,c (spec §14 item 11): with canard
+    /// trim the wing–body carries C_Lmax − L_c/(q̄S); three passes settle α and L_c.
+    ///
+    /// # Errors
+    /// The canard trim's error.
+    pub fn load_factor_at_cl_max(&self, nozzle_rad: f64, case: Case) -> Result<f64, PerfError> {
         let mach = self.point.mach;
         let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
         let cl_max = self.aircraft.cl_max(mach);
-        let thrust_lift = match case {
-            Case::Traditional => 0.0,
-            Case::Complete | Case::Vectored => {
-                let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
-                self.thrust().gross_n
-                    * (nozzle_rad + self.aircraft.thrust_angle_rad() + alpha_max).sin()
-            }
-        };
-        (qs * cl_max + thrust_lift) / self.weight_n
+        if case == Case::Traditional {
+            return Ok(qs * cl_max / self.weight_n);
+        }
+        let thrust = self.thrust();
+        let tau = self.aircraft.thrust_angle_rad();
+        let mut alpha = self.aircraft.alpha_rad(cl_max, mach);
+        for _ in 0..3 {
+            let canard = self.aircraft.canard_trim(
+                mach,
+                self.point.qbar_pa,
+                alpha,
+                thrust.gross_n,
+                nozzle_rad + tau,
+            )?;
+            let Some(c) = canard else { break };
+            alpha = self.aircraft.alpha_rad(cl_max - c.lift_n / qs, mach);
+        }
+        let thrust_lift = thrust.gross_n * (nozzle_rad + tau + alpha).sin();
+        Ok((qs * cl_max + thrust_lift) / self.weight_n)
     }
 
     /// The lift-limited load factor (C_Lmax; Cases 2–3 plus the thrust lift F_g sin ε at the
@@ -255,10 +270,10 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Case::Traditional | Case::Complete => 0.0,
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
-                maximise(self.optimiser.method, lo, hi, |d| Ok(n_of(d)))?.x_rad
+                maximise(self.optimiser.method, lo, hi, n_of)?.x_rad
             }
         };
-        Ok((n_of(nozzle_rad), nozzle_rad))
+        Ok((n_of(nozzle_rad)?, nozzle_rad))
     }
 
     /// The maximum instantaneous turn (§6.8): the lift-limited load factor
@@ -317,6 +332,20 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         load_factor: f64,
         case: Case,
     ) -> Result<Option<f64>, PerfError> {
+        Ok(self
+            .throttle_required_with_nozzle(load_factor, case)?
+            .map(|(throttle, _)| throttle))
+    }
+
+    /// [`Self::throttle_required`] with the nozzle angle, rad, that needs it (0 in Cases 1–2).
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn throttle_required_with_nozzle(
+        &self,
+        load_factor: f64,
+        case: Case,
+    ) -> Result<Option<(f64, f64)>, PerfError> {
         let at_nozzle = |nozzle_rad: f64| -> Result<Option<f64>, PerfError> {
             let full = self.thrust();
             let axial = |throttle: f64| -> Result<f64, PerfError> {
@@ -344,14 +373,14 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Ok(Some(bisect(0.0, 1.0, 1e-12, axial)?.x))
         };
         match case {
-            Case::Traditional | Case::Complete => at_nozzle(0.0),
+            Case::Traditional | Case::Complete => Ok(at_nozzle(0.0)?.map(|t| (t, 0.0))),
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
                 // Infeasible angles score below every feasible throttle (−π ≥ −1).
                 let best = maximise(self.optimiser.method, lo, hi, |d| {
                     Ok(at_nozzle(d)?.map_or(-2.0, |t| -t))
                 })?;
-                Ok((best.value >= -1.0).then_some(-best.value))
+                Ok((best.value >= -1.0).then_some((-best.value, best.x_rad)))
             }
         }
     }

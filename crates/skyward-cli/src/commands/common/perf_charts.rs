@@ -316,11 +316,14 @@ pub fn envelope_chart(
                 color: load,
             });
         }
-        chart = chart.with_series(
-            &format!("{} g, {}", env.load_factor, case_label(env.case)),
-            outline,
-            case_style(env.case, load),
-        );
+        // A short legend: one entry per load factor (its Case-3 line) and, on the first load
+        // factor only, one per line style.
+        let label = match (load, env.case) {
+            (_, Case::Vectored) if load > 0 => format!("{} g", env.load_factor),
+            (0, case) => format!("{} g: {}", env.load_factor, case_label(case)),
+            _ => String::new(),
+        };
+        chart = chart.with_series(&label, outline, case_style(env.case, load));
     }
     add_limit_lines(&mut chart, grid, limits)?;
     Ok(chart)

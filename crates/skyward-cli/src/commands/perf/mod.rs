@@ -9,7 +9,9 @@
 use std::collections::BTreeMap;
 
 pub mod aircraft;
+pub mod calibrate;
 pub mod envelope;
+pub mod tables;
 
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
@@ -41,6 +43,12 @@ pub enum PerfCommand {
     /// sustained envelope (P_s = 0) per load factor and turn-rate-vs-Mach doghouse charts, as
     /// text, CSV and SVG.
     Envelope(Box<envelope::EnvelopeArgs>),
+    /// The seed's Tables I–IX, every row and Case, seed vs ours side by side, and the
+    /// acceptance checks with every entry that misses and why.
+    Tables(tables::TablesArgs),
+    /// Fit a tabular fighter's drag polar on Case 1 of Tables I–IX; print the fitted
+    /// parameters and the residuals; `--write FILE` writes the calibrated aircraft file.
+    Calibrate(calibrate::CalibrateArgs),
 }
 
 /// Power setting flag.
@@ -135,6 +143,8 @@ pub fn run(cmd: &PerfCommand) -> Result<(), CliError> {
     match cmd {
         PerfCommand::Point(args) => point(args),
         PerfCommand::Envelope(args) => envelope::run(args),
+        PerfCommand::Tables(args) => tables::run(args),
+        PerfCommand::Calibrate(args) => calibrate::run(args),
     }
 }
 
