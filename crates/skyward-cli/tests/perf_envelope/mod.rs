@@ -265,3 +265,45 @@ fn demo_has_the_performance_charts_with_their_paragraphs() {
     assert!(html.contains("The doghouse of an energy-maneuverability chart"));
     assert!(html.contains("without vectoring (Case 2)") && html.contains("(Case 3)"));
 }
+
+#[test]
+fn envelope_on_the_tabular_f15_stol_keeps_case_3_above_case_2() {
+    let grid = tmp("f15-stol-grid.csv");
+    let (stdout, _) = run(
+        &[
+            "perf",
+            "envelope",
+            "--aircraft",
+            "f15-stol",
+            "--power",
+            "max-ab",
+            "--mach-steps",
+            "8",
+            "--alt-steps",
+            "4",
+            "--alt-max-ft",
+            "40000",
+            "--load-factors",
+            "1,5",
+            "--doghouse-alt-ft",
+            "10000",
+            "--doghouse-steps",
+            "4",
+            "--csv",
+            grid.to_str().unwrap(),
+        ],
+        0,
+    );
+    assert!(stdout.contains("tabular"), "{stdout}");
+    let (h, rows) = read_csv(&grid);
+    let (ps, case) = (col(&h, "ps_fps"), col(&h, "case"));
+    let mut pairs = 0;
+    for r in rows.iter().filter(|r| r[case] == 2.0) {
+        let same = |x: &Vec<f64>| x[0] == r[0] && x[1] == r[1] && x[2] == r[2];
+        if let Some(r3) = rows.iter().find(|x| x[case] == 3.0 && same(x)) {
+            assert!(r3[ps] >= r[ps], "{r3:?} below {r:?}");
+            pairs += 1;
+        }
+    }
+    assert!(pairs > 40, "{pairs}");
+}
