@@ -46,6 +46,10 @@ pub struct FittedBreakpoint {
     pub scale_before: f64,
     /// lift_drag_scale after.
     pub scale_after: f64,
+    /// cl4 before.
+    pub cl4_before: f64,
+    /// cl4 after.
+    pub cl4_after: f64,
     /// Number of equations that weigh on this breakpoint.
     pub entries: usize,
 }
@@ -68,6 +72,7 @@ struct Equation {
     /// Coefficient of cd0 (N), of s (N), and the right side (N), before weighting.
     cd0: f64,
     scale: f64,
+    cl4: f64,
     rhs: f64,
     /// Weight (1/N).
     weight: f64,
@@ -126,6 +131,7 @@ fn equation(
         at: weights(axis, e.mach),
         cd0: qs,
         scale: qs * shape(cl),
+        cl4: qs * cl.powi(4),
         rhs: thrust_n - reynolds_n + rhs_extra,
         weight: per_ps / sigma_m_s,
     }))
@@ -149,14 +155,15 @@ pub fn calibrate(file: &FighterTvcFile) -> Result<Calibration, Seed001Error> {
             }
         }
     }
-    let mut a = DMatrix::<f64>::zeros(eqs.len(), 2 * k);
+    let mut a = DMatrix::<f64>::zeros(eqs.len(), 3 * k);
     let mut b = DVector::<f64>::zeros(eqs.len());
     let mut used = vec![0usize; k];
     for (r, eq) in eqs.iter().enumerate() {
         for (i, t) in eq.at {
             if t > 0.0 {
-                a[(r, 2 * i)] += eq.weight * eq.cd0 * t;
-                a[(r, 2 * i + 1)] += eq.weight * eq.scale * t;
+                a[(r, 3 * i)] += eq.weight * eq.cd0 * t;
+                a[(r, 3 * i + 1)] += eq.weight * eq.scale * t;
+                a[(r, 3 * i + 2)] += eq.weight * eq.cl4 * t;
                 used[i] += 1;
             }
         }
@@ -170,10 +177,10 @@ pub fn calibrate(file: &FighterTvcFile) -> Result<Calibration, Seed001Error> {
     let c = &mut out.aero.calibration;
     let mut parameters = Vec::with_capacity(k);
     for i in 0..k {
-        let (cd0, scale) = if used[i] > 0 {
-            (x[2 * i], x[2 * i + 1])
+        let (cd0, scale, cl4) = if used[i] > 0 {
+            (x[3 * i], x[3 * i + 1], x[3 * i + 2])
         } else {
-            (c.cd0[i], c.lift_drag_scale[i])
+            (c.cd0[i], c.lift_drag_scale[i], c.cl4[i])
         };
         parameters.push(FittedBreakpoint {
             mach: axis[i],
@@ -181,13 +188,16 @@ pub fn calibrate(file: &FighterTvcFile) -> Result<Calibration, Seed001Error> {
             cd0_after: cd0,
             scale_before: c.lift_drag_scale[i],
             scale_after: scale,
+            cl4_before: c.cl4[i],
+            cl4_after: cl4,
             entries: used[i],
         });
+        c.cl4[i] = round_to(cl4, 6);
         c.cd0[i] = round_to(cd0, 6);
         c.lift_drag_scale[i] = round_to(scale, 5);
     }
     c.provenance = format!(
-        "skyward perf calibrate: weighted least squares of cd0 and lift_drag_scale on the {} \
+        "skyward perf calibrate: weighted least squares of cd0, lift_drag_scale and cl4 on the {} \
          Case-1 entries (traditional equations) of seed 001 Tables I-IX with a number (P_s, \
          sustained load factor, 3 g military throttle; each divided by its tolerance, 5 % or \
          15 ft/s); weight, thrust and geometry not fitted",

@@ -115,8 +115,8 @@ pub struct Polar {
     pub cd: TableValues,
 }
 
-/// C_D,WB = cd0(M) + lift_drag_scale(M)·[C_D,polar(C_L, M) − C_D,polar(0, M)] + ΔC_D,Re,
-/// linear in Mach between the breakpoints, held outside.
+/// C_D,WB = cd0(M) + lift_drag_scale(M)·[C_D,polar(C_L, M) − C_D,polar(0, M)]
+/// + cl4(M)·C_L⁴ + ΔC_D,Re, linear in Mach between the breakpoints, held outside.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DragCalibration {
@@ -126,6 +126,8 @@ pub struct DragCalibration {
     pub cd0: Vec<f64>,
     /// Scale of the lift-dependent drag of the polar shape per breakpoint.
     pub lift_drag_scale: Vec<f64>,
+    /// Coefficient of a C_L⁴ drag term per breakpoint (the shape's high-C_L correction).
+    pub cl4: Vec<f64>,
     /// How these values were obtained (`skyward perf calibrate`).
     pub provenance: String,
 }
@@ -318,6 +320,10 @@ impl Validate for TabularAero {
                 c.mach.len(),
                 "mach breakpoint",
             );
+            r.len_matches("cl4", c.cl4.len(), c.mach.len(), "mach breakpoint");
+            for (i, v) in c.cl4.iter().enumerate() {
+                r.within(&format!("cl4[{i}]"), *v, &ranges::CD);
+            }
             for (i, v) in c.cd0.iter().enumerate() {
                 r.within(&format!("cd0[{i}]"), *v, &ranges::CD);
             }

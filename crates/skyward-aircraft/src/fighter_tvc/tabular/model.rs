@@ -51,6 +51,8 @@ pub struct FighterTvc {
     pub cd0: Table1D,
     /// lift_drag_scale(M) of the calibration.
     pub lift_drag_scale: Table1D,
+    /// cl4(M) of the calibration.
+    pub cl4: Table1D,
     /// ΔC_D,Re(M, h [m]).
     pub reynolds: Table2D,
     /// α(M, C_L), rad.
@@ -138,6 +140,7 @@ impl FighterTvcFile {
             polar: grid(&a.polar.mach, &a.polar.cl, &a.polar.cd, 1.0, 1.0)?,
             cd0: one(&a.calibration.mach, &a.calibration.cd0)?,
             lift_drag_scale: one(&a.calibration.mach, &a.calibration.lift_drag_scale)?,
+            cl4: one(&a.calibration.mach, &a.calibration.cl4)?,
             reynolds: grid(
                 &a.reynolds.mach,
                 &a.reynolds.altitude_ft,
@@ -312,10 +315,12 @@ impl PointPerformance for FighterTvc {
     fn drag_coefficient(&self, cl: f64, mach: f64) -> f64 {
         self.drag_coefficient_at(cl, mach, 30_000.0 * M_PER_FT)
     }
-    /// C_D,WB = cd0(M) + scale(M)·[C_D,polar(C_L, M) − C_D,polar(0, M)] + ΔC_D,Re(M, h).
+    /// C_D,WB = cd0(M) + scale(M)·[C_D,polar(C_L, M) − C_D,polar(0, M)] + cl4(M)·C_L⁴
+    /// + ΔC_D,Re(M, h).
     fn drag_coefficient_at(&self, cl: f64, mach: f64, pressure_altitude_m: f64) -> f64 {
         at1(&self.cd0, mach)
             + at1(&self.lift_drag_scale, mach) * self.polar_shape(cl, mach)
+            + at1(&self.cl4, mach) * cl.powi(4)
             + self.reynolds_delta_cd(mach, pressure_altitude_m)
     }
     fn cl_max(&self, _mach: f64) -> f64 {

@@ -71,13 +71,20 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
     ))?;
     out.line("")?;
     out.line(&format!(
-        "{:>6} {:>10} {:>10} {:>12} {:>12} {:>8}",
-        "Mach", "cd0 was", "cd0 fit", "scale was", "scale fit", "entries"
+        "{:>6} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8}",
+        "Mach", "cd0 was", "cd0 fit", "scale was", "scale fit", "cl4 was", "cl4 fit", "entries"
     ))?;
     for p in &cal.parameters {
         out.line(&format!(
-            "{:>6.2} {:>10.5} {:>10.5} {:>12.4} {:>12.4} {:>8}",
-            p.mach, p.cd0_before, p.cd0_after, p.scale_before, p.scale_after, p.entries
+            "{:>6.2} {:>10.5} {:>10.5} {:>10.4} {:>10.4} {:>10.5} {:>10.5} {:>8}",
+            p.mach,
+            p.cd0_before,
+            p.cd0_after,
+            p.scale_before,
+            p.scale_after,
+            p.cl4_before,
+            p.cl4_after,
+            p.entries
         ))?;
     }
     out.line("")?;
@@ -103,16 +110,11 @@ pub fn run(args: &CalibrateArgs) -> Result<(), CliError> {
         ))?;
     }
     if let Some(path) = &args.write {
-        let body = toml::to_string(&cal.file).map_err(|e| CliError::Output {
+        let text_out = calibrated_text(&text, &cal.file).map_err(|e| CliError::Output {
             path: path.display().to_string(),
             source: std::io::Error::other(e.to_string()),
         })?;
-        let comments: String = text
-            .lines()
-            .take_while(|l| l.starts_with('#'))
-            .map(|l| format!("{l}\n"))
-            .collect();
-        std::fs::write(path, format!("{comments}\n{body}")).map_err(|source| CliError::Output {
+        std::fs::write(path, text_out).map_err(|source| CliError::Output {
             path: path.display().to_string(),
             source,
         })?;
@@ -133,4 +135,24 @@ fn parse_toml_header(
 ) -> Result<skyward_aircraft::schema::AircraftId, CliError> {
     let h: Header = skyward_aircraft::parse_toml_unvalidated(text, file)?;
     Ok(h.aircraft)
+}
+
+/// The calibrated file's text: the input text with its `[aero.calibration]` section replaced
+/// by the fitted one (comments, layout and every other table kept as they were); the whole
+/// file serialised when the input has no such section header.
+fn calibrated_text(text: &str, file: &FighterTvcFile) -> Result<String, toml::ser::Error> {
+    const HEADER: &str = "[aero.calibration]";
+    let section = toml::to_string(&file.aero.calibration)?;
+    let Some(start) = text.find(HEADER) else {
+        return toml::to_string(file);
+    };
+    let after = start + HEADER.len();
+    let end = text[after..]
+        .find("\n[")
+        .map_or(text.len(), |i| after + i + 1);
+    Ok(format!(
+        "{}{HEADER}\n{section}\n{}",
+        &text[..start],
+        &text[end..]
+    ))
 }
