@@ -2212,3 +2212,227 @@ mod fuzz_binary {
         }
     }
 }
+
+/// `skyward perf` on the tabular `f15-stol` (issue 10 items 1, 5, 6, 8): `perf point` on any
+/// point-performance aircraft, `perf tables` JSON rows against the seed's Tables I–IX,
+/// `perf calibrate` printing and writing the calibrated file, and bad input exit 2 naming
+/// the argument and the data's range.
+mod perf_data {
+    use super::*;
+
+    #[test]
+    fn point_dispatches_the_tabular_f15_and_keeps_the_contract_keys() {
+        let j = json(&[
+            "perf",
+            "point",
+            "--aircraft",
+            "f15-stol",
+            "--mach",
+            "0.8",
+            "--alt-ft",
+            "10000",
+            "--power",
+            "max-ab",
+            "--case",
+            "1",
+            "--json",
+        ]);
+        for key in [
+            "mach",
+            "altitude_ft",
+            "power",
+            "case",
+            "ps_fps",
+            "sustained_load_factor",
+            "sustained_turn_rate_dps",
+            "instantaneous_turn_rate_dps",
+            "corner_speed_kt",
+            "thrust_required_pct_3g",
+            "nozzle_deg",
+            "limited_by",
+            "level_acceleration_fps2",
+            "climb_rate_ft_min",
+            "cruise_throttle_pct",
+            "specific_range_nmi_per_lb",
+        ] {
+            assert!(j.get(key).is_some(), "missing {key}: {j}");
+        }
+        // Table II, max A/B, Case 1: P_s(1 g) 794 ft/s, sustained n 7.59 (seed), ±5 %.
+        let ps1 = j["ps_fps"]["1"].as_f64().unwrap();
+        assert!(rel(ps1, 794.0) < 0.05, "{ps1}");
+        assert!(
+            rel(j["sustained_load_factor"].as_f64().unwrap(), 7.59) < 0.05,
+            "{j}"
+        );
+        // Climb rate = P_s(1 g)·60; level acceleration = g·P_s/V (V = 0.8·1077.4 ft/s).
+        assert!((j["climb_rate_ft_min"].as_f64().unwrap() - 60.0 * ps1).abs() < 1e-6);
+        let v_fps = 0.8 * 1077.39;
+        let accel = j["level_acceleration_fps2"].as_f64().unwrap();
+        assert!(rel(accel, 32.174 * ps1 / v_fps) < 1e-3, "{accel}");
+        // Vectoring (Case 3) sustains more than Case 1, as Table II (8.43 vs 7.59).
+        let j3 = json(&[
+            "perf",
+            "point",
+            "--aircraft",
+            "f15-stol",
+            "--mach",
+            "0.8",
+            "--alt-ft",
+            "10000",
+            "--power",
+            "max-ab",
+            "--json",
+        ]);
+        let n3 = j3["sustained_load_factor"].as_f64().unwrap();
+        assert!(
+            n3 > j["sustained_load_factor"].as_f64().unwrap() + 0.3,
+            "{n3}"
+        );
+        assert!(j3["nozzle_deg"].as_f64().unwrap() > 5.0, "{j3}");
+        // Cruise at military: a throttle below 100 % and a positive specific range.
+        let cruise = j3["cruise_throttle_pct"].as_f64().unwrap();
+        assert!(cruise > 10.0 && cruise < 100.0, "{cruise}");
+        assert!(j3["specific_range_nmi_per_lb"].as_f64().unwrap() > 0.0);
+    }
+
+    #[test]
+    fn tables_json_rows_hold_every_entry_case_and_the_seed_values() {
+        let v = json(&["perf", "tables", "--json"]);
+        let rows = v.as_array().unwrap();
+        assert_eq!(rows.len(), 99 * 3);
+        for key in [
+            "table",
+            "mach",
+            "altitude_ft",
+            "power",
+            "quantity",
+            "case",
+            "seed_value",
+            "value",
+            "seed_nozzle_deg",
+            "nozzle_deg",
+        ] {
+            assert!(rows[0].get(key).is_some(), "missing {key}");
+        }
+        // Table III max A/B sustained load factor, Case 3: the seed's 9.00 (cap), ours 9.
+        let r = rows
+            .iter()
+            .find(|r| {
+                r["table"] == "III"
+                    && r["power"] == "max-ab"
+                    && r["quantity"] == "sustained_load_factor"
+                    && r["case"] == 3
+            })
+            .unwrap();
+        assert_eq!(r["seed_value"], 9.0);
+        assert!((r["value"].as_f64().unwrap() - 9.0).abs() < 1e-9, "{r}");
+        assert_eq!(r["seed_nozzle_deg"], 17.0);
+        let (stdout, _) = run(&["perf", "tables"], 0);
+        assert!(stdout.contains("Table IX — M 1.40, 30000 ft"), "{stdout}");
+        assert!(stdout.contains("[pass] Case 1 within"), "{stdout}");
+        assert!(stdout.contains("miss "), "{stdout}");
+    }
+
+    #[test]
+    fn calibrate_prints_parameters_and_residuals_and_writes_the_bundled_file() {
+        let dir = std::env::temp_dir().join(format!("skyward-cal-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join("f15.toml");
+        let out_s = out.to_string_lossy().to_string();
+        let (stdout, _) = run(&["perf", "calibrate", "--write", &out_s], 0);
+        assert!(
+            stdout.contains("cd0 fit") && stdout.contains("after %"),
+            "{stdout}"
+        );
+        assert!(stdout.contains("73 equations"), "{stdout}");
+        // The bundled file is the calibration's fixed point: writing it again gives it back.
+        let bundled = std::fs::read_to_string(example_path("data/aircraft/f15-stol.toml")).unwrap();
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), bundled);
+        let (stdout, _) = run(&["aircraft", "check", &out_s], 0);
+        assert!(stdout.contains("fighter_tvc"), "{stdout}");
+        let (_, stderr) = run(&["perf", "calibrate", "--aircraft", "f15-stol-simple"], 2);
+        assert!(
+            stderr.contains("--aircraft") && stderr.contains("fighter_tvc"),
+            "{stderr}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn bad_input_exits_2_naming_the_argument_and_the_data_range() {
+        let base = ["perf", "point", "--aircraft", "f15-stol", "--power", "mil"];
+        for (extra, needles) in [
+            // Military tables end at Mach 1.5 and 50,000 ft.
+            (
+                &["--mach", "1.8", "--alt-ft", "30000"][..],
+                &["--mach", "1.5", "mil data"][..],
+            ),
+            (
+                &["--mach", "0.8", "--alt-ft", "55000"][..],
+                &["--alt-ft", "50000"][..],
+            ),
+            (
+                &["--mach", "0.8", "--alt-ft", "-500"][..],
+                &["--alt-ft", "0"][..],
+            ),
+        ] {
+            let mut args = base.to_vec();
+            args.extend_from_slice(extra);
+            let (_, stderr) = run(&args, 2);
+            for n in needles {
+                assert!(stderr.contains(n), "{args:?}: {stderr}");
+            }
+        }
+        let (_, stderr) = run(
+            &[
+                "perf",
+                "point",
+                "--aircraft",
+                "f16",
+                "--mach",
+                "0.8",
+                "--alt-ft",
+                "1",
+                "--power",
+                "mil",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("--aircraft") && stderr.contains("f15-stol, f15-stol-simple"),
+            "{stderr}"
+        );
+        // A table whose row does not match its axes: file, line and field.
+        let dir = std::env::temp_dir().join(format!("skyward-bad-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let bad = dir.join("bad.toml");
+        let text = std::fs::read_to_string(example_path("data/aircraft/f15-stol.toml")).unwrap();
+        let broken = text.replacen("values = [\n    [", "values = [\n    [1.0, ", 1);
+        std::fs::write(&bad, broken).unwrap();
+        let bad_s = bad.to_string_lossy().to_string();
+        let (_, stderr) = run(
+            &[
+                "perf",
+                "point",
+                "--aircraft",
+                &bad_s,
+                "--mach",
+                "0.8",
+                "--alt-ft",
+                "1",
+                "--power",
+                "mil",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("bad.toml:")
+                && stderr.contains("aero.polar.cd.values[0]")
+                && stderr.contains("28 values (one per y breakpoint)"),
+            "{stderr}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+        // A load factor ≤ 0 is rejected by the library with its value (the CLI's load factors
+        // are fixed, so this is checked on skyward-perf: see its tests).
+    }
+}

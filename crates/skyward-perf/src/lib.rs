@@ -23,7 +23,8 @@
 //! | eq 19 ε = δN + τ + α | [`equations::balance`] |
 //! | eqs 23/41/66/72 axial force, 25/42/68/74 lift balance, ν = 0 | [`equations::balance`] |
 //! | eqs 44–46, 76–80 traditional (Case 1) | [`equations::balance`] with [`Case::Traditional`] |
-//! | eq 26 trim | not yet: the simple model runs with the canard off (spec §13.3) |
+//! | eq 26 trim | [`equations::balance`] through `PointPerformance::canard_trim` (the simple model runs with the canard off, spec §13.3) |
+//! | eqs 81–87 NSEG bookkeeping | [`bookkeeping`] (equal to the complete form, tested) |
 //! | eqs 88–97 equal-interval + quadratic | [`optimise::seed_search`] |
 //! | §10 Cases 1–3 | [`Case`] |
 //!
@@ -40,6 +41,7 @@
 //!   C_Lmax applies to the aerodynamic C_L (item 11).
 #![warn(missing_docs)]
 
+pub mod bookkeeping;
 pub mod case;
 pub mod equations;
 pub mod error;

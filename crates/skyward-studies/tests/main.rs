@@ -997,3 +997,6 @@ mod seed000_runs {
 }
 
 mod fuzz;
+
+#[path = "suite/seed001.rs"]
+mod seed001;

@@ -15,7 +15,9 @@ pub mod tables;
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
 use skyward_aircraft::{PointPerformance, PowerSetting};
-use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF, PA_PER_PSF};
+use skyward_core::units::{
+    ft_to_m, m_s_to_kt, KG_PER_LB, M_PER_FT, M_PER_NMI, N_PER_LBF, PA_PER_PSF,
+};
 use skyward_perf::quantities::PerfPoint;
 use skyward_perf::{
     Case, Constraint, FlightPoint, Method, NozzleBounds, OptimiserSettings, PerfError,
@@ -131,6 +133,20 @@ struct PointReport {
     limited_by: &'static str,
     /// What limits the instantaneous turn: `cl_max` or `load_factor`.
     instantaneous_limited_by: &'static str,
+    /// Level acceleration at 1 g, V̇ = g·P_s(1 g)/V, ft/s² (§6.2; Case 3 at its δN*).
+    level_acceleration_fps2: f64,
+    /// Rate of climb at this true airspeed (non-accelerating climb, eqs 55/58: ḣ = P_s(1 g)),
+    /// ft/min.
+    climb_rate_ft_min: f64,
+    /// Military throttle for level 1 g cruise, % (§6.2–6.3; Case 3 minimised over δN);
+    /// `null` when military thrust cannot hold level flight.
+    cruise_throttle_pct: Option<f64>,
+    /// Nozzle deflection of that cruise, deg.
+    cruise_nozzle_deg: Option<f64>,
+    /// Specific range at that cruise, V / fuel flow, nmi per lb of fuel.
+    specific_range_nmi_per_lb: Option<f64>,
+    /// What limits the cruise: `null`, or `thrust` when it is not possible at military.
+    cruise_limited_by: Option<&'static str>,
 }
 
 /// Run `skyward perf …`.
@@ -226,6 +242,24 @@ fn report(
         ..*p
     };
     let thrust_required = mil.throttle_required(THRUST_REQUIRED_LOAD_FACTOR, case)?;
+    let one_g = p.specific_excess_power(1.0, case)?;
+    let cruise = mil.throttle_required_with_nozzle(1.0, case)?;
+    let specific_range = cruise.map(|(throttle, _)| {
+        let full = p.aircraft.thrust(
+            p.point.mach,
+            p.point.pressure_altitude_m,
+            PowerSetting::Military,
+        );
+        let fuel_kg_s = p.aircraft.fuel_flow_at_kg_s(
+            throttle * full.net_n,
+            throttle,
+            PowerSetting::Military,
+            p.point.mach,
+            p.point.pressure_altitude_m,
+        );
+        // m per kg → nmi per lb.
+        p.point.tas_m_s / fuel_kg_s / M_PER_NMI * KG_PER_LB
+    });
     Ok(PointReport {
         mach: p.point.mach,
         altitude_ft: alt_ft,
@@ -240,6 +274,12 @@ fn report(
         nozzle_deg: sustained.nozzle_rad.to_degrees(),
         limited_by: sustained.limited_by.as_str(),
         instantaneous_limited_by: instantaneous.limited_by.as_str(),
+        level_acceleration_fps2: ft(skyward_perf::G_M_S2 * one_g.ps_m_s / p.point.tas_m_s),
+        climb_rate_ft_min: ft(one_g.ps_m_s) * 60.0,
+        cruise_throttle_pct: cruise.map(|(t, _)| 100.0 * t),
+        cruise_nozzle_deg: cruise.map(|(_, d)| d.to_degrees()),
+        specific_range_nmi_per_lb: specific_range,
+        cruise_limited_by: cruise.is_none().then_some(Constraint::Thrust.as_str()),
     })
 }
 
@@ -281,6 +321,24 @@ fn print_text(r: &PointReport, name: &str) -> Result<(), CliError> {
     out.line(&format!(
         "nozzle angle (sustained) {:>10.3} deg",
         r.nozzle_deg
+    ))?;
+    out.line(&format!(
+        "level acceleration, 1 g  {:>10.2} ft/s²",
+        r.level_acceleration_fps2
+    ))?;
+    out.line(&format!(
+        "climb rate at this TAS   {:>10.0} ft/min",
+        r.climb_rate_ft_min
+    ))?;
+    out.line(&format!(
+        "cruise throttle, 1 g     {:>10} % military{}",
+        opt(r.cruise_throttle_pct, 1),
+        r.cruise_limited_by
+            .map_or(String::new(), |l| format!(" (limited by {l})"))
+    ))?;
+    out.line(&format!(
+        "specific range           {:>10} nmi/lb",
+        opt(r.specific_range_nmi_per_lb, 4)
     ))?;
     out.finish()
 }
