@@ -43,7 +43,10 @@ pub struct Balance {
 /// Case 1) and `thrust` (already scaled by the throttle π).
 ///
 /// Cases 2–3 solve the lift balance (eqs 42/68/74 with n = 1/cos μ)
-/// `q̄·S·C_L(α) + F_g·sin(δN + τ + α) = n·W` for α by bisection on ±80°.
+/// `q̄·S·C_L,WB(α) + L_c(α) + F_g·sin(δN + τ + α) = n·W` for α by bisection on ±80°, where
+/// L_c is the canard lift that trims the nozzle moment at that α (eq 26,
+/// [`PointPerformance::canard_trim`]; 0 for a model without canard trim), and add the canard's
+/// trim drag to the wing–body drag (eq 16).
 ///
 /// # Errors
 /// [`PerfError::InvalidLoadFactor`] for n ≤ 0 or not finite; [`PerfError::Solve`] if the lift

@@ -255,6 +255,7 @@ pub fn identities(rows: &[ComparisonRow]) -> Vec<Check> {
     let mut cap = mk("9 g cap binds in Table III max A/B (Cases 2, 3)");
     let better = |q: Quantity, a: f64, b: f64| gain(q, b, a); // a − b in the better sense
     let entries = per_entry(rows);
+    let mut worst_spread = 0.0_f64;
     for [r1, r2, r3] in &entries {
         let q = r1.quantity;
         let tol = 0.5 * resolution(q);
@@ -290,11 +291,10 @@ pub fn identities(rows: &[ComparisonRow]) -> Vec<Check> {
             if let (Some(v1), Some(v2), Some(v3)) = (r1.value, r2.value, r3.value) {
                 one_g.total += 1;
                 let spread = v1.max(v2).max(v3) - v1.min(v2).min(v3);
-                one_g.worst = if spread > 0.0 && one_g.worst.is_empty() {
-                    format!("{}: {spread:.2} ft/s", label(r1))
-                } else {
-                    one_g.worst.clone()
-                };
+                if spread > worst_spread {
+                    worst_spread = spread;
+                    one_g.worst = format!("{}: {spread:.2} ft/s", label(r1));
+                }
                 if spread <= 1.0 {
                     one_g.passed += 1;
                 } else {
