@@ -8,6 +8,9 @@ use super::calibrate::{PS_TOLERANCE_FPS, RELATIVE_TOLERANCE};
 use super::reference::Quantity;
 use super::tables::ComparisonRow;
 
+/// The optimum nozzle angles of one table and power: (table, power, [(n, δN* deg)]).
+type NozzleGroup = (String, PowerSetting, Vec<(u8, f64)>);
+
 /// Required share of Case-1 entries within tolerance.
 pub const CASE1_REQUIRED_SHARE: f64 = 0.80;
 /// Required share of gains within a factor of [`GAIN_FACTOR`].
@@ -204,7 +207,7 @@ pub fn gains(rows: &[ComparisonRow]) -> (Check, Check) {
         if seed_gain >= threshold {
             factor.total += 1;
             let ratio = ours / seed_gain;
-            let ok = ratio > 0.0 && ratio <= GAIN_FACTOR && ratio >= 1.0 / GAIN_FACTOR;
+            let ok = ratio > 0.0 && (1.0 / GAIN_FACTOR..=GAIN_FACTOR).contains(&ratio);
             let how_far = if ratio > 0.0 {
                 ratio.max(1.0 / ratio)
             } else {
@@ -324,7 +327,7 @@ pub fn identities(rows: &[ComparisonRow]) -> Vec<Check> {
         }
     }
     // Nozzle angle of the P_s rows at increasing n, per table and power.
-    let mut groups: Vec<(String, PowerSetting, Vec<(u8, f64)>)> = Vec::new();
+    let mut groups: Vec<NozzleGroup> = Vec::new();
     for [_, _, r3] in &entries {
         if let Quantity::SpecificExcessPower(n) = r3.quantity {
             match groups
