@@ -7,11 +7,13 @@
 //! | `jet_transport_seed000` | [`crate::jet_transport::JetTransportFile`] | 6-DOF (seed 000 model form) |
 //! | `fighter_tvc_simple` | [`crate::fighter_tvc::FighterTvcSimpleFile`] | point performance with thrust vectoring (seed 001 simple model) |
 //! | `fighter_tvc` | [`crate::fighter_tvc::FighterTvcFile`] | point performance with thrust vectoring and canard trim (seed 001 tables, f15-stol) |
+//! | `aml_fighter` | [`crate::aml_fighter::AmlFighterFile`] | AML air combat (seed 002 tables) |
 
 use std::path::Path;
 
 use serde::Deserialize;
 
+use crate::aml_fighter::{self, AmlFighter};
 use crate::fighter_tvc::simple::{self, FighterTvcSimple, FighterTvcSimpleFile};
 use crate::fighter_tvc::tabular::{self, FighterTvc, FighterTvcFile};
 use crate::jet_transport::{self, JetTransport};
@@ -33,10 +35,16 @@ pub const BUNDLED: &[(&str, &str, &str)] = &[
         EXAMPLE_GLIDER_TOML,
     ),
     ("f15-stol", tabular::F15_STOL_FILE, tabular::F15_STOL_TOML),
+    ("f4e", aml_fighter::F4E_FILE, aml_fighter::F4E_TOML),
     (
         "f15-stol-simple",
         simple::F15_STOL_SIMPLE_FILE,
         simple::F15_STOL_SIMPLE_TOML,
+    ),
+    (
+        "generic-fighter",
+        aml_fighter::GENERIC_FIGHTER_FILE,
+        aml_fighter::GENERIC_FIGHTER_TOML,
     ),
 ];
 
@@ -51,6 +59,8 @@ pub enum Aircraft {
     FighterTvcSimple(Box<FighterTvcSimple>),
     /// A fighter with thrust-vector control and canard trim in the tabular form (f15-stol).
     FighterTvc(Box<FighterTvc>),
+    /// A fighter in the AML (seed 002) tabulated model form.
+    AmlFighter(Box<AmlFighter>),
 }
 
 impl Aircraft {
@@ -61,11 +71,13 @@ impl Aircraft {
             Aircraft::JetTransport(a) => &a.name,
             Aircraft::FighterTvcSimple(a) => &a.name,
             Aircraft::FighterTvc(a) => &a.name,
+            Aircraft::AmlFighter(a) => &a.name,
         }
     }
 
     /// This aircraft through its point-performance interface, if its model form implements
-    /// [`crate::PointPerformance`] (`fighter_tvc_simple`, `fighter_tvc`); `Err(self)` otherwise.
+    /// [`crate::PointPerformance`] (`fighter_tvc_simple`, `fighter_tvc`, `aml_fighter`);
+    /// `Err(self)` otherwise.
     ///
     /// # Errors
     /// The aircraft itself, unchanged, when its form has no point-performance model.
@@ -73,6 +85,7 @@ impl Aircraft {
         match self {
             Aircraft::FighterTvcSimple(a) => Ok(a),
             Aircraft::FighterTvc(a) => Ok(a),
+            Aircraft::AmlFighter(a) => Ok(a),
             other => Err(other),
         }
     }
@@ -84,6 +97,7 @@ impl Aircraft {
             Aircraft::JetTransport(_) => jet_transport::MODEL_FORM,
             Aircraft::FighterTvcSimple(_) => simple::MODEL_FORM,
             Aircraft::FighterTvc(_) => tabular::MODEL_FORM,
+            Aircraft::AmlFighter(_) => aml_fighter::MODEL_FORM,
         }
     }
 }
@@ -142,6 +156,9 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
                 })?;
             Ok(Aircraft::FighterTvc(Box::new(model)))
         }
+        aml_fighter::MODEL_FORM => Ok(Aircraft::AmlFighter(Box::new(AmlFighter::from_toml(
+            text, file,
+        )?))),
         other => {
             let (line, column) =
                 skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
@@ -151,11 +168,12 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
                 column,
                 field: "aircraft.model".into(),
                 message: format!(
-                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\", \"{}\"",
+                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\", \"{}\", \"{}\"",
                     point_mass::MODEL_FORM,
                     jet_transport::MODEL_FORM,
                     simple::MODEL_FORM,
-                    tabular::MODEL_FORM
+                    tabular::MODEL_FORM,
+                    aml_fighter::MODEL_FORM
                 ),
             })
         }
@@ -172,7 +190,11 @@ pub fn load_aircraft(name_or_path: &str) -> Result<Aircraft, DataError> {
 }
 
 /// The model forms that implement [`crate::PointPerformance`].
-pub const POINT_PERFORMANCE_FORMS: &[&str] = &[tabular::MODEL_FORM, simple::MODEL_FORM];
+pub const POINT_PERFORMANCE_FORMS: &[&str] = &[
+    tabular::MODEL_FORM,
+    simple::MODEL_FORM,
+    aml_fighter::MODEL_FORM,
+];
 
 /// The bundled aircraft whose model form implements [`crate::PointPerformance`], by name.
 pub fn bundled_point_performance_names() -> Vec<&'static str> {
@@ -213,6 +235,30 @@ pub fn load_point_performance(name_or_path: &str) -> Result<PerfAircraft, DataEr
                 ),
             }
         })
+}
+
+/// Load an AML fighter (seed 002 model form) by bundled name (`f4e`, `generic-fighter`) or
+/// path.
+///
+/// # Errors
+/// As [`load_aircraft`], plus [`DataError::Parse`] naming `aircraft.model` if the file is
+/// another model form.
+pub fn load_aml_fighter(name_or_path: &str) -> Result<AmlFighter, DataError> {
+    let (file, text) = aircraft_source(name_or_path)?;
+    match parse_aircraft(&text, &file)? {
+        Aircraft::AmlFighter(a) => Ok(*a),
+        other => Err(DataError::Parse {
+            file,
+            line: 0,
+            column: 0,
+            field: "aircraft.model".into(),
+            message: format!(
+                "this command needs an \"{}\" aircraft, found \"{}\"",
+                aml_fighter::MODEL_FORM,
+                other.model_form()
+            ),
+        }),
+    }
 }
 
 /// Load a jet transport (6-DOF) aircraft by bundled name or path.
