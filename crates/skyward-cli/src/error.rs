@@ -98,7 +98,7 @@ pub enum RunError {
     Perf(skyward_perf::PerfError),
     /// A seed-001 study (Tables I–IX, calibration) failed.
     #[error(transparent)]
-    Seed001(skyward_studies::seed001::Seed001Error),
+    Seed001(Box<skyward_studies::seed001::Seed001Error>),
     /// A report could not be serialised as JSON.
     #[error("JSON: {0}")]
     Json(#[from] serde_json::Error),

@@ -145,6 +145,11 @@ pub const NAV_RUNS: FlagRange = FlagRange::closed("--runs", 1.0, 1_000_000.0, ""
 /// `perf point --alt-ft`: pressure altitude, −1,000…100,000 ft (the span of fighter performance
 /// charts, well inside the US 1976 range).
 pub const PERF_ALT_FT: FlagRange = FlagRange::closed("--alt-ft", -1_000.0, 100_000.0, "ft");
+/// `perf point --load-factor`: 0 < n ≤ 20 g (a load factor ≤ 0 has no level turn).
+pub const PERF_LOAD_FACTOR: FlagRange = FlagRange {
+    min_open: true,
+    ..FlagRange::closed("--load-factor", 0.0, 20.0, "g")
+};
 /// `perf point --weight-lb`: the fighter form's weight range.
 pub const PERF_WEIGHT_LB: FlagRange = FlagRange::closed("--weight-lb", 1_000.0, 500_000.0, "lb");
 

@@ -2432,7 +2432,44 @@ mod perf_data {
             "{stderr}"
         );
         std::fs::remove_dir_all(&dir).ok();
-        // A load factor ≤ 0 is rejected by the library with its value (the CLI's load factors
-        // are fixed, so this is checked on skyward-perf: see its tests).
+        // A load factor ≤ 0: exit 2 naming --load-factor and its range.
+        let (_, stderr) = run(
+            &[
+                "perf",
+                "point",
+                "--aircraft",
+                "f15-stol",
+                "--mach",
+                "0.8",
+                "--alt-ft",
+                "10000",
+                "--power",
+                "mil",
+                "--load-factor",
+                "0",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("--load-factor") && stderr.contains("0 < v ≤ 20 g"),
+            "{stderr}"
+        );
+        // --load-factor 3 gives the same P_s as the "3" key.
+        let j = json(&[
+            "perf",
+            "point",
+            "--aircraft",
+            "f15-stol",
+            "--mach",
+            "0.8",
+            "--alt-ft",
+            "10000",
+            "--power",
+            "mil",
+            "--load-factor",
+            "3",
+            "--json",
+        ]);
+        assert_eq!(j["ps_at_load_factor_fps"], j["ps_fps"]["3"]);
     }
 }

@@ -204,7 +204,7 @@ pub fn gains(rows: &[ComparisonRow]) -> (Check, Check) {
         if seed_gain >= threshold {
             factor.total += 1;
             let ratio = ours / seed_gain;
-            let ok = ratio > 0.0 && ratio <= GAIN_FACTOR && ratio >= 1.0 / GAIN_FACTOR;
+            let ok = (1.0 / GAIN_FACTOR..=GAIN_FACTOR).contains(&ratio);
             let how_far = if ratio > 0.0 {
                 ratio.max(1.0 / ratio)
             } else {
@@ -324,7 +324,7 @@ pub fn identities(rows: &[ComparisonRow]) -> Vec<Check> {
         }
     }
     // Nozzle angle of the P_s rows at increasing n, per table and power.
-    let mut groups: Vec<(String, PowerSetting, Vec<(u8, f64)>)> = Vec::new();
+    let mut groups: Vec<NozzleGroup> = Vec::new();
     for [_, _, r3] in &entries {
         if let Quantity::SpecificExcessPower(n) = r3.quantity {
             match groups
@@ -358,6 +358,9 @@ pub fn identities(rows: &[ComparisonRow]) -> Vec<Check> {
     }
     vec![c32, c21, one_g, nozzle, cap]
 }
+
+/// Case-3 nozzle angles (load factor, deg) of one table and power.
+type NozzleGroup = (String, PowerSetting, Vec<(u8, f64)>);
 
 /// Every check: Case-1 fit, gain sign, gain factor, then the identities.
 pub fn all_checks(rows: &[ComparisonRow]) -> Vec<Check> {

@@ -368,7 +368,7 @@ impl PointPerformance for FighterTvc {
             let qa = d * k / qs;
             let qc = nozzle_moment;
             let disc = b * b - 4.0 * qa * qc;
-            if !(disc >= 0.0) || b == 0.0 {
+            if disc.is_nan() || disc < 0.0 || b == 0.0 {
                 return Err(fail);
             }
             let next = -2.0 * qc / (b + b.signum() * disc.sqrt());
@@ -387,7 +387,7 @@ impl PointPerformance for FighterTvc {
             let f = moment(lift_n);
             let h = 1e-6 * (1.0 + lift_n.abs());
             let slope = (moment(lift_n + h) - moment(lift_n - h)) / (2.0 * h);
-            if !(slope.abs() > 0.0) {
+            if slope.is_nan() || slope == 0.0 {
                 return Err(fail);
             }
             let step = f / slope;

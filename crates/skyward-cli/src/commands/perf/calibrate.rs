@@ -29,7 +29,7 @@ pub struct CalibrateArgs {
 }
 
 fn seed_error(e: skyward_studies::seed001::Seed001Error) -> CliError {
-    RunError::Seed001(e).into()
+    RunError::Seed001(Box::new(e)).into()
 }
 
 fn case1_rows(file: &FighterTvcFile) -> Result<Vec<ComparisonRow>, CliError> {

@@ -97,6 +97,9 @@ pub struct PointArgs {
     /// Weight, lb (default: the aircraft file's), 1,000…500,000.
     #[arg(long = "weight-lb", value_name = "LB", allow_hyphen_values = true)]
     pub weight_lb: Option<f64>,
+    /// An extra load factor for P_s (key `ps_at_load_factor_fps`), 0 < n ≤ 20.
+    #[arg(long = "load-factor", value_name = "N", allow_hyphen_values = true)]
+    pub load_factor: Option<f64>,
     /// Case-3 optimiser of the nozzle angle.
     #[arg(long, value_enum, default_value_t = MethodArg::Brent)]
     pub method: MethodArg,
@@ -147,6 +150,9 @@ struct PointReport {
     specific_range_nmi_per_lb: Option<f64>,
     /// What limits the cruise: `null`, or `thrust` when it is not possible at military.
     cruise_limited_by: Option<&'static str>,
+    /// P_s at `--load-factor`, ft/s (absent without the flag).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ps_at_load_factor_fps: Option<f64>,
 }
 
 /// Run `skyward perf …`.
@@ -211,7 +217,15 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
             },
         },
     };
-    let report = report(&p, alt_ft, args.case, case).map_err(perf_error)?;
+    let load_factor = args
+        .load_factor
+        .map(|n| ranges::PERF_LOAD_FACTOR.check(n))
+        .transpose()?;
+    let mut report = report(&p, alt_ft, args.case, case).map_err(perf_error)?;
+    if let Some(n) = load_factor {
+        let ps = p.specific_excess_power(n, case).map_err(perf_error)?;
+        report.ps_at_load_factor_fps = Some(ps.ps_m_s / M_PER_FT);
+    }
     if args.json {
         return print_json(&report);
     }
@@ -280,6 +294,7 @@ fn report(
         cruise_nozzle_deg: cruise.map(|(_, d)| d.to_degrees()),
         specific_range_nmi_per_lb: specific_range,
         cruise_limited_by: cruise.is_none().then_some(Constraint::Thrust.as_str()),
+        ps_at_load_factor_fps: None,
     })
 }
 
@@ -340,5 +355,8 @@ fn print_text(r: &PointReport, name: &str) -> Result<(), CliError> {
         "specific range           {:>10} nmi/lb",
         opt(r.specific_range_nmi_per_lb, 4)
     ))?;
+    if let Some(ps) = r.ps_at_load_factor_fps {
+        out.line(&format!("P_s at --load-factor     {ps:>10.2} ft/s"))?;
+    }
     out.finish()
 }

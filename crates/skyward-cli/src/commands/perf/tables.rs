@@ -66,7 +66,7 @@ fn misses_of(r: &ComparisonRow, checks: &[Check]) -> Vec<String> {
 pub fn run(args: &TablesArgs) -> Result<(), CliError> {
     let aircraft = resolve_aircraft(&args.aircraft)?;
     let rows = compare(aircraft.as_ref(), OptimiserSettings::default())
-        .map_err(|e| CliError::from(RunError::Seed001(e)))?;
+        .map_err(|e| CliError::from(RunError::Seed001(Box::new(e))))?;
     let checks = all_checks(&rows);
     if args.json {
         let out: Vec<TableRow> = rows
