@@ -8,9 +8,6 @@ use super::calibrate::{PS_TOLERANCE_FPS, RELATIVE_TOLERANCE};
 use super::reference::Quantity;
 use super::tables::ComparisonRow;
 
-/// The optimum nozzle angles of one table and power: (table, power, [(n, δN* deg)]).
-type NozzleGroup = (String, PowerSetting, Vec<(u8, f64)>);
-
 /// Required share of Case-1 entries within tolerance.
 pub const CASE1_REQUIRED_SHARE: f64 = 0.80;
 /// Required share of gains within a factor of [`GAIN_FACTOR`].
@@ -207,7 +204,7 @@ pub fn gains(rows: &[ComparisonRow]) -> (Check, Check) {
         if seed_gain >= threshold {
             factor.total += 1;
             let ratio = ours / seed_gain;
-            let ok = ratio > 0.0 && (1.0 / GAIN_FACTOR..=GAIN_FACTOR).contains(&ratio);
+            let ok = (1.0 / GAIN_FACTOR..=GAIN_FACTOR).contains(&ratio);
             let how_far = if ratio > 0.0 {
                 ratio.max(1.0 / ratio)
             } else {
@@ -361,6 +358,9 @@ pub fn identities(rows: &[ComparisonRow]) -> Vec<Check> {
     }
     vec![c32, c21, one_g, nozzle, cap]
 }
+
+/// Case-3 nozzle angles (load factor, deg) of one table and power.
+type NozzleGroup = (String, PowerSetting, Vec<(u8, f64)>);
 
 /// Every check: Case-1 fit, gain sign, gain factor, then the identities.
 pub fn all_checks(rows: &[ComparisonRow]) -> Vec<Check> {
