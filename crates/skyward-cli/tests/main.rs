@@ -2401,8 +2401,11 @@ mod perf_data {
             ],
             2,
         );
+        // Every bundled point-performance aircraft is offered, the AML fighters included.
         assert!(
-            stderr.contains("--aircraft") && stderr.contains("f15-stol, f15-stol-simple"),
+            stderr.contains("--aircraft")
+                && stderr
+                    .contains("expected one of f15-stol, f4e, f15-stol-simple, generic-fighter"),
             "{stderr}"
         );
         // A table whose row does not match its axes: file, line and field.
