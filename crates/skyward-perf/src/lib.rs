@@ -16,6 +16,10 @@
 //!        ▼
 //! optimise            — the nozzle angle δN*: Brent (default) or the seed's equal-interval
 //!                       search + three-point quadratic (eqs 88–97); best of all samples
+//!        ▼
+//! grid / envelope /   — P_s on a Mach × altitude grid (parallel, deterministic), the
+//! doghouse              sustained envelope (P_s = 0, refined by bisection) per load factor,
+//!                       turn rate vs Mach at an altitude (sustained, lift, structure, corner)
 //! ```
 //!
 //! | seed 001 | here |
@@ -23,7 +27,8 @@
 //! | eq 19 ε = δN + τ + α | [`equations::balance`] |
 //! | eqs 23/41/66/72 axial force, 25/42/68/74 lift balance, ν = 0 | [`equations::balance`] |
 //! | eqs 44–46, 76–80 traditional (Case 1) | [`equations::balance`] with [`Case::Traditional`] |
-//! | eq 26 trim | not yet: the simple model runs with the canard off (spec §13.3) |
+//! | eq 26 trim | [`equations::balance`] through `PointPerformance::canard_trim` (the simple model runs with the canard off, spec §13.3) |
+//! | eqs 81–87 NSEG bookkeeping | [`bookkeeping`] (equal to the complete form, tested) |
 //! | eqs 88–97 equal-interval + quadratic | [`optimise::seed_search`] |
 //! | §10 Cases 1–3 | [`Case`] |
 //!
@@ -40,9 +45,13 @@
 //!   C_Lmax applies to the aerodynamic C_L (item 11).
 #![warn(missing_docs)]
 
+pub mod bookkeeping;
 pub mod case;
+pub mod doghouse;
+pub mod envelope;
 pub mod equations;
 pub mod error;
+pub mod grid;
 pub mod optimise;
 pub mod point;
 pub mod quantities;

@@ -5,6 +5,7 @@
 
 use skyward_aircraft::{PointPerformance, PowerSetting, Thrust};
 use skyward_core::solve::bisect::bisect;
+use skyward_core::SolveError;
 
 use crate::case::{Case, Constraint};
 use crate::equations::{balance, Balance};
@@ -13,6 +14,9 @@ use crate::optimise::{maximise, NozzleBounds, OptimiserSettings, UNCONSTRAINED_N
 use crate::point::FlightPoint;
 use crate::G_M_S2;
 
+/// Score of a nozzle angle at which no α balances 1 g (below every 1 + axial/W of a point
+/// that flies).
+const NO_BALANCE_SCORE: f64 = -1e3;
 /// Load-factor root tolerance of the sustained-turn solve.
 const LOAD_FACTOR_TOLERANCE: f64 = 1e-12;
 
@@ -158,16 +162,18 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         nozzle_rad: f64,
         case: Case,
     ) -> Result<(Option<f64>, Constraint), PerfError> {
-        let mach = self.point.mach;
-        let limits = self.aircraft.limits();
-        let cl_max = self.aircraft.cl_max(mach);
-        let n_max = limits.load_factor_max;
-        let (mut n_cap, mut cap) = (n_max, Constraint::LoadFactor);
-        if self.balance(n_max, nozzle_rad, case)?.cl_aero > cl_max {
-            let root = bisect(1e-6, n_max, LOAD_FACTOR_TOLERANCE, |n| {
-                Ok::<_, PerfError>(self.balance(n, nozzle_rad, case)?.cl_aero - cl_max)
-            })?;
-            (n_cap, cap) = (root.x, Constraint::ClMax);
+        let n_max = self.aircraft.limits().load_factor_max;
+        // The n at C_Lmax in closed form (not a solve at n_max, which has no α root where
+        // even α = 80° cannot lift n_max, at low q).
+        let n_cl = self.load_factor_at_cl_max(nozzle_rad, case)?;
+        let (n_cap, cap) = if n_cl < n_max {
+            (n_cl, Constraint::ClMax)
+        } else {
+            (n_max, Constraint::LoadFactor)
+        };
+        if n_cap <= 0.0 {
+            // The nozzle pushes down harder than C_Lmax lifts: no level flight at all.
+            return Ok((None, Constraint::ClMax));
         }
         if self.balance(n_cap, nozzle_rad, case)?.axial_n >= 0.0 {
             return Ok((Some(n_cap), cap));
@@ -191,8 +197,20 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Case::Traditional | Case::Complete => (0.0, false),
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
+                // Where not even 1 g is sustained the score is 1 + axial(1 g)/W < 1, so the
+                // search still climbs towards the angles that sustain (a flat 0 would not).
                 let best = maximise(self.optimiser.method, lo, hi, |d| {
-                    Ok(self.sustained_at(d, case)?.0.unwrap_or(0.0))
+                    Ok(match self.sustained_at(d, case)?.0 {
+                        Some(n) => n,
+                        None => match self.balance(1.0, d, case) {
+                            Ok(b) => 1.0 + b.axial_n / self.weight_n,
+                            // No α lifts 1 g at this angle: the worst candidate.
+                            Err(PerfError::Solve(SolveError::NotBracketed { .. })) => {
+                                NO_BALANCE_SCORE
+                            }
+                            Err(e) => return Err(e),
+                        },
+                    })
                 })?;
                 (best.x_rad, best.at_bound)
             }
@@ -209,33 +227,53 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         })
     }
 
+    /// The load factor at the aerodynamic C_Lmax with nozzle deflection `nozzle_rad`:
+    /// (q̄·S·C_Lmax + F_g·sin(δN + τ + α_max))/W in Cases 2–3, q̄·S·C_Lmax/W in Case 1.
+    /// C_Lmax bounds the aerodynamic C_L = C_L,WB + C_L,c (spec §14 item 11): with canard
+    /// trim the wing–body carries C_Lmax − L_c/(q̄S); three passes settle α and L_c.
+    ///
+    /// # Errors
+    /// The canard trim's error.
+    pub fn load_factor_at_cl_max(&self, nozzle_rad: f64, case: Case) -> Result<f64, PerfError> {
+        let mach = self.point.mach;
+        let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
+        let cl_max = self.aircraft.cl_max(mach);
+        if case == Case::Traditional {
+            return Ok(qs * cl_max / self.weight_n);
+        }
+        let thrust = self.thrust();
+        let tau = self.aircraft.thrust_angle_rad();
+        let mut alpha = self.aircraft.alpha_rad(cl_max, mach);
+        for _ in 0..3 {
+            let canard = self.aircraft.canard_trim(
+                mach,
+                self.point.qbar_pa,
+                alpha,
+                thrust.gross_n,
+                nozzle_rad + tau,
+            )?;
+            let Some(c) = canard else { break };
+            alpha = self.aircraft.alpha_rad(cl_max - c.lift_n / qs, mach);
+        }
+        let thrust_lift = thrust.gross_n * (nozzle_rad + tau + alpha).sin();
+        Ok((qs * cl_max + thrust_lift) / self.weight_n)
+    }
+
     /// The lift-limited load factor (C_Lmax; Cases 2–3 plus the thrust lift F_g sin ε at the
     /// α of C_Lmax), uncapped, and the nozzle angle (Case 3 maximises n over δN).
     ///
     /// # Errors
     /// A solver's error.
     pub fn lift_limited_load_factor(&self, case: Case) -> Result<(f64, f64), PerfError> {
-        let mach = self.point.mach;
-        let qs = self.point.qbar_pa * self.aircraft.wing_area_m2();
-        let cl_max = self.aircraft.cl_max(mach);
-        let thrust = self.thrust();
-        let tau = self.aircraft.thrust_angle_rad();
-        let alpha_max = self.aircraft.alpha_rad(cl_max, mach);
-        let n_of = |nozzle_rad: f64| -> f64 {
-            let thrust_lift = match case {
-                Case::Traditional => 0.0,
-                _ => thrust.gross_n * (nozzle_rad + tau + alpha_max).sin(),
-            };
-            (qs * cl_max + thrust_lift) / self.weight_n
-        };
+        let n_of = |nozzle_rad: f64| self.load_factor_at_cl_max(nozzle_rad, case);
         let nozzle_rad = match case {
             Case::Traditional | Case::Complete => 0.0,
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
-                maximise(self.optimiser.method, lo, hi, |d| Ok(n_of(d)))?.x_rad
+                maximise(self.optimiser.method, lo, hi, n_of)?.x_rad
             }
         };
-        Ok((n_of(nozzle_rad), nozzle_rad))
+        Ok((n_of(nozzle_rad)?, nozzle_rad))
     }
 
     /// The maximum instantaneous turn (§6.8): the lift-limited load factor
@@ -294,6 +332,20 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
         load_factor: f64,
         case: Case,
     ) -> Result<Option<f64>, PerfError> {
+        Ok(self
+            .throttle_required_with_nozzle(load_factor, case)?
+            .map(|(throttle, _)| throttle))
+    }
+
+    /// [`Self::throttle_required`] with the nozzle angle, rad, that needs it (0 in Cases 1–2).
+    ///
+    /// # Errors
+    /// A solver's error.
+    pub fn throttle_required_with_nozzle(
+        &self,
+        load_factor: f64,
+        case: Case,
+    ) -> Result<Option<(f64, f64)>, PerfError> {
         let at_nozzle = |nozzle_rad: f64| -> Result<Option<f64>, PerfError> {
             let full = self.thrust();
             let axial = |throttle: f64| -> Result<f64, PerfError> {
@@ -321,14 +373,14 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             Ok(Some(bisect(0.0, 1.0, 1e-12, axial)?.x))
         };
         match case {
-            Case::Traditional | Case::Complete => at_nozzle(0.0),
+            Case::Traditional | Case::Complete => Ok(at_nozzle(0.0)?.map(|t| (t, 0.0))),
             Case::Vectored => {
                 let (lo, hi) = self.nozzle_bounds_rad();
                 // Infeasible angles score below every feasible throttle (−π ≥ −1).
                 let best = maximise(self.optimiser.method, lo, hi, |d| {
                     Ok(at_nozzle(d)?.map_or(-2.0, |t| -t))
                 })?;
-                Ok((best.value >= -1.0).then_some(-best.value))
+                Ok((best.value >= -1.0).then_some((-best.value, best.x_rad)))
             }
         }
     }

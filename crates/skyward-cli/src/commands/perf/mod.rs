@@ -2,16 +2,23 @@
 //! number, pressure altitude and power setting, for one Case (default 3, the optimum nozzle
 //! angle), as text or JSON (issue 10 item 5; the JSON keys are a contract).
 //!
-//! Inputs are checked before anything is computed: `--mach` on 0 < M ≤ the aircraft's Mach
-//! limit, `--alt-ft` on [`ranges::PERF_ALT_FT`], `--weight-lb` on [`ranges::PERF_WEIGHT_LB`],
+//! Inputs are checked before anything is computed ([`aircraft`]): `--mach` and `--alt-ft` on
+//! the aircraft's data span (tabular forms) or 0 < M ≤ its Mach limit and [`ranges::PERF_ALT_FT`], `--weight-lb` on [`ranges::PERF_WEIGHT_LB`],
 //! the point against the aircraft's q limit (exit 2 naming the flags), `--case` 1…3 by clap.
 
 use std::collections::BTreeMap;
 
+pub mod aircraft;
+pub mod calibrate;
+pub mod envelope;
+pub mod tables;
+
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
-use skyward_aircraft::{load_aircraft, Aircraft, PointPerformance, PowerSetting};
-use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF, PA_PER_PSF};
+use skyward_aircraft::{PointPerformance, PowerSetting};
+use skyward_core::units::{
+    ft_to_m, m_s_to_kt, KG_PER_LB, M_PER_FT, M_PER_NMI, N_PER_LBF, PA_PER_PSF,
+};
 use skyward_perf::quantities::PerfPoint;
 use skyward_perf::{
     Case, Constraint, FlightPoint, Method, NozzleBounds, OptimiserSettings, PerfError,
@@ -19,7 +26,7 @@ use skyward_perf::{
 
 use crate::error::{CliError, RunError};
 use crate::output::{print_json, Stdout};
-use crate::ranges::{self, FlagRange};
+use crate::ranges;
 use skyward_data::format::num;
 
 /// Load factors of the `ps_fps` object.
@@ -34,6 +41,16 @@ pub enum PerfCommand {
     /// turn rate, instantaneous turn rate, corner speed, thrust required for a 3 g sustained
     /// turn, the optimum nozzle angle and the limiting constraint.
     Point(PointArgs),
+    /// P_s on a Mach × pressure-altitude grid for several load factors and Cases 1–3, the
+    /// sustained envelope (P_s = 0) per load factor and turn-rate-vs-Mach doghouse charts, as
+    /// text, CSV and SVG.
+    Envelope(Box<envelope::EnvelopeArgs>),
+    /// The seed's Tables I–IX, every row and Case, seed vs ours side by side, and the
+    /// acceptance checks with every entry that misses and why.
+    Tables(tables::TablesArgs),
+    /// Fit a tabular fighter's drag polar on Case 1 of Tables I–IX; print the fitted
+    /// parameters and the residuals; `--write FILE` writes the calibrated aircraft file.
+    Calibrate(calibrate::CalibrateArgs),
 }
 
 /// Power setting flag.
@@ -66,7 +83,8 @@ pub enum NozzleArg {
 /// `skyward perf point`.
 #[derive(Debug, Args)]
 pub struct PointArgs {
-    /// Aircraft: a bundled name (`f15-stol-simple`) or a `fighter_tvc_simple` TOML file.
+    /// Aircraft: a bundled point-performance aircraft (`f15-stol-simple`, `f15-stol`) or a
+    /// `fighter_tvc`/`fighter_tvc_simple` TOML file.
     #[arg(long, default_value = "f15-stol-simple")]
     pub aircraft: String,
     /// Mach number, 0 < M ≤ the aircraft's Mach limit (2.5 for the F-15).
@@ -84,6 +102,9 @@ pub struct PointArgs {
     /// Weight, lb (default: the aircraft file's), 1,000…500,000.
     #[arg(long = "weight-lb", value_name = "LB", allow_hyphen_values = true)]
     pub weight_lb: Option<f64>,
+    /// An extra load factor for P_s (key `ps_at_load_factor_fps`), 0 < n ≤ 20.
+    #[arg(long = "load-factor", value_name = "N", allow_hyphen_values = true)]
+    pub load_factor: Option<f64>,
     /// Case-3 optimiser of the nozzle angle.
     #[arg(long, value_enum, default_value_t = MethodArg::Brent)]
     pub method: MethodArg,
@@ -120,12 +141,32 @@ struct PointReport {
     limited_by: &'static str,
     /// What limits the instantaneous turn: `cl_max` or `load_factor`.
     instantaneous_limited_by: &'static str,
+    /// Level acceleration at 1 g, V̇ = g·P_s(1 g)/V, ft/s² (§6.2; Case 3 at its δN*).
+    level_acceleration_fps2: f64,
+    /// Rate of climb at this true airspeed (non-accelerating climb, eqs 55/58: ḣ = P_s(1 g)),
+    /// ft/min.
+    climb_rate_ft_min: f64,
+    /// Military throttle for level 1 g cruise, % (§6.2–6.3; Case 3 minimised over δN);
+    /// `null` when military thrust cannot hold level flight.
+    cruise_throttle_pct: Option<f64>,
+    /// Nozzle deflection of that cruise, deg.
+    cruise_nozzle_deg: Option<f64>,
+    /// Specific range at that cruise, V / fuel flow, nmi per lb of fuel.
+    specific_range_nmi_per_lb: Option<f64>,
+    /// What limits the cruise: `null`, or `thrust` when it is not possible at military.
+    cruise_limited_by: Option<&'static str>,
+    /// P_s at `--load-factor`, ft/s (absent without the flag).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ps_at_load_factor_fps: Option<f64>,
 }
 
 /// Run `skyward perf …`.
 pub fn run(cmd: &PerfCommand) -> Result<(), CliError> {
     match cmd {
         PerfCommand::Point(args) => point(args),
+        PerfCommand::Envelope(args) => envelope::run(args),
+        PerfCommand::Tables(args) => tables::run(args),
+        PerfCommand::Calibrate(args) => calibrate::run(args),
     }
 }
 
@@ -151,26 +192,14 @@ fn perf_error(e: PerfError) -> CliError {
 }
 
 fn point(args: &PointArgs) -> Result<(), CliError> {
-    let aircraft = match load_aircraft(&args.aircraft)? {
-        Aircraft::FighterTvcSimple(a) => *a,
-        other => {
-            return Err(CliError::bad_argument(
-                "--aircraft",
-                format!(
-                    "\"{}\" is a {} aircraft; perf needs a fighter_tvc_simple one (e.g. f15-stol-simple)",
-                    args.aircraft,
-                    other.model_form()
-                ),
-            ))
-        }
-    };
+    let aircraft = aircraft::resolve_aircraft(&args.aircraft)?;
     let limits = aircraft.limits();
-    let mach_range = FlagRange {
-        min_open: true,
-        ..FlagRange::closed("--mach", 0.0, limits.mach_max, "")
+    let power = match args.power {
+        PowerArg::Mil => PowerSetting::Military,
+        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
     };
-    let mach = mach_range.check(args.mach)?;
-    let alt_ft = ranges::PERF_ALT_FT.check(args.alt_ft)?;
+    aircraft::check_power(&aircraft, power)?;
+    let (mach, alt_ft) = aircraft::check_point(&aircraft, power, args.mach, args.alt_ft)?;
     let weight_n = match args.weight_lb {
         Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
         None => aircraft.weight_n(),
@@ -178,12 +207,8 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
     let flight_point = FlightPoint::new(mach, ft_to_m(alt_ft)).map_err(perf_error)?;
     flight_point.check_envelope(&limits).map_err(perf_error)?;
     let case = Case::from_number(args.case).unwrap_or(Case::Vectored);
-    let power = match args.power {
-        PowerArg::Mil => PowerSetting::Military,
-        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
-    };
     let p = PerfPoint {
-        aircraft: &aircraft,
+        aircraft: aircraft.as_ref(),
         point: flight_point,
         power,
         weight_n,
@@ -198,7 +223,15 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
             },
         },
     };
-    let report = report(&p, alt_ft, args.case, case).map_err(perf_error)?;
+    let load_factor = args
+        .load_factor
+        .map(|n| ranges::PERF_LOAD_FACTOR.check(n))
+        .transpose()?;
+    let mut report = report(&p, alt_ft, args.case, case).map_err(perf_error)?;
+    if let Some(n) = load_factor {
+        let ps = p.specific_excess_power(n, case).map_err(perf_error)?;
+        report.ps_at_load_factor_fps = Some(ps.ps_m_s / M_PER_FT);
+    }
     if args.json {
         return print_json(&report);
     }
@@ -206,7 +239,7 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
 }
 
 fn report(
-    p: &PerfPoint<'_, skyward_aircraft::fighter_tvc::FighterTvcSimple>,
+    p: &PerfPoint<'_, dyn PointPerformance + Send + Sync>,
     alt_ft: f64,
     case_number: u8,
     case: Case,
@@ -229,6 +262,24 @@ fn report(
         ..*p
     };
     let thrust_required = mil.throttle_required(THRUST_REQUIRED_LOAD_FACTOR, case)?;
+    let one_g = p.specific_excess_power(1.0, case)?;
+    let cruise = mil.throttle_required_with_nozzle(1.0, case)?;
+    let specific_range = cruise.map(|(throttle, _)| {
+        let full = p.aircraft.thrust(
+            p.point.mach,
+            p.point.pressure_altitude_m,
+            PowerSetting::Military,
+        );
+        let fuel_kg_s = p.aircraft.fuel_flow_at_kg_s(
+            throttle * full.net_n,
+            throttle,
+            PowerSetting::Military,
+            p.point.mach,
+            p.point.pressure_altitude_m,
+        );
+        // m per kg → nmi per lb.
+        p.point.tas_m_s / fuel_kg_s / M_PER_NMI * KG_PER_LB
+    });
     Ok(PointReport {
         mach: p.point.mach,
         altitude_ft: alt_ft,
@@ -243,6 +294,13 @@ fn report(
         nozzle_deg: sustained.nozzle_rad.to_degrees(),
         limited_by: sustained.limited_by.as_str(),
         instantaneous_limited_by: instantaneous.limited_by.as_str(),
+        level_acceleration_fps2: ft(skyward_perf::G_M_S2 * one_g.ps_m_s / p.point.tas_m_s),
+        climb_rate_ft_min: ft(one_g.ps_m_s) * 60.0,
+        cruise_throttle_pct: cruise.map(|(t, _)| 100.0 * t),
+        cruise_nozzle_deg: cruise.map(|(_, d)| d.to_degrees()),
+        specific_range_nmi_per_lb: specific_range,
+        cruise_limited_by: cruise.is_none().then_some(Constraint::Thrust.as_str()),
+        ps_at_load_factor_fps: None,
     })
 }
 
@@ -285,5 +343,26 @@ fn print_text(r: &PointReport, name: &str) -> Result<(), CliError> {
         "nozzle angle (sustained) {:>10.3} deg",
         r.nozzle_deg
     ))?;
+    out.line(&format!(
+        "level acceleration, 1 g  {:>10.2} ft/s²",
+        r.level_acceleration_fps2
+    ))?;
+    out.line(&format!(
+        "climb rate at this TAS   {:>10.0} ft/min",
+        r.climb_rate_ft_min
+    ))?;
+    out.line(&format!(
+        "cruise throttle, 1 g     {:>10} % military{}",
+        opt(r.cruise_throttle_pct, 1),
+        r.cruise_limited_by
+            .map_or(String::new(), |l| format!(" (limited by {l})"))
+    ))?;
+    out.line(&format!(
+        "specific range           {:>10} nmi/lb",
+        opt(r.specific_range_nmi_per_lb, 4)
+    ))?;
+    if let Some(ps) = r.ps_at_load_factor_fps {
+        out.line(&format!("P_s at --load-factor     {ps:>10.2} ft/s"))?;
+    }
     out.finish()
 }
