@@ -9,6 +9,10 @@
 //!   [`crate::rotation::dcm_body_from_wind`].
 //! * [`Stability`] — body rotated by α about y (x along the velocity projected on the plane
 //!   of symmetry).
+//! * [`Ecef`] — Earth-centred, Earth-fixed: origin at the Earth's centre, z along the spin
+//!   axis (north), x through latitude 0°, longitude 0° (NESC check-cases, spec §1.2). On a
+//!   rotating earth, [`Ned`] is the local north-east-down frame at a geodetic point.
+//! * [`Eci`] — Earth-centred inertial: axes coincide with [`Ecef`] at t = 0, not rotating.
 //!
 //! [`Rotation<From, To>`] wraps a DCM that maps `From` components into `To` components so
 //! that mismatched frames fail to compile: `Rotation<Ned, Body> * Rotation<Wind, Ned>` is a
@@ -35,6 +39,12 @@ pub enum Wind {}
 /// Stability frame: body rotated by α about body y.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stability {}
+/// Earth-centred, Earth-fixed frame (x through 0° N 0° E, z to the north pole).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ecef {}
+/// Earth-centred inertial frame (axes = [`Ecef`] at t = 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Eci {}
 
 /// A rotation that maps vector components in frame `From` to components in frame `To`
 /// (`v_to = dcm · v_from`, a dimensionless orthonormal 3×3 matrix).

@@ -9,7 +9,7 @@
 //! | module | concept | spec / seed |
 //! |---|---|---|
 //! | [`units`] | unit constants and conversions for the edges | §2.1 |
-//! | [`frames`] | frame markers `Ned`, `Body`, `Wind`, `Stability`; `Rotation<From, To>` | §2.2 |
+//! | [`frames`] | frame markers `Ned`, `Body`, `Wind`, `Stability`, `Ecef`, `Eci`; `Rotation<From, To>` | §2.2 |
 //! | [`rotation`] | DCMs, `EulerAngles`, α/β from body velocity | §2.3, §2.4, §3.2, eq 2-14 |
 //! | [`quaternion`] | attitude quaternion, kinematics, exact constant-rate step | §3.6 (alternative to §3.7) |
 //! | [`integrator`] | `FixedStep` trait: Euler, AB2 (seed eq A-1-1), RK4 | §3.9 |
