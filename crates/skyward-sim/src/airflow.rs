@@ -1,6 +1,7 @@
 //! Stage 3 of the step: the air-relative flow at the aircraft ([`Airflow`]) and its
 //! constructor from the 6-DOF state and the air data.
 
+use nalgebra::Vector3;
 use skyward_atmos::AirData;
 
 use crate::state::AircraftState;
@@ -88,7 +89,26 @@ impl Airflow {
     /// within rounding; in symmetric flight (v = 0) V = √(u²+w²) and β = 0, cos β = 1 exactly.
     #[inline(always)]
     pub fn from_state(x: &AircraftState, air: &AirData) -> Self {
-        let v = &x.velocity_body_m_s;
+        Self::from_body_velocity(
+            x.altitude_m(),
+            &x.velocity_body_m_s,
+            &x.omega_body_rad_s,
+            air,
+        )
+    }
+
+    /// Stage 3 from its inputs: altitude `altitude_m` (m), the air-relative velocity
+    /// `v` = (u, v, w) in body axes (m/s), the body rates relative to the air mass `omega`
+    /// (p, q, r; rad/s, body axes) and the air data. [`Airflow::from_state`] is this for the
+    /// flat-earth state; the rotating-earth 6-DOF passes the velocity through the wind and
+    /// the rates relative to the earth.
+    #[inline(always)]
+    pub fn from_body_velocity(
+        altitude_m: f64,
+        v: &Vector3<f64>,
+        omega: &Vector3<f64>,
+        air: &AirData,
+    ) -> Self {
         let xz2 = v.x * v.x + v.z * v.z;
         let v_xz_m_s = xz2.sqrt();
         let alpha_rad = skyward_core::fastmath::atan2(v.z, v.x);
@@ -104,15 +124,15 @@ impl Airflow {
             Self::sideslip(v.y, xz2, v_xz_m_s)
         };
         Self {
-            altitude_m: x.altitude_m(),
+            altitude_m,
             tas_m_s,
             alpha_rad,
             beta_rad,
             mach: tas_m_s * (1.0 / air.speed_of_sound_m_s),
             qbar_pa: 0.5 * air.density_kg_m3 * tas_m_s * tas_m_s,
-            p_rad_s: x.omega_body_rad_s.x,
-            q_rad_s: x.omega_body_rad_s.y,
-            r_rad_s: x.omega_body_rad_s.z,
+            p_rad_s: omega.x,
+            q_rad_s: omega.y,
+            r_rad_s: omega.z,
             sin_alpha,
             cos_alpha,
             sin_beta,

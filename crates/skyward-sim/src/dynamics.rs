@@ -3,8 +3,9 @@
 //! [`crate::step`]) and the integrators are written once for every vehicle.
 //!
 //! Implementations: [`crate::six_dof::SixDof`] (rigid body on a flat, non-rotating earth,
-//! seed 000). The point mass with attitude (seed 002 EQMOTT) and the rotating-earth 6-DOF
-//! (NESC check cases) are the next two; each brings its own state and controls types.
+//! seed 000) and [`crate::earth_six_dof::EarthSixDof`] (rigid body on a rotating earth,
+//! inertial state; NESC check cases). The point mass with attitude (seed 002 EQMOTT) is the
+//! next; each brings its own state and controls types.
 
 use skyward_core::integrator::OdeState;
 

@@ -2,7 +2,8 @@
 //!
 //! Time-stepped flight dynamics written once for every vehicle: a [`Dynamics`] trait and the
 //! step engine [`Simulation<D>`](Simulation); the rigid-body 6-DOF on a flat, non-rotating
-//! earth ([`SixDof`]) as the first dynamics; trim; and a bug-following autopilot and pilot
+//! earth ([`SixDof`]) as the first dynamics, the rigid body on a rotating earth
+//! ([`EarthSixDof`]: ECI state, WGS-84/sphere/flat, J2; the NESC check-cases) as the second; trim; and a bug-following autopilot and pilot
 //! model behind one [`Pilot`] trait. The seed 000 (Corley, MIT 1974, Boeing 707-320B)
 //! validation runs built on it are studies (skyward-studies). Everything inside is SI; frames
 //! are NED (earth), body (x fwd, y right, z down) and wind axes (skyward-core).
@@ -58,6 +59,7 @@ pub mod airflow;
 pub mod auto_flight;
 pub mod control;
 pub mod dynamics;
+pub mod earth_six_dof;
 pub mod environment;
 pub mod error;
 pub mod loads;
@@ -78,6 +80,9 @@ pub use control::autopilot::{
 pub use control::pilot_model::{PilotImperfections, PilotModel};
 pub use control::Pilot;
 pub use dynamics::Dynamics;
+pub use earth_six_dof::{
+    EarthEnvironment, EarthInitial, EarthOutputs, EarthSixDof, EarthState, InitialRates,
+};
 pub use environment::{Environment, Wind, WindLayerNed, G_SEED000_M_S2, MAX_WIND_LAYERS};
 pub use error::{SimError, Stage};
 pub use loads::{BodyLoads, Thrust};

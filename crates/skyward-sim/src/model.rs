@@ -75,6 +75,12 @@ pub trait AircraftModel {
     fn mass_kg(&self) -> f64;
     /// Inertias about body axes at the CG, kg·m².
     fn inertia(&self) -> Inertia;
+    /// The full inertia tensor about the CG, body axes, kg·m² (products of inertia with the
+    /// sign convention `[Ixx −Ixy −Ixz; −Ixy Iyy −Iyz; −Ixz −Iyz Izz]`), for dynamics that take
+    /// every product of inertia (the rotating-earth 6-DOF). Default: [`Inertia::tensor`].
+    fn inertia_tensor_kg_m2(&self) -> Matrix3<f64> {
+        self.inertia().tensor()
+    }
     /// The model's limits.
     fn envelope(&self) -> &Self::Envelope;
     /// Stage 1, control processing: the controls applied over the next step of `dt_s` (s),

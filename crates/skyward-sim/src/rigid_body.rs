@@ -47,6 +47,43 @@ impl MassProperties {
     }
 }
 
+impl MassProperties {
+    /// Mass properties from a full inertia tensor (kg·m², body axes, symmetric; every product
+    /// of inertia). [`MassProperties::inertia`] keeps its diagonal and −I₁₃ as Ixz. Returns
+    /// `None` if the tensor is singular or not finite.
+    pub fn from_tensor(mass_kg: f64, tensor_kg_m2: Matrix3<f64>) -> Option<Self> {
+        let tensor_inverse = tensor_kg_m2.try_inverse()?;
+        if !tensor_inverse.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        Some(Self {
+            mass_kg,
+            mass_inverse_per_kg: 1.0 / mass_kg,
+            inertia: Inertia {
+                ixx_kg_m2: tensor_kg_m2[(0, 0)],
+                iyy_kg_m2: tensor_kg_m2[(1, 1)],
+                izz_kg_m2: tensor_kg_m2[(2, 2)],
+                ixz_kg_m2: -tensor_kg_m2[(0, 2)],
+            },
+            tensor_kg_m2,
+            tensor_inverse,
+        })
+    }
+}
+
+/// Angular acceleration for a full inertia tensor, `ω̇ = I⁻¹·(M − ω × (I·ω))`, rad/s², body
+/// axes (spec nesc-checkcases §4.3): the full matrix products, every product of inertia.
+/// `omega_body_rad_s` is the angular velocity relative to inertial space.
+#[inline(always)]
+pub fn angular_accel_full_rad_s2(
+    moment_body_n_m: &Vector3<f64>,
+    omega_body_rad_s: &Vector3<f64>,
+    mass: &MassProperties,
+) -> Vector3<f64> {
+    let h = mass.tensor_kg_m2 * omega_body_rad_s;
+    mass.tensor_inverse * (moment_body_n_m - omega_body_rad_s.cross(&h))
+}
+
 /// Body-axis translational acceleration of the air-relative velocity, m/s² (eq 2-3, §3.4):
 /// `v̇ = F·(1/m) + C_body←NED·(0, 0, g) − ω × v − C_body←NED·dW/dt`.
 ///

@@ -7,6 +7,8 @@ use skyward_core::rotation::EulerAngles;
 use skyward_core::units::ft_to_m;
 use skyward_sim::*;
 
+mod earth_six_dof;
+
 fn b707(weight_lb: f64) -> JetTransportSim {
     JetTransportSim::b707_320b()
         .unwrap()

@@ -1,0 +1,139 @@
+//! Stages 2–5 of the rotating-earth 6-DOF (spec nesc-checkcases §5): earth point →
+//! atmosphere → airflow → loads → rigid body, in inertial components.
+
+use nalgebra::Vector3;
+use skyward_atmos::AirData;
+use skyward_core::quaternion::quat_derivative;
+use skyward_earth::EarthPoint;
+
+use crate::airflow::Airflow;
+use crate::earth_six_dof::{EarthSixDof, EarthState, EarthStateDerivative};
+use crate::environment::Wind;
+use crate::error::{finite, SimError, Stage};
+use crate::loads::BodyLoads;
+use crate::model::AircraftModel;
+use crate::rigid_body::angular_accel_full_rad_s2;
+use crate::six_dof::derivative::with_air;
+use crate::six_dof::AirMemo;
+
+/// One evaluation: the derivative and the stage results behind it (for outputs).
+#[derive(Debug, Clone, Copy)]
+pub struct EarthEvaluation {
+    /// The earth at the state (ECEF position, geodetic altitude, local level).
+    pub point: EarthPoint,
+    /// Earth-relative velocity, ECI components, m/s.
+    pub velocity_rel_eci_m_s: Vector3<f64>,
+    /// Gravitational acceleration, ECI, m/s².
+    pub gravity_eci_m_s2: Vector3<f64>,
+    /// Air data (stage 2).
+    pub air: AirData,
+    /// Airflow (stage 3; rates relative to the earth).
+    pub flow: Airflow,
+    /// Loads about the CM, body axes (stage 4).
+    pub loads: BodyLoads,
+    /// The derivative (stage 5).
+    pub derivative: EarthStateDerivative,
+}
+
+/// Stages 2–5 at `(t_s, x)` with held controls; `memo` is stage 2's scratch.
+///
+/// # Errors
+/// The atmosphere rejects the altitude, or a stage produced a non-finite value.
+#[inline(always)]
+pub fn evaluate<M: AircraftModel>(
+    d: &EarthSixDof<M>,
+    memo: &mut AirMemo,
+    t_s: f64,
+    x: &EarthState,
+    held: &M::HeldControls,
+) -> Result<EarthEvaluation, SimError> {
+    let earth = &d.env.earth;
+    let point = earth.point(&x.position_eci_m, t_s);
+    with_air!(d.env.atmosphere, memo, point.altitude_m, t_s, |air| {
+        evaluate_with_air(d, t_s, x, held, point, air)
+    })
+}
+
+#[inline(always)]
+fn evaluate_with_air<M: AircraftModel>(
+    d: &EarthSixDof<M>,
+    t_s: f64,
+    x: &EarthState,
+    held: &M::HeldControls,
+    point: EarthPoint,
+    air: AirData,
+) -> Result<EarthEvaluation, SimError> {
+    let earth = &d.env.earth;
+    let q = &x.attitude;
+    // 3 airflow: earth-relative, then air-relative velocity (wind in NED, spec §3.5).
+    let velocity_rel_eci_m_s = earth.velocity_rel_eci_m_s(&x.position_eci_m, &x.velocity_eci_m_s);
+    let air_velocity_eci = match d.env.wind {
+        Wind::Calm => velocity_rel_eci_m_s,
+        w => {
+            let wind_ned = w.velocity_ned_m_s(point.altitude_m, t_s);
+            velocity_rel_eci_m_s - point.ned_from_eci().inverse().transform(&wind_ned)
+        }
+    };
+    let air_velocity_body = q.inverse_transform_vector(&air_velocity_eci);
+    let omega_rel_body = if earth.omega_rad_s == 0.0 {
+        x.omega_body_rad_s
+    } else {
+        x.omega_body_rad_s - q.inverse_transform_vector(&earth.omega_eci_rad_s())
+    };
+    let flow =
+        Airflow::from_body_velocity(point.altitude_m, &air_velocity_body, &omega_rel_body, &air);
+    // 4 loads
+    let loads = d.model.loads_held(&flow, &air, held);
+    // 5 rigid body
+    let gravity_eci_m_s2 = earth.gravity_eci_m_s2(&x.position_eci_m, &point);
+    let accel_eci_m_s2 = gravity_eci_m_s2 + q * (loads.force_body_n * d.mass.mass_inverse_per_kg);
+    let omega_dot_body_rad_s2 =
+        angular_accel_full_rad_s2(&loads.moment_body_n_m, &x.omega_body_rad_s, &d.mass);
+    let attitude_dot = quat_derivative(q.quaternion(), &x.omega_body_rad_s);
+    if !(accel_eci_m_s2.sum() + omega_dot_body_rad_s2.sum()).is_finite() {
+        return Err(first_non_finite(&flow, &loads, &accel_eci_m_s2, t_s));
+    }
+    Ok(EarthEvaluation {
+        point,
+        velocity_rel_eci_m_s,
+        gravity_eci_m_s2,
+        air,
+        flow,
+        loads,
+        derivative: EarthStateDerivative {
+            velocity_eci_m_s: x.velocity_eci_m_s,
+            accel_eci_m_s2,
+            omega_dot_body_rad_s2,
+            attitude_dot,
+        },
+    })
+}
+
+/// The first non-finite field of stages 3–5 (cold path).
+#[cold]
+#[inline(never)]
+fn first_non_finite(
+    flow: &Airflow,
+    loads: &BodyLoads,
+    accel_eci_m_s2: &Vector3<f64>,
+    t_s: f64,
+) -> SimError {
+    let checks = [
+        (Stage::Airflow, "tas_m_s", flow.tas_m_s),
+        (Stage::Airflow, "alpha_rad", flow.alpha_rad),
+        (Stage::Loads, "force_body_n", loads.force_body_n.sum()),
+        (Stage::Loads, "moment_body_n_m", loads.moment_body_n_m.sum()),
+        (Stage::Eom, "accel_eci_m_s2", accel_eci_m_s2.sum()),
+    ];
+    for (stage, field, value) in checks {
+        if let Err(e) = finite(stage, field, value, t_s) {
+            return e;
+        }
+    }
+    SimError::NonFinite {
+        stage: Stage::Eom,
+        field: "omega_dot_body_rad_s2",
+        value: f64::NAN,
+        t_s,
+    }
+}
