@@ -14,10 +14,13 @@
 //! | 000 (scenario) | free flight of a scenario file with the autopilot | [`seed000::fly`] |
 //! | 000 Chapter V, Table 5-3 | the 4-D controller flown by the 707 (closed loop), Table 5-3, Monte Carlo | [`seed000::closed_loop`], [`seed000::table_5_3`] |
 //!
+//! | NESC | atmospheric check-cases 1–10 on the rotating-earth 6-DOF, against NASA's tools | [`nesc`] |
+//!
 //! Coming: `seed001` (thrust-vector point performance, Tables I–IX), `seed002` (AML
-//! engagements), `nesc` (the NASA check-cases).
+//! engagements).
 #![warn(missing_docs)]
 
+pub mod nesc;
 pub mod scenario;
 pub mod seed000;
 pub mod sink;

@@ -997,3 +997,4 @@ mod seed000_runs {
 }
 
 mod fuzz;
+mod nesc;
