@@ -48,6 +48,10 @@ pub enum Command {
     /// sustained and instantaneous turns, the optimum nozzle angle.
     #[command(subcommand)]
     Perf(crate::commands::perf::PerfCommand),
+    /// NASA NESC 6-DOF check-cases 1–10 on a rotating WGS-84 earth with J2: run one case or
+    /// scenario file (CSV in NASA's column names), or check them all against NASA's tools.
+    #[command(subcommand)]
+    Nesc(crate::commands::nesc::NescCommand),
     /// The main job on the bundled defaults: atmosphere and airspeeds, the 707 against the
     /// thesis' Table 5-1, thesis test 1A in closed loop; writes plots and index.html to --out.
     Demo(DemoArgs),

@@ -96,6 +96,15 @@ pub enum RunError {
     /// A point-performance computation failed.
     #[error(transparent)]
     Perf(skyward_perf::PerfError),
+    /// A check-case run failed.
+    #[error(transparent)]
+    Nesc(skyward_studies::nesc::NescError),
+    /// Check-cases outside the spec §7.4 bar (the report listing them was printed).
+    #[error("check-case(s) {} outside the bar (listed in the report)", cases.iter().map(u32::to_string).collect::<Vec<_>>().join(", "))]
+    CheckFailed {
+        /// The failing case numbers.
+        cases: Vec<u32>,
+    },
     /// A report could not be serialised as JSON.
     #[error("JSON: {0}")]
     Json(#[from] serde_json::Error),
@@ -201,6 +210,21 @@ impl From<ClosedLoopError> for CliError {
                 reason: e.to_string(),
             },
             other => RunError::ClosedLoop(other).into(),
+        }
+    }
+}
+
+/// Scenario and model-file problems are bad input (exit 2); the rest failed runs (1).
+impl From<skyward_studies::nesc::NescError> for CliError {
+    fn from(e: skyward_studies::nesc::NescError) -> Self {
+        use skyward_studies::nesc::NescError;
+        match e {
+            NescError::Data(d) | NescError::Sim(SimError::Data(d)) => CliError::Data(d),
+            e if e.is_bad_input() => CliError::BadArgument {
+                argument: "scenario".into(),
+                reason: e.to_string(),
+            },
+            other => RunError::Nesc(other).into(),
         }
     }
 }

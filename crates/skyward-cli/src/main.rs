@@ -49,6 +49,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::B707(a) => commands::b707::run(&a),
         Command::Nav(a) => commands::nav::run(&a),
         Command::Perf(a) => commands::perf::run(&a),
+        Command::Nesc(a) => commands::nesc::run_cmd(&a),
         Command::Demo(a) => commands::demo::run(&a),
     }
 }

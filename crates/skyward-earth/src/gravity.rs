@@ -68,9 +68,9 @@ impl Gravitation {
                 radius_m,
             } => {
                 let r2 = r_m.norm_squared();
-                let r = r2.sqrt();
-                let inv_r2 = 1.0 / r2;
-                let k = -mu_m3_s2 * inv_r2 / r;
+                let inv_r = 1.0 / r2.sqrt();
+                let inv_r2 = inv_r * inv_r;
+                let k = -mu_m3_s2 * inv_r2 * inv_r;
                 let j = 1.5 * j2 * radius_m * radius_m * inv_r2;
                 let z2 = 5.0 * r_m.z * r_m.z * inv_r2;
                 let xy = k * (1.0 + j * (1.0 - z2));

@@ -13,7 +13,8 @@
 //! 100 km), so two Newton steps reach rounding level (measured: 2e-12 rad after the second at
 //! 100 km; then d² ≈ 1e-23) — the loop stops after a step below 1e-9 rad, at most
 //! [`MAX_NEWTON_STEPS`]. Each step turns (sin β, cos β) by the Newton correction and
-//! renormalises (an exact rotation by atan(Δ), so still quadratic). Then
+//! renormalises (an exact rotation by atan(Δ), so still quadratic; for small steps by the
+//! series of 1/√(1 + Δ²), no square root). Then
 //! tan φ = (a/b) tan β and h = p cos φ + z sin φ − a√(1 − e² sin² φ) (h is stationary in φ
 //! there, so a latitude error of δ moves it by ~a δ² only). Valid at the poles (p = 0:
 //! β = ±90°, longitude set to 0) and down to the centre's neighbourhood (not at r = 0).
@@ -163,6 +164,60 @@ impl EarthShape {
         }
     }
 
+    /// Height above the reference surface (m) of the earth-fixed position `r_m` (m) — or of
+    /// an ECI position: the ellipsoid and the sphere are symmetric about z, so only
+    /// p = √(x² + y²) and z enter, which the earth's rotation leaves unchanged (flat earth:
+    /// ECI = ECEF). The hot-path form of [`EarthShape::local_point`]'s altitude: one Newton
+    /// step from the surface start and no latitude normalisation. h is stationary in the
+    /// foot point's latitude, so the one-step error δ (below 2e-11 rad up to 100 km) moves it
+    /// by about R·δ²/2 < 1e-12 m: the same altitude as [`EarthShape::local_point`] to
+    /// rounding (tested to a few ulp of the radius, 5e-9 m).
+    #[inline]
+    pub fn altitude_m(&self, r_m: &Vector3<f64>) -> f64 {
+        match *self {
+            Self::Flat { .. } => -r_m.z,
+            Self::Sphere { radius_m } => r_m.norm() - radius_m,
+            Self::Ellipsoid { a_m, f } => {
+                let a = a_m;
+                let b = a * (1.0 - f);
+                let a2_b2 = (a - b) * (a + b);
+                let (z, p) = (r_m.z, (r_m.x * r_m.x + r_m.y * r_m.y).sqrt());
+                let (s0, c0) = (a * z, b * p);
+                let n = 1.0 / (s0 * s0 + c0 * c0).sqrt();
+                let (s, c) = (s0 * n, c0 * n);
+                let fv = a * p * s - b * z * c - a2_b2 * s * c;
+                let fp = a * p * c + b * z * s - a2_b2 * (c * c - s * s);
+                let d = fv / fp;
+                let d2 = d * d;
+                let k = 1.0 - d2 * (0.5 - 0.375 * d2);
+                let (s, c) = ((s - d * c) * k, (c + d * s) * k);
+                // Distance to the foot point (a cos β, b sin β) along the normal, signed.
+                let (dp, dz) = (p - a * c, z - b * s);
+                let h = (dp * dp + dz * dz).sqrt();
+                // Outside when the offset points along the outward normal (b cos β, a sin β).
+                if dp * (b * c) + dz * (a * s) >= 0.0 {
+                    h
+                } else {
+                    -h
+                }
+            }
+        }
+    }
+
+    /// `true` when the position is certainly above the reference surface, without the
+    /// geodetic conversion: outside the sphere of the semi-major axis (every point of the
+    /// ellipsoid is within `a` of the centre), outside the sphere, or above flat ground. The
+    /// distance from the centre is the same in ECI and ECEF. `false` means "compute the
+    /// altitude" (not "below").
+    #[inline]
+    pub fn surely_above_surface(&self, r_m: &Vector3<f64>) -> bool {
+        match *self {
+            Self::Flat { .. } => r_m.z < 0.0,
+            Self::Sphere { radius_m } => r_m.norm_squared() > radius_m * radius_m,
+            Self::Ellipsoid { a_m, .. } => r_m.norm_squared() > a_m * a_m,
+        }
+    }
+
     /// Geodetic coordinates of the earth-fixed position `r_ecef_m` (m).
     pub fn geodetic(&self, r_ecef_m: &Vector3<f64>) -> Geodetic {
         match *self {
@@ -218,7 +273,14 @@ fn ellipsoid_local_point(a: f64, f: f64, r: &Vector3<f64>) -> LocalPoint {
         let fp = a * p * c + b * z * s - a2_b2 * (c * c - s * s);
         let d = fv / fp;
         let (s1, c1) = (s - d * c, c + d * s);
-        let n = 1.0 / (s1 * s1 + c1 * c1).sqrt();
+        // |(s1, c1)|² = 1 + d² for a unit (s, c): for a small step 1/√(1 + d²) is
+        // 1 − d²/2 + 3d⁴/8 to within 5d⁶/16 (< 1e-18 for |d| < 1e-3), no square root.
+        let d2 = d * d;
+        let n = if d2 < 1e-6 {
+            1.0 - d2 * (0.5 - 0.375 * d2)
+        } else {
+            1.0 / (s1 * s1 + c1 * c1).sqrt()
+        };
         s = s1 * n;
         c = c1 * n;
         if !(d.abs() > 1e-9) {

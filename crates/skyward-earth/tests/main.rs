@@ -36,6 +36,14 @@ proptest! {
         // Latitude error as a distance along the meridian (radius ≥ b − 1 km).
         let dlat_m = (back.latitude_rad - lat).abs() * 6.4e6;
         prop_assert!(dlat_m <= ROUND_TRIP_M, "lat {lat}: {dlat_m} m");
+        // The hot-path altitude equals the full conversion's, also from ECI components.
+        prop_assert!((shape.altitude_m(&r) - back.altitude_m).abs() <= ROUND_TRIP_M, "{}", shape.altitude_m(&r) - back.altitude_m);
+        let turned = EarthModel::WGS84_ROTATING_J2.ecef_from_eci(1234.5).inverse().transform(&r);
+        prop_assert!((shape.altitude_m(&turned) - h).abs() <= ROUND_TRIP_M);
+        // The cheap test never calls a point below the surface above it.
+        if shape.surely_above_surface(&r) {
+            prop_assert!(h > 0.0);
+        }
         // ECEF → geodetic → ECEF.
         let r2 = shape.to_ecef(&back);
         prop_assert!((r2 - r).norm() <= ROUND_TRIP_M, "{}", (r2 - r).norm());

@@ -9,4 +9,5 @@ pub mod b707;
 pub mod common;
 pub mod demo;
 pub mod nav;
+pub mod nesc;
 pub mod perf;

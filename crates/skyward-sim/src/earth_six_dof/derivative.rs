@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 use skyward_atmos::AirData;
 use skyward_core::quaternion::quat_derivative;
-use skyward_earth::EarthPoint;
+use skyward_earth::{EarthPoint, Gravitation};
 
 use crate::airflow::Airflow;
 use crate::earth_six_dof::{EarthSixDof, EarthState, EarthStateDerivative};
@@ -19,8 +19,8 @@ use crate::six_dof::AirMemo;
 /// One evaluation: the derivative and the stage results behind it (for outputs).
 #[derive(Debug, Clone, Copy)]
 pub struct EarthEvaluation {
-    /// The earth at the state (ECEF position, geodetic altitude, local level).
-    pub point: EarthPoint,
+    /// Geodetic altitude, m.
+    pub altitude_m: f64,
     /// Earth-relative velocity, ECI components, m/s.
     pub velocity_rel_eci_m_s: Vector3<f64>,
     /// Gravitational acceleration, ECI, m/s².
@@ -48,9 +48,18 @@ pub fn evaluate<M: AircraftModel>(
     held: &M::HeldControls,
 ) -> Result<EarthEvaluation, SimError> {
     let earth = &d.env.earth;
-    let point = earth.point(&x.position_eci_m, t_s);
-    with_air!(d.env.atmosphere, memo, point.altitude_m, t_s, |air| {
-        evaluate_with_air(d, t_s, x, held, point, air)
+    // The local level is needed only to turn a wind or a uniform gravity from NED; else the
+    // altitude alone (no rotation to ECEF: it depends on p = √(x² + y²) and z only).
+    let needs_level = !matches!(d.env.wind, Wind::Calm)
+        || matches!(earth.gravitation, Gravitation::Uniform { .. });
+    let (altitude_m, point) = if needs_level {
+        let p = earth.point(&x.position_eci_m, t_s);
+        (p.altitude_m, Some(p))
+    } else {
+        (earth.shape.altitude_m(&x.position_eci_m), None)
+    };
+    with_air!(d.env.atmosphere, memo, altitude_m, t_s, |air| {
+        evaluate_with_air(d, t_s, x, held, altitude_m, point.as_ref(), air)
     })
 }
 
@@ -60,18 +69,19 @@ fn evaluate_with_air<M: AircraftModel>(
     t_s: f64,
     x: &EarthState,
     held: &M::HeldControls,
-    point: EarthPoint,
+    altitude_m: f64,
+    point: Option<&EarthPoint>,
     air: AirData,
 ) -> Result<EarthEvaluation, SimError> {
     let earth = &d.env.earth;
     let q = &x.attitude;
     // 3 airflow: earth-relative, then air-relative velocity (wind in NED, spec §3.5).
     let velocity_rel_eci_m_s = earth.velocity_rel_eci_m_s(&x.position_eci_m, &x.velocity_eci_m_s);
-    let air_velocity_eci = match d.env.wind {
-        Wind::Calm => velocity_rel_eci_m_s,
-        w => {
-            let wind_ned = w.velocity_ned_m_s(point.altitude_m, t_s);
-            velocity_rel_eci_m_s - point.ned_from_eci().inverse().transform(&wind_ned)
+    let air_velocity_eci = match (d.env.wind, point) {
+        (Wind::Calm, _) | (_, None) => velocity_rel_eci_m_s,
+        (w, Some(p)) => {
+            let wind_ned = w.velocity_ned_m_s(altitude_m, t_s);
+            velocity_rel_eci_m_s - p.ned_from_eci().inverse().transform(&wind_ned)
         }
     };
     let air_velocity_body = q.inverse_transform_vector(&air_velocity_eci);
@@ -80,12 +90,17 @@ fn evaluate_with_air<M: AircraftModel>(
     } else {
         x.omega_body_rad_s - q.inverse_transform_vector(&earth.omega_eci_rad_s())
     };
-    let flow =
-        Airflow::from_body_velocity(point.altitude_m, &air_velocity_body, &omega_rel_body, &air);
+    let flow = Airflow::from_body_velocity(altitude_m, &air_velocity_body, &omega_rel_body, &air);
     // 4 loads
     let loads = d.model.loads_held(&flow, &air, held);
     // 5 rigid body
-    let gravity_eci_m_s2 = earth.gravity_eci_m_s2(&x.position_eci_m, &point);
+    // (The point is there whenever the gravity is uniform.)
+    let gravity_eci_m_s2 = match point {
+        Some(p) => earth.gravity_eci_m_s2(&x.position_eci_m, p),
+        None => earth
+            .gravitation
+            .acceleration_m_s2(&x.position_eci_m, &Vector3::zeros()),
+    };
     let accel_eci_m_s2 = gravity_eci_m_s2 + q * (loads.force_body_n * d.mass.mass_inverse_per_kg);
     let omega_dot_body_rad_s2 =
         angular_accel_full_rad_s2(&loads.moment_body_n_m, &x.omega_body_rad_s, &d.mass);
@@ -94,7 +109,7 @@ fn evaluate_with_air<M: AircraftModel>(
         return Err(first_non_finite(&flow, &loads, &accel_eci_m_s2, t_s));
     }
     Ok(EarthEvaluation {
-        point,
+        altitude_m,
         velocity_rel_eci_m_s,
         gravity_eci_m_s2,
         air,

@@ -230,6 +230,16 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
             next.omega_body_rad_s.sum(),
             t_s,
         )?;
+        // Outside the sphere through the equator the altitude is positive: no conversion
+        // (the distance from the centre is the same in ECI and ECEF).
+        if self
+            .env
+            .earth
+            .shape
+            .surely_above_surface(&next.position_eci_m)
+        {
+            return Ok(next);
+        }
         let h = self.env.earth.point(&next.position_eci_m, t_s).altitude_m;
         if h <= 0.0 {
             return Err(SimError::GroundContact { t_s, altitude_m: h });

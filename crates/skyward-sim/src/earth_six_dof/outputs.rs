@@ -61,7 +61,7 @@ impl<M: AircraftModel> EarthSixDof<M> {
         let mut memo = AirMemo::default();
         let held = self.model().hold_controls(u);
         let e = derivative::evaluate(self, &mut memo, t_s, x, &held)?;
-        let p = &e.point;
+        let p = &self.env().earth.point(&x.position_eci_m, t_s);
         let ned_from_eci = p.ned_from_eci();
         let velocity_ned_m_s = ned_from_eci.transform(&e.velocity_rel_eci_m_s);
         let body_from_ned: Rotation<Ned, Body> = x.body_from_eci() * ned_from_eci.inverse();

@@ -52,5 +52,6 @@ pub fn bundled_case(case: u32) -> Result<PathBuf, NescError> {
     if !(1..=10).contains(&case) {
         return Err(NescError::UnknownCase { case });
     }
-    Ok(bundled_cases_dir().join(format!("case-{case:02}.toml")))
+    let path = bundled_cases_dir().join(format!("case-{case:02}.toml"));
+    Ok(path.canonicalize().unwrap_or(path))
 }

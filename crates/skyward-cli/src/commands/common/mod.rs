@@ -4,4 +4,5 @@
 
 pub mod atmosphere;
 pub mod nav_run;
+pub mod nesc;
 pub mod paths;
