@@ -390,7 +390,9 @@ mod demo {
         let (stdout, _) = run(&["--help"], 0);
         // Each subcommand opens a line of the command list, followed by its explanation
         // (a word inside another command's text does not count).
-        for cmd in ["atmos", "airspeed", "b707", "nav", "aircraft", "demo"] {
+        for cmd in [
+            "atmos", "airspeed", "b707", "nav", "aircraft", "nesc", "demo",
+        ] {
             let line = stdout
                 .lines()
                 .find(|l| l.split_whitespace().next() == Some(cmd))
@@ -2210,5 +2212,122 @@ mod fuzz_binary {
             assert!(stderr.contains(field), "{stderr}");
             assert!(stderr.contains("bad-fly.toml:"), "{stderr}");
         }
+    }
+}
+
+/// `skyward nesc run|check` (issue 12): NASA NESC check-cases on the rotating-earth 6-DOF.
+mod nesc {
+    use super::*;
+
+    fn tmp(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("skyward-nesc-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    #[test]
+    fn run_case_6_json_final_state_in_nasa_units() {
+        let v = json(&["nesc", "run", "6", "--json"]);
+        assert_eq!(v["case"], 6);
+        assert_eq!(v["completed"], true);
+        assert_eq!(v["samples"], 301);
+        assert!(v["run_time_s"].as_f64().unwrap() > 0.0);
+        let s = &v["final_state"];
+        assert_eq!(s["time"], 30.0);
+        // Spec §6 at 30 s: 16,284.45 ft [16,283.83 … 16,284.72], V_D 864.0102 ft/s,
+        // roll −0.1253956°, longitude 5.33798e-5°.
+        let h = s["altitudeMsl_ft"].as_f64().unwrap();
+        assert!((h - 16_284.45).abs() < 0.3, "{h}");
+        assert!((s["feVelocity_ft_s_Z"].as_f64().unwrap() - 864.0102).abs() < 0.01);
+        assert!((s["eulerAngle_deg_Roll"].as_f64().unwrap() + 0.125_395_6).abs() < 1e-6);
+        assert!((s["longitude_deg"].as_f64().unwrap() - 5.337_98e-5).abs() < 3e-10);
+        // Gravity magnitude without the centrifugal term, ft/s² (J2, near the equator).
+        let g = s["localGravity_ft_s2"].as_f64().unwrap();
+        assert!(g > 32.10 && g < 32.20, "{g}");
+    }
+
+    #[test]
+    fn run_csv_has_time_and_the_nasa_columns_every_tenth_of_a_second() {
+        let csv = tmp("case-01.csv");
+        let (stdout, _) = run(&["nesc", "run", "1", "--csv", csv.to_str().unwrap()], 0);
+        assert!(stdout.contains("301 samples"), "{stdout}");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = text.lines();
+        let header = lines.next().unwrap();
+        assert!(header.starts_with(
+            "time,altitudeMsl_ft,latitude_deg,longitude_deg,feVelocity_ft_s_X,feVelocity_ft_s_Y,\
+             feVelocity_ft_s_Z,eulerAngle_deg_Yaw,eulerAngle_deg_Pitch,eulerAngle_deg_Roll,\
+             bodyAngularRateWrtEi_deg_s_Roll,bodyAngularRateWrtEi_deg_s_Pitch,bodyAngularRateWrtEi_deg_s_Yaw"
+        ), "{header}");
+        assert!(header.ends_with("mach,dynamicPressure_lbf_ft2,trueAirspeed_nmi_h"));
+        let rows: Vec<&str> = lines.collect();
+        assert_eq!(rows.len(), 301);
+        // First row: 30,000 ft at rest on the equator; ECI velocity east 1,528.1098 ft/s.
+        let names: Vec<&str> = header.split(',').collect();
+        let first: Vec<f64> = rows[0].split(',').map(|x| x.parse().unwrap()).collect();
+        let col = |n: &str| names.iter().position(|c| *c == n).unwrap();
+        assert_eq!(first[col("altitudeMsl_ft")], 30_000.0);
+        assert!((first[col("eiVelocity_ft_s_Y")] - 1_528.109_8).abs() < 1e-4);
+        assert!((first[col("localGravity_ft_s2")] - 32.106_535_951_9).abs() < 1e-8);
+        let t1: f64 = rows[1].split(',').next().unwrap().parse().unwrap();
+        assert!((t1 - 0.1).abs() < 1e-9);
+    }
+
+    #[test]
+    fn check_passes_every_case_with_reference_data_and_draws_the_plots() {
+        let svg = tmp("svg");
+        let v = json(&["nesc", "check", "--json", "--svg", svg.to_str().unwrap()]);
+        assert_eq!(v["pass"], true, "{v}");
+        let cases: Vec<u64> = v["cases"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["case"].as_u64().unwrap())
+            .collect();
+        assert_eq!(cases, [1, 2, 3, 4, 5, 6, 7, 9]);
+        assert_eq!(v["without_reference"], serde_json::json!([8, 10]));
+        for c in v["cases"].as_array().unwrap() {
+            assert_eq!(c["variables"].as_array().unwrap().len(), 12);
+            for var in c["variables"].as_array().unwrap() {
+                assert!(var["worst_fraction"].as_f64().unwrap() <= 1.0, "{var}");
+                assert!(var["margin"].as_f64().unwrap() > 0.0);
+            }
+        }
+        assert!(svg.join("case-06-altitudeMsl_ft.svg").exists());
+        assert!(std::fs::read_to_string(svg.join("index.html"))
+            .unwrap()
+            .contains("case-09-longitude_deg.svg"));
+        let (stdout, _) = run(&["nesc", "check"], 0);
+        assert!(stdout.contains("case 6: PASS"), "{stdout}");
+        assert!(
+            stdout.contains("no reference data for case(s) 8, 10"),
+            "{stdout}"
+        );
+    }
+
+    #[test]
+    fn bad_scenario_exits_2_with_file_line_and_field() {
+        let good = std::fs::read_to_string(example_path("examples/nesc/case-06.toml")).unwrap();
+        let bad = tmp("bad.toml");
+        std::fs::write(&bad, good.replace("dt_s = 0.01", "dt_s = 0.03")).unwrap();
+        let (_, stderr) = run(&["nesc", "run", bad.to_str().unwrap()], 2);
+        let line = good
+            .lines()
+            .position(|l| l.starts_with("output_interval_s"))
+            .unwrap()
+            + 1;
+        assert!(stderr.contains(&format!("bad.toml:{line}:")), "{stderr}");
+        assert!(
+            stderr.contains("run.output_interval_s") && stderr.contains("whole number of steps"),
+            "{stderr}"
+        );
+        // A vehicle file that does not exist: the file is named, exit 2.
+        std::fs::write(&bad, good.replace("cannonball_aero.dml", "missing.dml")).unwrap();
+        let (_, stderr) = run(&["nesc", "run", bad.to_str().unwrap()], 2);
+        assert!(stderr.contains("missing.dml"), "{stderr}");
+        let (_, stderr) = run(&["nesc", "run", "11"], 2);
+        assert!(stderr.contains("1 to 10"), "{stderr}");
+        let (_, stderr) = run(&["nesc", "check", "--data", "/nonexistent/nesc"], 2);
+        assert!(stderr.contains("--data"), "{stderr}");
     }
 }

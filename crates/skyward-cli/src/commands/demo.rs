@@ -29,6 +29,7 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     tour(&mut out)?;
     let mut figures = b707_section(&mut out, &args.out)?;
     figures.extend(nav_section(&mut out, &args.out)?);
+    figures.extend(nesc_section(&mut out, &args.out)?);
     let index = write_index(
         &args.out,
         "Skyward demo",
@@ -36,7 +37,8 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
          Boeing 707-320B six-degree-of-freedom model of the 1974 MIT thesis against the thesis' \
          deceleration table, and the thesis' time-controlled 4-D descent (test 1A: 35,000 ft, \
          125 nmi out, arrive at 10,000 ft and 250 KIAS at 22+00) flown in closed loop by the \
-         controller and a bug-following autopilot.",
+         controller and a bug-following autopilot; and NASA's NESC check-case 9 (a cannonball \
+         fired east along the equator over the rotating WGS-84 earth) against NASA's tools.",
         &figures,
     )?;
     out.line("")?;
@@ -200,4 +202,46 @@ fn tour(out: &mut Stdout) -> Result<(), CliError> {
         ))?;
     }
     Ok(())
+}
+
+/// NESC check-case 9 (the eastward cannonball over the rotating WGS-84 earth, J2): its end
+/// state and, when the reference data are beside the repository, the core-envelope check and
+/// the altitude difference plot.
+fn nesc_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
+    use skyward_studies::nesc::reference::{default_data_dir, load_case};
+    use skyward_studies::nesc::{bundled_case, check_case, differences, run_on_grid};
+    let ours = run_on_grid(&bundled_case(9)?)?;
+    out.line("")?;
+    out.line("5. NASA NESC check-case 9: cannonball fired east along the equator (examples/nesc/case-09.toml)")?;
+    if let Some((_, o)) = ours.last() {
+        out.line(&format!(
+            "   at 30 s: altitude {:.2} ft, longitude {:.7}°, V_E {:.3} ft/s, V_D {:.3} ft/s (NASA tools' median 10,160.10 ft, 0.0616451°, 610.709, 181.775)",
+            skyward_core::units::m_to_ft(o.geodetic.altitude_m),
+            o.geodetic.longitude_rad.to_degrees(),
+            o.velocity_ned_m_s.y / skyward_core::units::M_PER_FT,
+            o.velocity_ned_m_s.z / skyward_core::units::M_PER_FT
+        ))?;
+    }
+    let runs = load_case(&default_data_dir(), 9)?;
+    if runs.is_empty() {
+        out.line("   (reference trajectories not found beside the repository: skyward nesc check --data DIR)")?;
+        return Ok(Vec::new());
+    }
+    let c = check_case(9, &ours, &runs);
+    if let Some(w) = c.worst() {
+        out.line(&format!(
+            "   against NASA's core tools: {} (worst: {} at {:.1} % of its margin)",
+            if c.pass { "PASS" } else { "FAIL" },
+            w.column,
+            w.worst_fraction * 100.0
+        ))?;
+    }
+    let mut figures = Vec::new();
+    for d in differences(&ours, &runs)
+        .iter()
+        .filter(|d| d.column == "altitudeMsl_ft")
+    {
+        figures.push(crate::commands::common::nesc::write_difference_plot(dir, 9, d)?.1);
+    }
+    Ok(figures)
 }
