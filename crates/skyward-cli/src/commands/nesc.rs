@@ -270,20 +270,20 @@ fn check(a: &CheckArgs) -> Result<(), CliError> {
                     if v.pass { "pass" } else { "FAIL" }
                 ))?;
             }
-            let w = c
-                .worst()
-                .map_or(("-", 0.0), |v| (v.column, v.worst_fraction));
+            let worst = match c.worst() {
+                Some(v) if v.worst_fraction >= 5e-5 => format!(
+                    "worst {} at {:.2} % of its margin",
+                    v.column,
+                    v.worst_fraction * 100.0
+                ),
+                _ => "inside the core envelope to < 0.01 % of the margins".into(),
+            };
+            let sims: Vec<String> = c.sims.iter().map(|s| format!("{s:02}")).collect();
             out.line(&format!(
-                "case {}: {} (tools {}; worst {} at {:.1} % of its margin)",
+                "case {}: {} (tools {}; {worst})",
                 c.case,
                 if c.pass { "PASS" } else { "FAIL" },
-                c.sims
-                    .iter()
-                    .map(|s| format!("{s:02}"))
-                    .collect::<Vec<_>>()
-                    .join(" "),
-                w.0,
-                w.1 * 100.0
+                sims.join(" ")
             ))?;
         }
         if !report.without_reference.is_empty() {
