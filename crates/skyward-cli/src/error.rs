@@ -98,7 +98,7 @@ pub enum RunError {
     Perf(skyward_perf::PerfError),
     /// A check-case run failed.
     #[error(transparent)]
-    Nesc(skyward_studies::nesc::NescError),
+    Nesc(Box<skyward_studies::nesc::NescError>),
     /// Check-cases outside the spec §7.4 bar (the report listing them was printed).
     #[error("check-case(s) {} outside the bar (listed in the report)", cases.iter().map(u32::to_string).collect::<Vec<_>>().join(", "))]
     CheckFailed {
@@ -224,7 +224,7 @@ impl From<skyward_studies::nesc::NescError> for CliError {
                 argument: "scenario".into(),
                 reason: e.to_string(),
             },
-            other => RunError::Nesc(other).into(),
+            other => RunError::Nesc(Box::new(other)).into(),
         }
     }
 }

@@ -283,7 +283,8 @@ fn ellipsoid_local_point(a: f64, f: f64, r: &Vector3<f64>) -> LocalPoint {
         };
         s = s1 * n;
         c = c1 * n;
-        if !(d.abs() > 1e-9) {
+        // (A NaN step ends the loop too.)
+        if d.abs() <= 1e-9 || d.is_nan() {
             break;
         }
     }
@@ -318,7 +319,7 @@ mod tests {
         });
         assert_eq!(r, Vector3::new(WGS84_A_M + 9144.0, 0.0, 0.0));
         // 30,000 ft on the equator: 20,955,646.3255 ft from the centre (spec §3.1, sim 05).
-        assert!((r.x / 0.3048 - 20_955_646.3255).abs() < 1e-4);
+        assert!((r.x / 0.3048 - 20_955_646.325_5).abs() < 1e-4);
         let pole = Vector3::new(0.0, 0.0, 6_356_752.314_245 + 100.0);
         let g = w.geodetic(&pole);
         assert_eq!(g.latitude_rad, core::f64::consts::FRAC_PI_2);

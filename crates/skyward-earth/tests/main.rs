@@ -25,7 +25,7 @@ proptest! {
     #[test]
     fn wgs84_geodetic_ecef_round_trip(
         lat in latitude(),
-        lon in -3.14159..3.14159f64,
+        lon in -core::f64::consts::PI..=core::f64::consts::PI,
         h in -1_000.0..100_000.0f64,
     ) {
         let shape = EarthShape::WGS84;
@@ -52,7 +52,7 @@ proptest! {
     #[test]
     fn sphere_round_trip(
         lat in latitude(),
-        lon in -3.14159..3.14159f64,
+        lon in -core::f64::consts::PI..=core::f64::consts::PI,
         h in -1_000.0..100_000.0f64,
     ) {
         let shape = EarthShape::NESC_SPHERE;
@@ -65,7 +65,7 @@ proptest! {
     #[test]
     fn ned_rotation_is_orthonormal_and_up_is_the_normal(
         lat in latitude(),
-        lon in -3.14159..3.14159f64,
+        lon in -core::f64::consts::PI..=core::f64::consts::PI,
     ) {
         let shape = EarthShape::WGS84;
         let lp = shape.local_point(&shape.to_ecef(&Geodetic {

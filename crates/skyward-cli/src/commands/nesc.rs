@@ -110,7 +110,7 @@ fn run_one(a: &RunArgs) -> Result<(), CliError> {
         Ok(end) => end,
         Err(e) => {
             return Err(CliError::run_failed_keeping(
-                RunError::Nesc(e),
+                RunError::Nesc(Box::new(e)),
                 rows.max(samples.len()),
                 "samples",
             ))

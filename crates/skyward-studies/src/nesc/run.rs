@@ -33,10 +33,10 @@ pub fn run(setup: &NescSetup, sink: &mut impl Sink<EarthOutputs>) -> Result<RunE
         // Time as k·Δt, not a running sum of Δt (no drift of the sample times and of the
         // earth's rotation angle).
         sim.t_s = k as f64 * r.dt_s;
-        if k % per_sample == 0 || k == steps {
-            if sink.sample(&sample(&sim)?) == ControlFlow::Break(()) || sink.stop_requested() {
-                return Ok(RunEnd::Stopped { t_s: sim.t_s });
-            }
+        if (k % per_sample == 0 || k == steps)
+            && (sink.sample(&sample(&sim)?) == ControlFlow::Break(()) || sink.stop_requested())
+        {
+            return Ok(RunEnd::Stopped { t_s: sim.t_s });
         }
     }
     Ok(RunEnd::Completed)

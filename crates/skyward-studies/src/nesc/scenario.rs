@@ -389,7 +389,7 @@ impl Validate for WindSection {
                             &WIND_FT_S,
                         );
                     }
-                    if i > 0 && !(l.altitude_ft > self.layers[i - 1].altitude_ft) {
+                    if i > 0 && l.altitude_ft <= self.layers[i - 1].altitude_ft {
                         r.push(
                             &format!("layers[{i}].altitude_ft"),
                             "above the layer before",
@@ -570,9 +570,13 @@ impl NescScenario {
             dt_s: self.run.dt_s,
             ..SimSettings::default()
         };
+        // The vehicle's aero workspace is a `RefCell` (scratch), so the setup is shared by
+        // the simulations of one thread only; the check-cases run one after another.
+        #[allow(clippy::arc_with_non_send_sync)]
+        let setup = Arc::new(SimSetup::new(dynamics, settings)?);
         Ok(NescSetup {
             scenario: self.clone(),
-            setup: Arc::new(SimSetup::new(dynamics, settings)?),
+            setup,
             initial_state,
         })
     }

@@ -259,7 +259,7 @@ impl DamlVehicle {
             get("bodyPositionOfCmWrtMrc_Y", "length", false)?,
             get("bodyPositionOfCmWrtMrc_Z", "length", false)?,
         );
-        if !(mass_kg > 0.0) {
+        if mass_kg.is_nan() || mass_kg <= 0.0 {
             return Err(bad(
                 &inertia,
                 format!("totalMass = {mass_kg} kg: expected a positive mass"),
