@@ -37,6 +37,10 @@ pub(crate) enum Func1 {
 /// Two-argument functions (`a op b` in argument order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Func2 {
+    /// `plus` of two arguments (as a binary node: no loop).
+    Add,
+    /// `times` of two arguments.
+    Mul,
     Sub,
     Div,
     Pow,
@@ -96,6 +100,17 @@ fn is_true(x: f64) -> bool {
     x != 0.0
 }
 
+/// A sub-expression's value, with constants and variables (most of the leaves) read inline
+/// instead of through a recursive call.
+#[inline(always)]
+fn arg(e: &Expr, values: &[f64]) -> f64 {
+    match e {
+        Expr::Const(c) => *c,
+        Expr::Var(i) => values[*i],
+        _ => e.eval(values),
+    }
+}
+
 impl Expr {
     /// The expression's value with variable `i` taking `values[i]`.
     pub fn eval(&self, values: &[f64]) -> f64 {
@@ -103,7 +118,7 @@ impl Expr {
             Expr::Const(c) => *c,
             Expr::Var(i) => values[*i],
             Expr::Unary(f, a) => {
-                let a = a.eval(values);
+                let a = arg(a, values);
                 match f {
                     Func1::Neg => -a,
                     Func1::Abs => a.abs(),
@@ -128,9 +143,11 @@ impl Expr {
                 }
             }
             Expr::Binary(f, a, b) => {
-                let a = a.eval(values);
-                let b = b.eval(values);
+                let a = arg(a, values);
+                let b = arg(b, values);
                 match f {
+                    Func2::Add => a + b,
+                    Func2::Mul => a * b,
                     Func2::Sub => a - b,
                     Func2::Div => a / b,
                     Func2::Pow => a.powf(b),
@@ -148,7 +165,7 @@ impl Expr {
                 }
             }
             Expr::Nary(f, args) => {
-                let mut it = args.iter().map(|e| e.eval(values));
+                let mut it = args.iter().map(|e| arg(e, values));
                 let first = it.next().unwrap_or(f64::NAN);
                 match f {
                     FuncN::Sum => it.fold(first, |s, x| s + x),
@@ -162,12 +179,12 @@ impl Expr {
             }
             Expr::Piecewise(pieces, otherwise) => {
                 for (value, condition) in pieces {
-                    if is_true(condition.eval(values)) {
-                        return value.eval(values);
+                    if is_true(arg(condition, values)) {
+                        return arg(value, values);
                     }
                 }
                 match otherwise {
-                    Some(e) => e.eval(values),
+                    Some(e) => arg(e, values),
                     None => f64::NAN,
                 }
             }

@@ -84,6 +84,15 @@ fn run_shots(rel: &str, expected_shots: usize) -> f64 {
         for s in &shot.internal {
             assert!(s.passed(), "{rel} `{}` internal value: {s:?}", shot.name);
         }
+        if let Some(wi) = shot.worst_internal() {
+            println!(
+                "    worst internal value {} = {} vs {} (error {:.3e})",
+                wi.signal,
+                wi.actual,
+                wi.expected,
+                wi.error()
+            );
+        }
         worst = worst.max(w.fraction_of_tolerance());
     }
     assert!(report.passed());
@@ -199,15 +208,69 @@ fn f16_inertia_constants_and_cg_transfer() {
     assert_close(v("DXCG"), 0.01 * 11.32 * 5.0, 1e-15, "DXCG at 30 % MAC");
 }
 
-/// The F-16 control-law and guidance files (MathML only) compile.
+/// F16_control.dml with stability augmentation and autopilot off is the stick-to-surface
+/// mixer the file documents: δe = −25·sat(δ_long,trim + δ_long), δa = −21.5·sat(δ_lat),
+/// δr = −30·sat(δ_ped) + 0.008·δa, PLA = 100·sat₀₁(throttle_trim + throttle), with sat the
+/// ±1 limits (`minValue`/`maxValue`) of the total commands. The guidance file's circle course
+/// checks the `atan2` csymbol's argument order.
 #[test]
-fn f16_control_and_gnc_compile() {
-    for (file, vars) in [("f16/F16_control.dml", 81), ("f16/F16_gnc.dml", 94)] {
-        let m = model(file);
-        assert_eq!(m.variables().len(), vars, "{file}");
-        assert!(m.step_count() > 30, "{file}: {} steps", m.step_count());
-        assert!(m.check_cases().is_empty());
+fn f16_control_mixer_with_sas_and_autopilot_off() {
+    let m = model("f16/F16_control.dml");
+    assert_eq!(m.variables().len(), 81);
+    let (long_trim, throttle_trim) = (0.1296382327486013, 0.1390191130965607);
+    let sat = |x: f64, lo: f64| x.clamp(lo, 1.0);
+    for (long, lat, ped, thr) in [
+        (0.2, -0.3, 0.1, 0.4),
+        (0.95, 1.0, -1.0, 0.9),
+        (-1.0, 0.05, 0.0, 0.0),
+    ] {
+        let v = eval(
+            &m,
+            &[
+                ("sasOn", 0.0),
+                ("apOn", 0.0),
+                ("longStk", long),
+                ("latStk", lat),
+                ("pedal", ped),
+                ("throttle", thr),
+            ],
+        );
+        let ail = -21.5 * sat(lat, -1.0);
+        assert_close(
+            v("el"),
+            -25.0 * sat(long_trim + long, -1.0),
+            1e-13,
+            "elevator",
+        );
+        assert_close(v("ail"), ail, 1e-13, "aileron");
+        assert_close(
+            v("rdr"),
+            -30.0 * sat(ped, -1.0) + 0.008 * ail,
+            1e-13,
+            "rudder",
+        );
+        assert_close(
+            v("PWR"),
+            100.0 * sat(throttle_trim + thr, 0.0),
+            1e-12,
+            "power lever",
+        );
     }
+    let gnc = model("f16/F16_gnc.dml");
+    assert_eq!(gnc.variables().len(), 94);
+    // The guidance's course for a counter-clockwise circle about the equator/date-line
+    // point is −atan2(N, E)·180/π: the csymbol's first argument is y. North-west of the
+    // point (N > 0, E < 0, i.e. west of the date line) the course is −(90° … 180°).
+    let v = eval(&gnc, &[("ownshipN_deg", 0.01), ("ownshipE_deg", 179.99)]);
+    let (n, e) = (v("ownshipN_ft"), v("ownshipE_ft"));
+    let pi_file: f64 = "3.14159265".parse().unwrap(); // the file's own truncated π
+    assert_close(n, 0.01 * v("deg_to_ft"), 1e-9, "N ft");
+    assert_close(
+        v("baseChiCmdEquatorIDL"),
+        -n.atan2(e) * 180.0 / pi_file,
+        1e-12,
+        "course",
+    );
 }
 
 // ---------------------------------------------------------------------------------------
@@ -281,6 +344,15 @@ fn cannonball_aero_and_inertia_are_their_constants() {
     );
     let m = model("brick_inertia.dml");
     assert!(m.outputs().iter().any(|p| p.name == "totalMass"));
+}
+
+/// A model can be shared between threads (behind an `Arc` in a batch run); each thread
+/// owns its workspace.
+#[test]
+fn model_is_send_and_sync() {
+    fn shared<T: Send + Sync>() {}
+    shared::<Model>();
+    shared::<skyward_daveml::Workspace>();
 }
 
 /// The workspace is reused: a second evaluation with other inputs gives the other answer,
@@ -721,7 +793,7 @@ fn bad_references_ids_numbers_and_shapes() {
             Problem::BadAttribute {
                 attribute: "interpolate",
                 value: "quadraticSpline".into(),
-                supported: "linear",
+                supported: "linear, floor, ceiling",
             },
         ),
         (
@@ -879,4 +951,41 @@ fn bad_xml_root_and_missing_file() {
             .starts_with("/nonexistent/dir/none.dml: cannot read"),
         "{err}"
     );
+}
+
+/// Seeded mutations (deleted, duplicated, swapped lines, extreme numbers, junk bytes) of the
+/// NESC files: every result is a model or an error with the file named, never a panic; a
+/// model that loads evaluates and runs its shots without panicking, at NaN inputs too.
+#[test]
+fn mutated_files_never_panic() {
+    use skyward_data::mutate::mutate;
+    let mut outcomes = [0usize; 2];
+    for (rel, cases) in [
+        ("brick_aero.dml", 300u64),
+        ("f16/F16_prop.dml", 300),
+        ("f16/F16_aero.dml", 100),
+    ] {
+        let text = std::fs::read_to_string(nesc_data().join("models").join(rel)).unwrap();
+        for seed in 0..cases {
+            let (bad, what) = mutate(&text, seed);
+            match Model::from_str(&bad, rel) {
+                Ok(m) => {
+                    outcomes[0] += 1;
+                    m.run_static_shots();
+                    let mut ws = m.workspace();
+                    m.evaluate(&vec![f64::NAN; m.inputs().len()], &mut ws);
+                    m.evaluate(&vec![1e300; m.inputs().len()], &mut ws);
+                }
+                Err(e) => {
+                    outcomes[1] += 1;
+                    assert!(
+                        e.to_string().starts_with(&format!("{rel}:")),
+                        "seed {seed} {what:?}: {e}"
+                    );
+                }
+            }
+        }
+    }
+    println!("mutations: {} loaded, {} refused", outcomes[0], outcomes[1]);
+    assert!(outcomes[1] > 50, "{outcomes:?}");
 }
