@@ -14,11 +14,12 @@
 //! | 000 (scenario) | free flight of a scenario file with the autopilot | [`seed000::fly`] |
 //! | 000 Chapter V, Table 5-3 | the 4-D controller flown by the 707 (closed loop), Table 5-3, Monte Carlo | [`seed000::closed_loop`], [`seed000::table_5_3`] |
 //! | 001 Tables I–IX | thrust-vector point performance, seed vs ours, acceptance, Case-1 calibration | [`seed001`] |
+//! | NESC | atmospheric check-cases 1–10 on the rotating-earth 6-DOF, against NASA's tools | [`nesc`] |
 //!
-//! Coming: `seed002` (AML
-//! engagements), `nesc` (the NASA check-cases).
+//! Coming: `seed002` (AML engagements).
 #![warn(missing_docs)]
 
+pub mod nesc;
 pub mod scenario;
 pub mod seed000;
 pub mod seed001;

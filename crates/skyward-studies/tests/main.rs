@@ -1000,3 +1000,4 @@ mod fuzz;
 
 #[path = "suite/seed001.rs"]
 mod seed001;
+mod nesc;

@@ -4,5 +4,6 @@
 
 pub mod atmosphere;
 pub mod nav_run;
+pub mod nesc;
 pub mod paths;
 pub mod perf_charts;
