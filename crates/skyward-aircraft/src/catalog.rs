@@ -6,6 +6,7 @@
 //! | `point_mass` | [`PointMassAircraft`] | point-mass performance |
 //! | `jet_transport_seed000` | [`crate::jet_transport::JetTransportFile`] | 6-DOF (seed 000 model form) |
 //! | `fighter_tvc_simple` | [`crate::fighter_tvc::FighterTvcSimpleFile`] | point performance with thrust vectoring (seed 001 simple model) |
+//! | `fighter_tvc` | [`crate::fighter_tvc::FighterTvcFile`] | point performance with thrust vectoring and canard trim (seed 001 tables, f15-stol) |
 //! | `aml_fighter` | [`crate::aml_fighter::AmlFighterFile`] | AML air combat (seed 002 tables) |
 
 use std::path::Path;
@@ -14,7 +15,9 @@ use serde::Deserialize;
 
 use crate::aml_fighter::{self, AmlFighter};
 use crate::fighter_tvc::simple::{self, FighterTvcSimple, FighterTvcSimpleFile};
+use crate::fighter_tvc::tabular::{self, FighterTvc, FighterTvcFile};
 use crate::jet_transport::{self, JetTransport};
+use crate::performance::PerfAircraft;
 use crate::point_mass::{self, PointMassAircraft, EXAMPLE_GLIDER_TOML};
 use skyward_data::error::DataError;
 use skyward_data::load::{parse_toml, parse_toml_unvalidated};
@@ -31,6 +34,7 @@ pub const BUNDLED: &[(&str, &str, &str)] = &[
         "data/aircraft/example-glider.toml",
         EXAMPLE_GLIDER_TOML,
     ),
+    ("f15-stol", tabular::F15_STOL_FILE, tabular::F15_STOL_TOML),
     ("f4e", aml_fighter::F4E_FILE, aml_fighter::F4E_TOML),
     (
         "f15-stol-simple",
@@ -53,6 +57,8 @@ pub enum Aircraft {
     JetTransport(Box<JetTransport>),
     /// A fighter with thrust-vector control in the seed-001 simple model form.
     FighterTvcSimple(Box<FighterTvcSimple>),
+    /// A fighter with thrust-vector control and canard trim in the tabular form (f15-stol).
+    FighterTvc(Box<FighterTvc>),
     /// A fighter in the AML (seed 002) tabulated model form.
     AmlFighter(Box<AmlFighter>),
 }
@@ -64,7 +70,23 @@ impl Aircraft {
             Aircraft::PointMass(a) => &a.aircraft.name,
             Aircraft::JetTransport(a) => &a.name,
             Aircraft::FighterTvcSimple(a) => &a.name,
+            Aircraft::FighterTvc(a) => &a.name,
             Aircraft::AmlFighter(a) => &a.name,
+        }
+    }
+
+    /// This aircraft through its point-performance interface, if its model form implements
+    /// [`crate::PointPerformance`] (`fighter_tvc_simple`, `fighter_tvc`, `aml_fighter`);
+    /// `Err(self)` otherwise.
+    ///
+    /// # Errors
+    /// The aircraft itself, unchanged, when its form has no point-performance model.
+    pub fn into_point_performance(self) -> Result<PerfAircraft, Self> {
+        match self {
+            Aircraft::FighterTvcSimple(a) => Ok(a),
+            Aircraft::FighterTvc(a) => Ok(a),
+            Aircraft::AmlFighter(a) => Ok(a),
+            other => Err(other),
         }
     }
 
@@ -74,6 +96,7 @@ impl Aircraft {
             Aircraft::PointMass(_) => point_mass::MODEL_FORM,
             Aircraft::JetTransport(_) => jet_transport::MODEL_FORM,
             Aircraft::FighterTvcSimple(_) => simple::MODEL_FORM,
+            Aircraft::FighterTvc(_) => tabular::MODEL_FORM,
             Aircraft::AmlFighter(_) => aml_fighter::MODEL_FORM,
         }
     }
@@ -121,6 +144,18 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
         simple::MODEL_FORM => Ok(Aircraft::FighterTvcSimple(Box::new(
             parse_toml::<FighterTvcSimpleFile>(text, file)?.to_si(),
         ))),
+        tabular::MODEL_FORM => {
+            let model = parse_toml::<FighterTvcFile>(text, file)?
+                .to_si()
+                .map_err(|e| DataError::Parse {
+                    file: file.to_string(),
+                    line: 0,
+                    column: 0,
+                    field: "(tables)".into(),
+                    message: e.to_string(),
+                })?;
+            Ok(Aircraft::FighterTvc(Box::new(model)))
+        }
         aml_fighter::MODEL_FORM => Ok(Aircraft::AmlFighter(Box::new(AmlFighter::from_toml(
             text, file,
         )?))),
@@ -133,10 +168,11 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
                 column,
                 field: "aircraft.model".into(),
                 message: format!(
-                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\", \"{}\"",
+                    "unknown model form \"{other}\", expected one of \"{}\", \"{}\", \"{}\", \"{}\", \"{}\"",
                     point_mass::MODEL_FORM,
                     jet_transport::MODEL_FORM,
                     simple::MODEL_FORM,
+                    tabular::MODEL_FORM,
                     aml_fighter::MODEL_FORM
                 ),
             })
@@ -151,6 +187,54 @@ pub fn parse_aircraft(text: &str, file: &str) -> Result<Aircraft, DataError> {
 pub fn load_aircraft(name_or_path: &str) -> Result<Aircraft, DataError> {
     let (file, text) = aircraft_source(name_or_path)?;
     parse_aircraft(&text, &file)
+}
+
+/// The model forms that implement [`crate::PointPerformance`].
+pub const POINT_PERFORMANCE_FORMS: &[&str] = &[
+    tabular::MODEL_FORM,
+    simple::MODEL_FORM,
+    aml_fighter::MODEL_FORM,
+];
+
+/// The bundled aircraft whose model form implements [`crate::PointPerformance`], by name.
+pub fn bundled_point_performance_names() -> Vec<&'static str> {
+    BUNDLED
+        .iter()
+        .filter(|(_, file, text)| {
+            matches!(
+                parse_aircraft(text, file).map(Aircraft::into_point_performance),
+                Ok(Ok(_))
+            )
+        })
+        .map(|(name, _, _)| *name)
+        .collect()
+}
+
+/// Load any aircraft whose model form implements [`crate::PointPerformance`] (the resolver every
+/// `skyward perf` command uses): a bundled name or a TOML file path.
+///
+/// # Errors
+/// As [`load_aircraft`], plus [`DataError::Parse`] naming `aircraft.model` if the file is a
+/// model form without point performance.
+pub fn load_point_performance(name_or_path: &str) -> Result<PerfAircraft, DataError> {
+    let (file, text) = aircraft_source(name_or_path)?;
+    parse_aircraft(&text, &file)?
+        .into_point_performance()
+        .map_err(|other| {
+            let (line, column) =
+                skyward_data::load::locate(&text, "aircraft.model").unwrap_or((0, 0));
+            DataError::Parse {
+                file,
+                line,
+                column,
+                field: "aircraft.model".into(),
+                message: format!(
+                    "\"{}\" has no point-performance model; expected one of \"{}\"",
+                    other.model_form(),
+                    POINT_PERFORMANCE_FORMS.join("\", \"")
+                ),
+            }
+        })
 }
 
 /// Load an AML fighter (seed 002 model form) by bundled name (`f4e`, `generic-fighter`) or
@@ -240,6 +324,18 @@ mod tests {
     fn missing_file_is_an_io_error_naming_the_path() {
         let err = load_aircraft("no/such/plane.toml").unwrap_err();
         assert!(err.to_string().contains("no/such/plane.toml"), "{err}");
+    }
+
+    #[test]
+    fn point_performance_resolver_takes_perf_forms_only() {
+        let f15 = load_point_performance("f15-stol-simple").unwrap();
+        assert_eq!(f15.name(), "F-15 STOL/MTD simple model");
+        // 608 ft² (spec §4.3).
+        assert!((f15.wing_area_m2() - 56.4851).abs() < 1e-4);
+        let err = load_point_performance("b707-320b").unwrap_err();
+        assert!(err.to_string().contains("fighter_tvc_simple"), "{err}");
+        assert!(bundled_point_performance_names().contains(&"f15-stol-simple"));
+        assert!(!bundled_point_performance_names().contains(&"b707-320b"));
     }
 
     #[test]

@@ -52,6 +52,10 @@ pub enum Command {
     /// the report's printouts, CSV and Tacview replays, Monte Carlo, standard geometries.
     #[command(subcommand)]
     Combat(crate::commands::combat::CombatCommand),
+    /// NASA NESC 6-DOF check-cases 1–10 on a rotating WGS-84 earth with J2: run one case or
+    /// scenario file (CSV in NASA's column names), or check them all against NASA's tools.
+    #[command(subcommand)]
+    Nesc(crate::commands::nesc::NescCommand),
     /// The main job on the bundled defaults: atmosphere and airspeeds, the 707 against the
     /// thesis' Table 5-1, thesis test 1A in closed loop; writes plots and index.html to --out.
     Demo(DemoArgs),

@@ -43,6 +43,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Nav(a) => commands::nav::run(&a),
         Command::Perf(a) => commands::perf::run(&a),
         Command::Combat(a) => commands::combat::run(&a),
+        Command::Nesc(a) => commands::nesc::run_cmd(&a),
         Command::Demo(a) => commands::demo::run(&a),
     }
 }

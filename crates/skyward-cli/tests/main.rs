@@ -390,7 +390,9 @@ mod demo {
         let (stdout, _) = run(&["--help"], 0);
         // Each subcommand opens a line of the command list, followed by its explanation
         // (a word inside another command's text does not count).
-        for cmd in ["atmos", "airspeed", "b707", "nav", "aircraft", "demo"] {
+        for cmd in [
+            "atmos", "airspeed", "b707", "nav", "aircraft", "nesc", "demo",
+        ] {
             let line = stdout
                 .lines()
                 .find(|l| l.split_whitespace().next() == Some(cmd))
@@ -1721,6 +1723,9 @@ fn architecture_lists_every_workspace_crate() {
 
 /// `skyward perf point` (issue 10 item 5, first slice): the JSON contract keys with spec
 /// perf-tvc §13.3's reference values for the simple model, and exit 2 naming the flag.
+/// `perf envelope` and the demo's performance section (issue 10 item 5).
+mod perf_envelope;
+
 mod perf {
     use super::*;
 
@@ -2210,6 +2215,387 @@ mod fuzz_binary {
             assert!(stderr.contains(field), "{stderr}");
             assert!(stderr.contains("bad-fly.toml:"), "{stderr}");
         }
+    }
+}
+
+/// `skyward perf` on the tabular `f15-stol` (issue 10 items 1, 5, 6, 8): `perf point` on any
+/// point-performance aircraft, `perf tables` JSON rows against the seed's Tables I–IX,
+/// `perf calibrate` printing and writing the calibrated file, and bad input exit 2 naming
+/// the argument and the data's range.
+mod perf_data {
+    use super::*;
+
+    #[test]
+    fn point_dispatches_the_tabular_f15_and_keeps_the_contract_keys() {
+        let j = json(&[
+            "perf",
+            "point",
+            "--aircraft",
+            "f15-stol",
+            "--mach",
+            "0.8",
+            "--alt-ft",
+            "10000",
+            "--power",
+            "max-ab",
+            "--case",
+            "1",
+            "--json",
+        ]);
+        for key in [
+            "mach",
+            "altitude_ft",
+            "power",
+            "case",
+            "ps_fps",
+            "sustained_load_factor",
+            "sustained_turn_rate_dps",
+            "instantaneous_turn_rate_dps",
+            "corner_speed_kt",
+            "thrust_required_pct_3g",
+            "nozzle_deg",
+            "limited_by",
+            "level_acceleration_fps2",
+            "climb_rate_ft_min",
+            "cruise_throttle_pct",
+            "specific_range_nmi_per_lb",
+        ] {
+            assert!(j.get(key).is_some(), "missing {key}: {j}");
+        }
+        // Table II, max A/B, Case 1: P_s(1 g) 794 ft/s, sustained n 7.59 (seed), ±5 %.
+        let ps1 = j["ps_fps"]["1"].as_f64().unwrap();
+        assert!(rel(ps1, 794.0) < 0.05, "{ps1}");
+        assert!(
+            rel(j["sustained_load_factor"].as_f64().unwrap(), 7.59) < 0.05,
+            "{j}"
+        );
+        // Climb rate = P_s(1 g)·60; level acceleration = g·P_s/V (V = 0.8·1077.4 ft/s).
+        assert!((j["climb_rate_ft_min"].as_f64().unwrap() - 60.0 * ps1).abs() < 1e-6);
+        let v_fps = 0.8 * 1077.39;
+        let accel = j["level_acceleration_fps2"].as_f64().unwrap();
+        assert!(rel(accel, 32.174 * ps1 / v_fps) < 1e-3, "{accel}");
+        // Vectoring (Case 3) sustains more than Case 1, as Table II (8.43 vs 7.59).
+        let j3 = json(&[
+            "perf",
+            "point",
+            "--aircraft",
+            "f15-stol",
+            "--mach",
+            "0.8",
+            "--alt-ft",
+            "10000",
+            "--power",
+            "max-ab",
+            "--json",
+        ]);
+        let n3 = j3["sustained_load_factor"].as_f64().unwrap();
+        assert!(
+            n3 > j["sustained_load_factor"].as_f64().unwrap() + 0.3,
+            "{n3}"
+        );
+        assert!(j3["nozzle_deg"].as_f64().unwrap() > 5.0, "{j3}");
+        // Cruise at military: a throttle below 100 % and a positive specific range.
+        let cruise = j3["cruise_throttle_pct"].as_f64().unwrap();
+        assert!(cruise > 10.0 && cruise < 100.0, "{cruise}");
+        assert!(j3["specific_range_nmi_per_lb"].as_f64().unwrap() > 0.0);
+    }
+
+    #[test]
+    fn tables_json_rows_hold_every_entry_case_and_the_seed_values() {
+        let v = json(&["perf", "tables", "--json"]);
+        let rows = v.as_array().unwrap();
+        assert_eq!(rows.len(), 99 * 3);
+        for key in [
+            "table",
+            "mach",
+            "altitude_ft",
+            "power",
+            "quantity",
+            "case",
+            "seed_value",
+            "value",
+            "seed_nozzle_deg",
+            "nozzle_deg",
+        ] {
+            assert!(rows[0].get(key).is_some(), "missing {key}");
+        }
+        // Table III max A/B sustained load factor, Case 3: the seed's 9.00 (cap), ours 9.
+        let r = rows
+            .iter()
+            .find(|r| {
+                r["table"] == "III"
+                    && r["power"] == "max-ab"
+                    && r["quantity"] == "sustained_load_factor"
+                    && r["case"] == 3
+            })
+            .unwrap();
+        assert_eq!(r["seed_value"], 9.0);
+        assert!((r["value"].as_f64().unwrap() - 9.0).abs() < 1e-9, "{r}");
+        assert_eq!(r["seed_nozzle_deg"], 17.0);
+        let (stdout, _) = run(&["perf", "tables"], 0);
+        assert!(stdout.contains("Table IX — M 1.40, 30000 ft"), "{stdout}");
+        assert!(stdout.contains("[pass] Case 1 within"), "{stdout}");
+        assert!(stdout.contains("miss "), "{stdout}");
+    }
+
+    #[test]
+    fn calibrate_prints_parameters_and_residuals_and_writes_the_bundled_file() {
+        let dir = std::env::temp_dir().join(format!("skyward-cal-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let out = dir.join("f15.toml");
+        let out_s = out.to_string_lossy().to_string();
+        let (stdout, _) = run(&["perf", "calibrate", "--write", &out_s], 0);
+        assert!(
+            stdout.contains("cd0 fit") && stdout.contains("after %"),
+            "{stdout}"
+        );
+        assert!(stdout.contains("73 equations"), "{stdout}");
+        // The bundled file is the calibration's fixed point: writing it again gives it back.
+        let bundled = std::fs::read_to_string(example_path("data/aircraft/f15-stol.toml")).unwrap();
+        assert_eq!(std::fs::read_to_string(&out).unwrap(), bundled);
+        let (stdout, _) = run(&["aircraft", "check", &out_s], 0);
+        assert!(stdout.contains("fighter_tvc"), "{stdout}");
+        let (_, stderr) = run(&["perf", "calibrate", "--aircraft", "f15-stol-simple"], 2);
+        assert!(
+            stderr.contains("--aircraft") && stderr.contains("fighter_tvc"),
+            "{stderr}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn bad_input_exits_2_naming_the_argument_and_the_data_range() {
+        let base = ["perf", "point", "--aircraft", "f15-stol", "--power", "mil"];
+        for (extra, needles) in [
+            // Military tables end at Mach 1.5 and 50,000 ft.
+            (
+                &["--mach", "1.8", "--alt-ft", "30000"][..],
+                &["--mach", "1.5", "mil data"][..],
+            ),
+            (
+                &["--mach", "0.8", "--alt-ft", "55000"][..],
+                &["--alt-ft", "50000"][..],
+            ),
+            (
+                &["--mach", "0.8", "--alt-ft", "-500"][..],
+                &["--alt-ft", "0"][..],
+            ),
+        ] {
+            let mut args = base.to_vec();
+            args.extend_from_slice(extra);
+            let (_, stderr) = run(&args, 2);
+            for n in needles {
+                assert!(stderr.contains(n), "{args:?}: {stderr}");
+            }
+        }
+        let (_, stderr) = run(
+            &[
+                "perf",
+                "point",
+                "--aircraft",
+                "f16",
+                "--mach",
+                "0.8",
+                "--alt-ft",
+                "1",
+                "--power",
+                "mil",
+            ],
+            2,
+        );
+        // Every bundled point-performance aircraft is offered, the AML fighters included.
+        assert!(
+            stderr.contains("--aircraft")
+                && stderr
+                    .contains("expected one of f15-stol, f4e, f15-stol-simple, generic-fighter"),
+            "{stderr}"
+        );
+        // A table whose row does not match its axes: file, line and field.
+        let dir = std::env::temp_dir().join(format!("skyward-bad-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let bad = dir.join("bad.toml");
+        let text = std::fs::read_to_string(example_path("data/aircraft/f15-stol.toml")).unwrap();
+        let broken = text.replacen("values = [\n    [", "values = [\n    [1.0, ", 1);
+        std::fs::write(&bad, broken).unwrap();
+        let bad_s = bad.to_string_lossy().to_string();
+        let (_, stderr) = run(
+            &[
+                "perf",
+                "point",
+                "--aircraft",
+                &bad_s,
+                "--mach",
+                "0.8",
+                "--alt-ft",
+                "1",
+                "--power",
+                "mil",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("bad.toml:")
+                && stderr.contains("aero.polar.cd.values[0]")
+                && stderr.contains("28 values (one per y breakpoint)"),
+            "{stderr}"
+        );
+        std::fs::remove_dir_all(&dir).ok();
+        // A load factor ≤ 0: exit 2 naming --load-factor and its range.
+        let (_, stderr) = run(
+            &[
+                "perf",
+                "point",
+                "--aircraft",
+                "f15-stol",
+                "--mach",
+                "0.8",
+                "--alt-ft",
+                "10000",
+                "--power",
+                "mil",
+                "--load-factor",
+                "0",
+            ],
+            2,
+        );
+        assert!(
+            stderr.contains("--load-factor") && stderr.contains("0 < v ≤ 20 g"),
+            "{stderr}"
+        );
+        // --load-factor 3 gives the same P_s as the "3" key.
+        let j = json(&[
+            "perf",
+            "point",
+            "--aircraft",
+            "f15-stol",
+            "--mach",
+            "0.8",
+            "--alt-ft",
+            "10000",
+            "--power",
+            "mil",
+            "--load-factor",
+            "3",
+            "--json",
+        ]);
+        assert_eq!(j["ps_at_load_factor_fps"], j["ps_fps"]["3"]);
+    }
+}
+
+/// `skyward nesc run|check` (issue 12): NASA NESC check-cases on the rotating-earth 6-DOF.
+mod nesc {
+    use super::*;
+
+    fn tmp(name: &str) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("skyward-nesc-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    #[test]
+    fn run_case_6_json_final_state_in_nasa_units() {
+        let v = json(&["nesc", "run", "6", "--json"]);
+        assert_eq!(v["case"], 6);
+        assert_eq!(v["completed"], true);
+        assert_eq!(v["samples"], 301);
+        assert!(v["run_time_s"].as_f64().unwrap() > 0.0);
+        let s = &v["final_state"];
+        assert_eq!(s["time"], 30.0);
+        // Spec §6 at 30 s: 16,284.45 ft [16,283.83 … 16,284.72], V_D 864.0102 ft/s,
+        // roll −0.1253956°, longitude 5.33798e-5°.
+        let h = s["altitudeMsl_ft"].as_f64().unwrap();
+        assert!((h - 16_284.45).abs() < 0.3, "{h}");
+        assert!((s["feVelocity_ft_s_Z"].as_f64().unwrap() - 864.0102).abs() < 0.01);
+        assert!((s["eulerAngle_deg_Roll"].as_f64().unwrap() + 0.125_395_6).abs() < 1e-6);
+        assert!((s["longitude_deg"].as_f64().unwrap() - 5.337_98e-5).abs() < 3e-10);
+        // Gravity magnitude without the centrifugal term, ft/s² (J2, near the equator).
+        let g = s["localGravity_ft_s2"].as_f64().unwrap();
+        assert!(g > 32.10 && g < 32.20, "{g}");
+    }
+
+    #[test]
+    fn run_csv_has_time_and_the_nasa_columns_every_tenth_of_a_second() {
+        let csv = tmp("case-01.csv");
+        let (stdout, _) = run(&["nesc", "run", "1", "--csv", csv.to_str().unwrap()], 0);
+        assert!(stdout.contains("301 samples"), "{stdout}");
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let mut lines = text.lines();
+        let header = lines.next().unwrap();
+        assert!(header.starts_with(
+            "time,altitudeMsl_ft,latitude_deg,longitude_deg,feVelocity_ft_s_X,feVelocity_ft_s_Y,\
+             feVelocity_ft_s_Z,eulerAngle_deg_Yaw,eulerAngle_deg_Pitch,eulerAngle_deg_Roll,\
+             bodyAngularRateWrtEi_deg_s_Roll,bodyAngularRateWrtEi_deg_s_Pitch,bodyAngularRateWrtEi_deg_s_Yaw"
+        ), "{header}");
+        assert!(header.ends_with("mach,dynamicPressure_lbf_ft2,trueAirspeed_nmi_h"));
+        let rows: Vec<&str> = lines.collect();
+        assert_eq!(rows.len(), 301);
+        // First row: 30,000 ft at rest on the equator; ECI velocity east 1,528.1098 ft/s.
+        let names: Vec<&str> = header.split(',').collect();
+        let first: Vec<f64> = rows[0].split(',').map(|x| x.parse().unwrap()).collect();
+        let col = |n: &str| names.iter().position(|c| *c == n).unwrap();
+        assert_eq!(first[col("altitudeMsl_ft")], 30_000.0);
+        assert!((first[col("eiVelocity_ft_s_Y")] - 1_528.109_8).abs() < 1e-4);
+        assert!((first[col("localGravity_ft_s2")] - 32.106_535_951_9).abs() < 1e-8);
+        let t1: f64 = rows[1].split(',').next().unwrap().parse().unwrap();
+        assert!((t1 - 0.1).abs() < 1e-9);
+    }
+
+    #[test]
+    fn check_passes_every_case_with_reference_data_and_draws_the_plots() {
+        let svg = tmp("svg");
+        let v = json(&["nesc", "check", "--json", "--svg", svg.to_str().unwrap()]);
+        assert_eq!(v["pass"], true, "{v}");
+        let cases: Vec<u64> = v["cases"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["case"].as_u64().unwrap())
+            .collect();
+        assert_eq!(cases, [1, 2, 3, 4, 5, 6, 7, 9]);
+        assert_eq!(v["without_reference"], serde_json::json!([8, 10]));
+        for c in v["cases"].as_array().unwrap() {
+            assert_eq!(c["variables"].as_array().unwrap().len(), 12);
+            for var in c["variables"].as_array().unwrap() {
+                assert!(var["worst_fraction"].as_f64().unwrap() <= 1.0, "{var}");
+                assert!(var["margin"].as_f64().unwrap() > 0.0);
+            }
+        }
+        assert!(svg.join("case-06-altitudeMsl_ft.svg").exists());
+        assert!(std::fs::read_to_string(svg.join("index.html"))
+            .unwrap()
+            .contains("case-09-longitude_deg.svg"));
+        let (stdout, _) = run(&["nesc", "check"], 0);
+        assert!(stdout.contains("case 6: PASS"), "{stdout}");
+        assert!(
+            stdout.contains("no reference data for case(s) 8, 10"),
+            "{stdout}"
+        );
+    }
+
+    #[test]
+    fn bad_scenario_exits_2_with_file_line_and_field() {
+        let good = std::fs::read_to_string(example_path("examples/nesc/case-06.toml")).unwrap();
+        let bad = tmp("bad.toml");
+        std::fs::write(&bad, good.replace("dt_s = 0.01", "dt_s = 0.03")).unwrap();
+        let (_, stderr) = run(&["nesc", "run", bad.to_str().unwrap()], 2);
+        let line = good
+            .lines()
+            .position(|l| l.starts_with("output_interval_s"))
+            .unwrap()
+            + 1;
+        assert!(stderr.contains(&format!("bad.toml:{line}:")), "{stderr}");
+        assert!(
+            stderr.contains("run.output_interval_s") && stderr.contains("whole number of steps"),
+            "{stderr}"
+        );
+        // A vehicle file that does not exist: the file is named, exit 2.
+        std::fs::write(&bad, good.replace("cannonball_aero.dml", "missing.dml")).unwrap();
+        let (_, stderr) = run(&["nesc", "run", bad.to_str().unwrap()], 2);
+        assert!(stderr.contains("missing.dml"), "{stderr}");
+        let (_, stderr) = run(&["nesc", "run", "11"], 2);
+        assert!(stderr.contains("1 to 10"), "{stderr}");
+        let (_, stderr) = run(&["nesc", "check", "--data", "/nonexistent/nesc"], 2);
+        assert!(stderr.contains("--data"), "{stderr}");
     }
 }
 

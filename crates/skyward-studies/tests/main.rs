@@ -997,3 +997,7 @@ mod seed000_runs {
 }
 
 mod fuzz;
+
+mod nesc;
+#[path = "suite/seed001.rs"]
+mod seed001;

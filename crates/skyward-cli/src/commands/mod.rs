@@ -10,4 +10,5 @@ pub mod combat;
 pub mod common;
 pub mod demo;
 pub mod nav;
+pub mod nesc;
 pub mod perf;

@@ -3,6 +3,7 @@
 //! (style §1); every error is a [`crate::error::CliError::Output`] naming the file.
 
 pub mod acmi;
+pub mod contour;
 pub mod csv;
 pub mod html;
 pub mod progress;
@@ -13,7 +14,7 @@ pub use self::csv::{Columns, RecordCsv};
 pub use self::html::{write_index, Figure};
 pub use self::progress::Progress;
 pub use self::stream::CsvStream;
-pub use self::svg::{write_svg, LegendCorner, LineChart, SeriesStyle};
+pub use self::svg::{write_svg, LegendCorner, LineChart, SeriesStyle, TextLabel};
 
 use crate::error::CliError;
 

@@ -6,7 +6,8 @@
 //! `skyward_batch::run_batch`, which reports the count of finished runs from worker threads.
 
 use std::io::IsTerminal;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -16,6 +17,9 @@ pub struct Progress {
     /// Highest completed count reported so far; callbacks from worker threads can arrive
     /// slightly out of order, and the bar must never step back.
     done: AtomicU64,
+    /// A bar drawn only once the work has run this long ([`Progress::delayed`]): when it
+    /// started, the delay, and whether it is shown yet.
+    delay: Option<(Instant, Duration, AtomicBool)>,
 }
 
 impl Progress {
@@ -25,13 +29,17 @@ impl Progress {
     }
 
     fn with_visibility(total: u64, visible: bool) -> Self {
+        Self::with_unit(total, visible, "runs", ProgressDrawTarget::stderr())
+    }
+
+    /// A bar drawn to `target` when `visible` (else hidden for good).
+    fn with_unit(total: u64, visible: bool, unit: &str, target: ProgressDrawTarget) -> Self {
         let bar = if visible {
-            let style = ProgressStyle::with_template(
-                "{bar:40.cyan/blue} {pos}/{len} runs  {elapsed_precise} (eta {eta})",
-            )
+            let style = ProgressStyle::with_template(&format!(
+                "{{bar:40.cyan/blue}} {{pos}}/{{len}} {unit}  {{elapsed_precise}} (eta {{eta}})"
+            ))
             .unwrap_or_else(|_| ProgressStyle::default_bar());
-            ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-                .with_style(style)
+            ProgressBar::with_draw_target(Some(total), target).with_style(style)
         } else {
             ProgressBar::hidden()
         };
@@ -39,7 +47,21 @@ impl Progress {
         Progress {
             bar,
             done: AtomicU64::new(0),
+            delay: None,
         }
+    }
+
+    /// A bar over `total` `unit`s (`"points"`) that appears only when the work is still
+    /// running after `delay` (so quick runs print nothing); hidden as [`Progress::new`]
+    /// otherwise.
+    pub fn delayed(total: u64, quiet: bool, delay: Duration, unit: &str) -> Self {
+        let visible = !quiet && std::io::stderr().is_terminal();
+        // Drawn nowhere until the delay has passed (set_done switches it to stderr).
+        let mut p = Self::with_unit(total, visible, unit, ProgressDrawTarget::hidden());
+        if visible {
+            p.delay = Some((Instant::now(), delay, AtomicBool::new(false)));
+        }
+        p
     }
 
     /// `true` when the bar is drawn.
@@ -52,6 +74,11 @@ impl Progress {
     /// parallel workers never move the bar back).
     pub fn set_done(&self, done: u64) {
         let previous = self.done.fetch_max(done, Ordering::Relaxed);
+        if let Some((start, delay, shown)) = &self.delay {
+            if start.elapsed() >= *delay && !shown.swap(true, Ordering::Relaxed) {
+                self.bar.set_draw_target(ProgressDrawTarget::stderr());
+            }
+        }
         if done > previous {
             self.bar.set_position(done);
         }

@@ -67,12 +67,16 @@ pub struct Optimum {
     pub evaluations: usize,
 }
 
+/// Objective value of an untrimmable nozzle angle.
+pub const INFEASIBLE: f64 = -1e30;
+
 /// Brent tolerance on the angle, rad.
 const BRENT_TOLERANCE_RAD: f64 = 1e-9;
 /// Brent iteration cap.
 const BRENT_MAX_ITERATIONS: usize = 200;
 
-/// Maximise `f` over `lower_rad…upper_rad` with `method`, returning the best point evaluated.
+/// Maximise `f` over `lower_rad…upper_rad` with `method`, returning the best point evaluated
+/// (δN = 0 included whenever it lies in the bounds).
 ///
 /// # Errors
 /// `f`'s error or the solver's ([`PerfError::Solve`]).
@@ -92,7 +96,12 @@ where
         evaluations: 0,
     };
     let mut tracked = |x: f64| -> Result<f64, PerfError> {
-        let v = f(x)?;
+        // A nozzle angle the canard cannot trim is infeasible: it scores below every
+        // feasible one (a finite value, so Brent's parabolic steps stay finite).
+        let v = match f(x) {
+            Err(PerfError::Trim(_)) => INFEASIBLE,
+            other => other?,
+        };
         best.evaluations += 1;
         if v > best.value {
             best.value = v;
@@ -100,6 +109,10 @@ where
         }
         Ok(v)
     };
+    // δN = 0 (Case 2) is always a candidate, so Case 3 is never worse than Case 2.
+    if lower_rad <= 0.0 && 0.0 <= upper_rad {
+        tracked(0.0)?;
+    }
     match method {
         Method::Brent => {
             minimise(
