@@ -11,7 +11,7 @@
 //! Times in wind use ground speed = TAS + forecast along-track wind (spec §8.9); zero wind is
 //! the thesis behaviour exactly. SI: m, m/s, m/s², s.
 
-use crate::config::Stage3Extremes;
+use crate::config::{RampEntry, Stage3Extremes};
 use crate::profile::{DescentProfile, Segment};
 use crate::wind::WindForecast;
 use serde::{Deserialize, Serialize};
@@ -105,10 +105,13 @@ pub struct WindowInputs {
 }
 
 impl WindowInputs {
-    /// PROFL set-up for the segment at distance to go `d_m` (spec §8.5).
+    /// PROFL set-up for the segment at distance to go `d_m` (spec §8.5), with the ramp entry
+    /// on the descent ramp chosen by `ramp_entry` (the listing's measured altitude, or the
+    /// profile altitude for `d_m`).
     #[doc(alias = "PROFL")]
     pub fn from_profile(
         profile: &DescentProfile,
+        ramp_entry: RampEntry,
         d_m: f64,
         altitude_m: f64,
         tas_m_s: f64,
@@ -121,7 +124,14 @@ impl WindowInputs {
                 profile.decel_segment_m,
                 profile.selection_altitude_m,
             ),
-            Segment::Descent => (0.0, profile.decel_segment_m, altitude_m),
+            Segment::Descent => (
+                0.0,
+                profile.decel_segment_m,
+                match ramp_entry {
+                    RampEntry::Listing => altitude_m,
+                    RampEntry::Continuous => profile.profile_altitude_m(d_m),
+                },
+            ),
             Segment::Deceleration => (0.0, d_m, profile.waypoint_altitude_m),
         };
         Self {
@@ -374,7 +384,14 @@ mod tests {
         };
         let p = DescentProfile::select(cfg, &cfg.speed_limits(), &wp, ft(h_ft), ft(v_ft_s));
         (
-            WindowInputs::from_profile(&p, d_nmi * M_PER_NMI, ft(h_ft), ft(v_ft_s), 0.0),
+            WindowInputs::from_profile(
+                &p,
+                RampEntry::Listing,
+                d_nmi * M_PER_NMI,
+                ft(h_ft),
+                ft(v_ft_s),
+                0.0,
+            ),
             p,
         )
     }
@@ -502,14 +519,28 @@ mod tests {
         // In the deceleration segment at 480 ft/s with 8 nmi to go: the full change to V_max
         // and back does not fit → reduced peak.
         let (_, p) = setup(&cfg, 10_000.0, 480.0, 40.0);
-        let inp = WindowInputs::from_profile(&p, 8.0 * M_PER_NMI, ft(10_000.0), ft(480.0), 0.0);
+        let inp = WindowInputs::from_profile(
+            &p,
+            RampEntry::Listing,
+            8.0 * M_PER_NMI,
+            ft(10_000.0),
+            ft(480.0),
+            0.0,
+        );
         let e = time_to_go(Bound::Earliest, &inp, &prm, &w, &max_peaks(&cfg, 10_000.0));
         assert_eq!(e.stage, WindowStage::PartialPeak);
         assert!(e.extreme_tas_m_s < max_peaks(&cfg, 10_000.0).current_m_s);
         assert!(e.extreme_tas_m_s > ft(480.0));
         // 1,000 ft to go, slower than V_f: not even the single change to V_f fits → stage 3,
         // out of room → command V_f, flagged.
-        let inp3 = WindowInputs::from_profile(&p, ft(1_000.0), ft(10_000.0), ft(400.0), 0.0);
+        let inp3 = WindowInputs::from_profile(
+            &p,
+            RampEntry::Listing,
+            ft(1_000.0),
+            ft(10_000.0),
+            ft(400.0),
+            0.0,
+        );
         let e3 = time_to_go(Bound::Earliest, &inp3, &prm, &w, &max_peaks(&cfg, 10_000.0));
         assert_eq!(e3.stage, WindowStage::FinalChange);
         assert!(e3.final_flag);
@@ -518,7 +549,14 @@ mod tests {
         assert!((e3.time_to_go_s - t3).abs() < 1e-9);
         // 5 nmi to go at 400 ft/s: the change fits beyond the reaction distance; EPTA speeds up
         // now (X_ext = V_f), LPTA holds speed and speeds up late (X_ext = V).
-        let inp4 = WindowInputs::from_profile(&p, 5.0 * M_PER_NMI, ft(10_000.0), ft(400.0), 0.0);
+        let inp4 = WindowInputs::from_profile(
+            &p,
+            RampEntry::Listing,
+            5.0 * M_PER_NMI,
+            ft(10_000.0),
+            ft(400.0),
+            0.0,
+        );
         let l4 = final_change(Bound::Latest, &inp4, &prm, &w);
         assert_eq!((l4.extreme_tas_m_s, l4.final_flag), (ft(400.0), false));
         let e4 = final_change(Bound::Earliest, &inp4, &prm, &w);

@@ -54,6 +54,50 @@ pub enum DistanceMode {
     AlongRoute,
 }
 
+/// Altitude the EPTA/LPTA plans enter the descent ramp from while on it (SEG2; issue 14).
+///
+/// The listing (PROFL, SEG2 "change initial altitude"; spec nav4d-707 §8.5 per-cycle set-up)
+/// plans the ramp from the *measured* altitude: `H_INIT = h_m`, so MXASP/MNASP count a ramp of
+/// `(h_m − h_wp)·cot γ` while only `D − L_dec` is left. The 32-s flare of eq 4-2 leaves the
+/// aircraft a few hundred feet above the profile at the bottom of the ramp, so the plans count
+/// a phantom distance `(h_m − h_P(D))·cot γ` (about 1 nmi) that vanishes when SEG3 resets
+/// `H_INIT = h_wp`: EPTA, LPTA and the speed command jump there (seed 000 §5.2.2 reports
+/// "three discontinuous jumps" at its decision points).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RampEntry {
+    /// As the listing: the measured altitude on the ramp (the thesis' tables).
+    #[default]
+    Listing,
+    /// The profile altitude for the distance to go, `h_P(D) = h_wp + tan γ·(D − L_dec)`: the
+    /// planned ramp is exactly the distance left on it, so EPTA, LPTA and the command are
+    /// continuous across the switch to the deceleration segment.
+    Continuous,
+}
+
+/// How the speed bug reaches V_f in the final change (issue 14).
+///
+/// The final change is CMSPC's "flag" (spec nav4d-707 §8.5 stage 3, §8.6): not even the single
+/// change to V_f still fits, or it fits only inside the reaction distance. Either way it is
+/// *latched*: once begun, a final change is never undone. The listing re-decides it every
+/// cycle, and a late aircraft whose deceleration then runs ahead of the planned rate makes it
+/// fit again, so the command flip-flopped between V'max and V_f on every cycle (the headwind
+/// example, about 3.6 nmi out: 290 ↔ 248.7 KCAS); the latch is the hysteresis that ends it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FinalChange {
+    /// As the listing: the bug is set to V_f at once when the flag is raised (latched), and
+    /// until then eq 4-8 and its saturation decide each cycle (the thesis' tables).
+    #[default]
+    Step,
+    /// The final change also begins when the window has closed onto the ATA (EPTA and LPTA
+    /// both within [`ControllerConfig::window_closed_s`] of it: every schedule left arrives on
+    /// time, and eq 4-8's weights are ratios of two sub-second numbers); from then the bug
+    /// moves from its last value toward V_f at the planned rate (DECEL or ACCEL), or at the
+    /// rate that still reaches V_f at the fix when that is larger, never back.
+    Ramp,
+}
+
 /// Speed used for the 32-s look-ahead of eq 4-2 (spec §8.4, §8.9).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -102,6 +146,18 @@ pub struct ControllerConfig {
     pub vmax_slope_below_kt_per_ft: Option<f64>,
     /// V_max slope above the breakpoint, kt per ft (decoded −0.002399; §11 item 1).
     pub vmax_slope_above_kt_per_ft: Option<f64>,
+    /// Ramp-entry altitude of the EPTA/LPTA plans on the ramp (`"listing"` or `"continuous"`;
+    /// issue 14).
+    pub ramp_entry: RampEntry,
+    /// How the bug reaches V_f (`"step"` or `"ramp"`; issue 14). Absent: `"step"` with the
+    /// listing ramp entry, `"ramp"` with `ramp_entry = "continuous"`
+    /// ([`ControllerConfig::final_change_mode`]).
+    pub final_change: Option<FinalChange>,
+    /// With `final_change = "ramp"`, the final change begins once EPTA and LPTA are both
+    /// within this of the ATA, s (default 0.25 s: under one navigation cycle, 1/3 s, and far
+    /// above the ~0.02 s at which the stage-2 search's 0.5-ft/s resolution turns T1 and T2
+    /// into noise; the ramp's arrival error is about 0.85 of it in Table 5-3).
+    pub window_closed_s: f64,
     /// Breakpoint speeds in eq 4-6 (`"mimas"` or `"listing-constant"`; §11 item 2).
     pub breakpoint_speeds: BreakpointSpeeds,
     /// Base MIMAS lines under the overrides (not a file field: the closed loop sets it to
@@ -146,6 +202,9 @@ impl Default for ControllerConfig {
             vmax_slope_below_kt_per_ft: None,
             vmax_slope_above_kt_per_ft: None,
             base_limits: None,
+            ramp_entry: RampEntry::Listing,
+            final_change: None,
+            window_closed_s: 0.25,
             breakpoint_speeds: BreakpointSpeeds::Mimas,
             command_exponent: 2.0,
             stage3_extremes: Stage3Extremes::Listing,
@@ -259,6 +318,12 @@ impl ControllerConfig {
             "> 0",
         );
         check(
+            "window_closed_s",
+            self.window_closed_s,
+            self.window_closed_s >= 0.0,
+            ">= 0",
+        );
+        check(
             "search_resolution_ft_s",
             self.search_resolution_ft_s,
             self.search_resolution_ft_s > 0.0,
@@ -319,6 +384,16 @@ impl ControllerConfig {
                 .vmax_slope_above_kt_per_ft
                 .map_or(b.vmax_slope_above_per_s, kt_per_ft_to_per_s),
         }
+    }
+
+    /// The final-change mode in use: `final_change`, else `Step` with the listing ramp entry
+    /// and `Ramp` with the continuous one (so `ramp_entry = "continuous"` alone gives a
+    /// command without jumps).
+    pub fn final_change_mode(&self) -> FinalChange {
+        self.final_change.unwrap_or(match self.ramp_entry {
+            RampEntry::Listing => FinalChange::Step,
+            RampEntry::Continuous => FinalChange::Ramp,
+        })
     }
 
     /// tan γ of the ramp.

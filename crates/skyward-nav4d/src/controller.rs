@@ -11,11 +11,13 @@
 use crate::arrival_window::{
     time_to_go, Bound, DescentAverage, Peaks, WindowInputs, WindowParams, WindowStage,
 };
-use crate::config::{ControllerConfig, ControllerProfile, DistanceMode, LookaheadSpeed};
+use crate::config::{
+    ControllerConfig, ControllerProfile, DistanceMode, FinalChange, LookaheadSpeed,
+};
 use crate::error::NavError;
 use crate::limits::SpeedLimits;
 use crate::profile::{along_route, bearing_rad, straight_line_m, DescentProfile, Route, Segment};
-use crate::speed_command::{cockpit_speed, commanded_tas, CockpitSpeed};
+use crate::speed_command::{cockpit_speed, commanded_tas, final_change_ramp_tas, CockpitSpeed};
 use crate::vertical::descent_command;
 use crate::wind::WindForecast;
 use serde::{Deserialize, Serialize};
@@ -96,7 +98,8 @@ pub struct Guidance {
     pub feasible: bool,
     /// Predicted arrival error when infeasible, s (+ late, − early; 0 when feasible).
     pub predicted_miss_s: f64,
-    /// CMSPC flag: final change under way, command is V_f.
+    /// CMSPC flag: the final change is under way (latched once raised: see
+    /// [`crate::FinalChange`]); the command is V_f, or ramps to it with `final_change = "ramp"`.
     pub final_flag: bool,
 }
 
@@ -111,6 +114,8 @@ pub struct NavState {
     pub last: Option<Guidance>,
     /// Index of the next route point not yet passed (along-route distance).
     pub next_route_point: usize,
+    /// The final change has begun (the latch of [`crate::FinalChange`]: never undone).
+    pub final_change_begun: bool,
 }
 
 /// The 4-D navigation controller (immutable once built).
@@ -247,7 +252,8 @@ impl NavController {
         );
 
         // MXASP / MNASP.
-        let inputs = WindowInputs::from_profile(&profile, d_m, h, v, track_rad);
+        let inputs =
+            WindowInputs::from_profile(&profile, self.config.ramp_entry, d_m, h, v, track_rad);
         let (v25max, v25min) = self.config.breakpoint_speeds_m_s();
         let max_peaks = Peaks {
             current_m_s: self.limits.max_tas_m_s(h),
@@ -276,24 +282,42 @@ impl NavController {
         let epta_s = meas.t_s + early.time_to_go_s;
         let lpta_s = meas.t_s + late.time_to_go_s;
 
-        // CMSPC.
+        // CMSPC, with the final change latched (issue 14: a begun final change is never
+        // undone; the listing re-decided it every cycle and flip-flopped).
         let ata = self.route.waypoint.ata_s;
         let (t1_s, t2_s) = (ata - epta_s, lpta_s - ata);
-        let final_flag = early.final_flag || late.final_flag;
+        let mode = self.config.final_change_mode();
+        let window_closed =
+            t1_s.abs() <= self.config.window_closed_s && t2_s.abs() <= self.config.window_closed_s;
+        let final_flag = state.final_change_begun
+            || early.final_flag
+            || late.final_flag
+            || (mode == FinalChange::Ramp && window_closed);
+        state.final_change_begun = final_flag;
         let cmd = commanded_tas(
             t1_s,
             t2_s,
             late.extreme_tas_m_s,
             early.extreme_tas_m_s,
             profile.fix_tas_m_s,
-            final_flag,
+            final_flag && mode == FinalChange::Step,
             self.config.command_exponent,
         );
-        let (mach, cas, cockpit) =
-            cockpit_speed(cmd.tas_m_s, h, self.config.cockpit_mach_above_m());
+        let tas_m_s = match (mode, state.last) {
+            (FinalChange::Ramp, Some(last)) if final_flag => final_change_ramp_tas(
+                last.commanded_tas_m_s,
+                profile.fix_tas_m_s,
+                self.config.accel_m_s2(),
+                self.config.decel_m_s2(),
+                d_m,
+                meas.t_s - last.computed_at_s,
+            ),
+            _ => cmd.tas_m_s,
+        };
+        let (mach, cas, cockpit) = cockpit_speed(tas_m_s, h, self.config.cockpit_mach_above_m());
         Ok(Guidance {
             computed_at_s: meas.t_s,
-            commanded_tas_m_s: cmd.tas_m_s,
+            commanded_tas_m_s: tas_m_s,
             commanded_cas_m_s: cas,
             commanded_mach: mach,
             cockpit,

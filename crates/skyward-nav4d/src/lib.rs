@@ -18,8 +18,8 @@
 //!      ├─► vertical.rs       ḣ_C, eqs 4-1/4-2, never a climb              PROFL
 //!      ├─► arrival_window.rs EPTA/LPTA, 3 stages, eqs 4-6/4-7             MXASP MNASP MXAVR MNAVR
 //!      │     limits.rs (MIMAS lines), wind.rs (forecast ground speed)
-//!      └─► speed_command.rs  eq 4-8, saturation, Mach/KIAS bug            CMSPC FDESR
-//!  Guidance
+//!      └─► speed_command.rs  eq 4-8, saturation, final change, Mach/KIAS  CMSPC FDESR
+//!  Guidance ─► smoothness.rs  bug step (CAS) between cycles, decision points   (issue 14)
 //! ```
 //!
 //! | Seed | Here |
@@ -55,18 +55,20 @@ pub mod controller;
 pub mod error;
 pub mod limits;
 pub mod profile;
+pub mod smoothness;
 pub mod speed_command;
 pub mod vertical;
 pub mod wind;
 
 pub use arrival_window::{Bound, WindowStage};
 pub use config::{
-    BreakpointSpeeds, ControllerConfig, ControllerProfile, DistanceMode, LookaheadSpeed,
-    Stage3Extremes,
+    BreakpointSpeeds, ControllerConfig, ControllerProfile, DistanceMode, FinalChange,
+    LookaheadSpeed, RampEntry, Stage3Extremes,
 };
 pub use controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};
 pub use error::{ConfigProblem, NavError};
 pub use limits::SpeedLimits;
 pub use profile::{DescentProfile, Route, Segment, TimedWaypoint};
+pub use smoothness::DecisionPoint;
 pub use speed_command::CockpitSpeed;
 pub use wind::{WindForecast, WindLayer, WindProfile};

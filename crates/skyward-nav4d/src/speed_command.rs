@@ -77,6 +77,35 @@ pub fn commanded_tas(
     }
 }
 
+/// One navigation cycle of the ramped final change (`final_change = "ramp"`, issue 14), m/s.
+///
+/// The bug moves from its last value `previous_tas_m_s` toward V_f (`fix_tas_m_s`) by
+/// `a·dt_s`, where `a` is the planned rate of the change (DECEL `decel_m_s2` when slowing,
+/// ACCEL `accel_m_s2` when speeding up; spec §8.5) or, when larger, the constant rate that
+/// still reaches V_f at the fix in the distance to go, `|V² − V_f²| / (2·D)` (TAS kinematics
+/// in still air); it never overshoots V_f. At or past the fix (D ≤ 0) the bug is V_f.
+pub fn final_change_ramp_tas(
+    previous_tas_m_s: f64,
+    fix_tas_m_s: f64,
+    accel_m_s2: f64,
+    decel_m_s2: f64,
+    distance_to_go_m: f64,
+    dt_s: f64,
+) -> f64 {
+    let gap = previous_tas_m_s - fix_tas_m_s;
+    if distance_to_go_m <= 0.0 || gap == 0.0 {
+        return fix_tas_m_s;
+    }
+    let planned = if gap > 0.0 { decel_m_s2 } else { accel_m_s2 };
+    let needed = (previous_tas_m_s.powi(2) - fix_tas_m_s.powi(2)).abs() / (2.0 * distance_to_go_m);
+    let step = planned.max(needed) * dt_s.max(0.0);
+    if gap.abs() <= step {
+        fix_tas_m_s
+    } else {
+        previous_tas_m_s - gap.signum() * step
+    }
+}
+
 /// Cockpit values for a TAS command at `altitude_m`: (Mach, CAS m/s, bug quantity).
 #[doc(alias = "FDESR")]
 pub fn cockpit_speed(tas_m_s: f64, altitude_m: f64, mach_above_m: f64) -> (f64, f64, CockpitSpeed) {
@@ -137,6 +166,25 @@ mod tests {
             commanded_tas(50.0, 50.0, VMIN, VMAX, VF, true, 2.0).tas_m_s,
             VF
         );
+    }
+
+    /// Hand values: 1.75 ft/s² = 0.5334 m/s² for 1/3 s is 0.1778 m/s a cycle; 20 nmi out the
+    /// needed rate (150² − 144²)/(2·37,040) = 0.0238 m/s² is below it; 100 m out it is
+    /// 8.82 m/s², 2.94 m/s a cycle; it never overshoots V_f.
+    #[test]
+    fn final_change_ramp_moves_at_the_planned_or_the_needed_rate() {
+        let (a, dt) = (0.5334, 1.0 / 3.0);
+        let v = final_change_ramp_tas(VMIN, VF, a, a, 37_040.0, dt);
+        assert!((VMIN - v - a * dt).abs() < 1e-12, "{v}");
+        let v = final_change_ramp_tas(VMIN, VF, a, a, 100.0, dt);
+        let needed = (VMIN * VMIN - VF * VF) / 200.0;
+        assert!((VMIN - v - needed * dt).abs() < 1e-12, "{v}");
+        // Speeding up uses ACCEL; the last step lands on V_f; past the fix the bug is V_f.
+        let v = final_change_ramp_tas(VF - 0.1, VF, 2.0 * a, a, 37_040.0, dt);
+        assert_eq!(v, VF);
+        let v = final_change_ramp_tas(140.0, VF, 2.0 * a, a, 37_040.0, dt);
+        assert!((v - 140.0 - 2.0 * a * dt).abs() < 1e-12);
+        assert_eq!(final_change_ramp_tas(VMIN, VF, a, a, 0.0, dt), VF);
     }
 
     #[test]

@@ -242,3 +242,102 @@ fn zero_length_deceleration_segment() {
 // ---------------------------------------------------------------------------------------------
 // Closed loop (6-DOF 707 + autopilot flying the bugs): issue 4 acceptance, spec §10.9 item 8.
 // ---------------------------------------------------------------------------------------------
+
+/// A controller for 250 KIAS / 10,000 ft selected at 25,000 ft, 95 nmi out, with `config`:
+/// the state after that first (selection) cycle.
+fn selected(config: ControllerConfig, ata_s: f64) -> (NavController, NavState) {
+    let nav =
+        NavController::new(config, Route::direct(waypoint(ata_s)), WindForecast::None).unwrap();
+    let mut state = NavState::default();
+    let m0 = meas(0.0, nmi_to_m(95.0), ft_to_m(25_000.0), ft_to_m(835.0));
+    nav.cycle(&mut state, &m0).unwrap();
+    (nav, state)
+}
+
+/// Issue 14 item 1: the listing re-decides CMSPC's final-change flag every cycle, so a late
+/// aircraft decelerating faster than the planned 1.75 ft/s² makes the change fit again and
+/// the bug flip-flops between V'max and V_f. Found here by scanning: cycle A (543 ft/s,
+/// 10,000 ft, in the deceleration segment) raises the flag; cycle B, 30 m on and slower, would
+/// not raise it on its own. After A the flag is latched: B commands V_f.
+#[test]
+fn regress_issue_14_final_change_is_latched() {
+    let (nav, selected_state) = selected(ControllerConfig::default(), 700.0);
+    let h = ft_to_m(10_000.0);
+    let fresh = |d_m: f64, v_m_s: f64| {
+        let mut s = selected_state;
+        nav.cycle(&mut s, &meas(900.0, d_m, h, v_m_s)).unwrap()
+    };
+    let v_a = ft_to_m(543.0);
+    let d_a = (0..2000)
+        .map(|k| nmi_to_m(4.0) - 20.0 * k as f64)
+        .find(|&d| fresh(d, v_a).final_flag)
+        .expect("the flag rises on the way in");
+    let d_b = d_a - 30.0;
+    let v_b = (1..400)
+        .map(|k| v_a - 0.05 * k as f64)
+        .find(|&v| !fresh(d_b, v).final_flag)
+        .expect("a slower aircraft fits the change again");
+    let listing_b = fresh(d_b, v_b);
+    let mut s = selected_state;
+    let a = nav.cycle(&mut s, &meas(900.0, d_a, h, v_a)).unwrap();
+    let b = nav.cycle(&mut s, &meas(900.33, d_b, h, v_b)).unwrap();
+    let vf = kt_to_m_s(280.4);
+    println!(
+        "A {:.0} m, {:.2} m/s: flag {}, command {:.1} m/s; B {:.0} m, {:.2} m/s alone: flag {}, command {:.1} m/s; after A: flag {}, command {:.1} m/s",
+        d_a, v_a, a.final_flag, a.commanded_tas_m_s, d_b, v_b, listing_b.final_flag,
+        listing_b.commanded_tas_m_s, b.final_flag, b.commanded_tas_m_s
+    );
+    assert!(a.final_flag && b.final_flag && s.final_change_begun);
+    assert!((a.commanded_tas_m_s - vf).abs() < 0.1 && b.commanded_tas_m_s == a.commanded_tas_m_s);
+    // Without the latch B's command is V'max, more than 10 kt away from V_f.
+    assert!(listing_b.commanded_tas_m_s - b.commanded_tas_m_s > kt_to_m_s(10.0));
+}
+
+/// Issue 14 item 2: at the switch to the deceleration segment the listing's plans lose the
+/// phantom ramp `(h − h_wp)·cot γ` of an aircraft 300 ft above the waypoint altitude (the
+/// flare): 300 × 19.078 ft = 1,744 m, worth up to 1,744 m / V_f of EPTA and at least 70 % of
+/// 1,744 m / V_max(h_wp) (the plan's first speed change spills onto the phantom ramp and
+/// shortens its share). With `ramp_entry = "continuous"` 100 m either side of the switch differ only by the
+/// 200 m flown: at EPTA's speeds (V_f … V_max(h_wp)) and at LPTA's (V_min(h_wp) … V_f).
+#[test]
+fn continuous_ramp_entry_has_no_phantom_ramp() {
+    let h = ft_to_m(10_300.0);
+    let v = ft_to_m(480.0);
+    let jump = |ramp_entry: RampEntry| {
+        let config = ControllerConfig {
+            ramp_entry,
+            ..ControllerConfig::default()
+        };
+        let (nav, state) = selected(config, 1080.0);
+        let at = |d_m: f64| {
+            let mut s = state;
+            nav.cycle(&mut s, &meas(800.0, d_m, h, v)).unwrap()
+        };
+        let l_dec = ft_to_m(91_940.0);
+        let (before, after) = (at(l_dec + 100.0), at(l_dec - 100.0));
+        assert_eq!(
+            (before.segment, after.segment),
+            (Segment::Descent, Segment::Deceleration)
+        );
+        (before.epta_s - after.epta_s, before.lpta_s - after.lpta_s)
+    };
+    let (listing_epta, listing_lpta) = jump(RampEntry::Listing);
+    let (cont_epta, cont_lpta) = jump(RampEntry::Continuous);
+    let phantom_m = 300.0 * 19.078 * M_PER_FT;
+    let limits = ControllerConfig::default().speed_limits();
+    let h_wp = ft_to_m(10_000.0);
+    let (vmax_wp, vmin_wp) = (limits.max_tas_m_s(h_wp), limits.min_tas_m_s(h_wp));
+    let vf = kt_to_m_s(280.4);
+    println!(
+        "EPTA jump listing {listing_epta:.2} s, continuous {cont_epta:.2} s; LPTA {listing_lpta:.2} s / {cont_lpta:.2} s; phantom {phantom_m:.0} m"
+    );
+    let within = |x: f64, lo: f64, hi: f64| lo - 0.01 < x && x < hi + 0.01;
+    assert!(within(cont_epta, 200.0 / vmax_wp, 200.0 / vf), "{cont_epta}");
+    assert!(within(cont_lpta, 200.0 / vf, 200.0 / vmin_wp), "{cont_lpta}");
+    let phantom_s = listing_epta - cont_epta;
+    assert!(
+        0.7 * phantom_m / vmax_wp < phantom_s && phantom_s < phantom_m / vf,
+        "{phantom_s}"
+    );
+    assert!(listing_lpta - cont_lpta > phantom_m / vf);
+}
