@@ -1274,6 +1274,95 @@ mod nav {
     }
 }
 
+/// Issue 14: the speed bug as a reported figure; `[controller] ramp_entry` from the file.
+mod issue_14 {
+    use super::*;
+
+    fn tmp(name: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("skyward-issue14-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d.join(name)
+    }
+
+    fn headwind_with(controller: &str) -> String {
+        let text = std::fs::read_to_string("../../examples/nav/headwind.toml").unwrap()
+            + "\n[controller]\n"
+            + controller
+            + "\n";
+        let path = tmp(&format!("headwind-{}.toml", controller.len()));
+        std::fs::write(&path, text).unwrap();
+        path.to_string_lossy().into_owned()
+    }
+
+    /// `nav run --json`: the largest cycle-to-cycle step of the bug, when, where and at which
+    /// decision point. Headwind example, listing ramp entry: the 51.7-kt drop at the switch to
+    /// the deceleration segment, 15.13 nmi out; outside the decision points 1.4 kt (the
+    /// latched final change: no flip-flop). With `ramp_entry = "continuous"` the largest step
+    /// of the whole flight is under 1 kt (0.33).
+    #[test]
+    fn nav_run_reports_the_largest_bug_step() {
+        let v = json(&["nav", "run", "../../examples/nav/headwind.toml", "--json"]);
+        let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k}: {v}"));
+        assert!((f("max_command_step_kt") - 51.7).abs() < 0.1, "{v}");
+        assert!(
+            (f("max_command_step_distance_to_go_nmi") - 15.13).abs() < 0.02,
+            "{v}"
+        );
+        assert!((f("max_command_step_time_s") - 883.3).abs() < 0.5, "{v}");
+        assert_eq!(v["max_command_step_decision"], "deceleration-segment");
+        assert!(f("max_command_step_outside_decisions_kt") < 10.0, "{v}");
+        let v = json(&[
+            "nav",
+            "run",
+            &headwind_with("ramp_entry = \"continuous\""),
+            "--json",
+        ]);
+        assert!(v["max_command_step_kt"].as_f64().unwrap() < 1.0, "{v}");
+        assert!(v["max_command_step_decision"].is_null(), "{v}");
+        // The text summary says it too.
+        let (stdout, _) = run(&["nav", "run", "../../examples/nav/headwind.toml"], 0);
+        assert!(
+            stdout.contains("largest change between navigation cycles 51.7 kt CAS")
+                && stdout.contains("(decision point: deceleration-segment)"),
+            "{stdout}"
+        );
+    }
+
+    /// A ramp entry that is neither listing nor continuous is bad input at its line.
+    #[test]
+    fn unknown_ramp_entry_is_refused_at_its_line() {
+        let path = headwind_with("ramp_entry = \"smooth\"");
+        let (_, stderr) = run(&["nav", "run", &path, "--json"], 2);
+        assert!(stderr.contains("ramp_entry"), "{stderr}");
+        assert!(stderr.contains(&format!("{path}:")), "{stderr}");
+    }
+
+    /// `nav batch --json`: mean and worst over the runs of each run's largest bug step; the
+    /// listing profile's jump at the deceleration segment (30–70 kt) is in every run.
+    #[test]
+    fn nav_batch_reports_mean_and_worst_bug_step() {
+        let scenario = example_path("examples/nav/monte-carlo.toml");
+        let v = json(&[
+            "nav", "batch", &scenario, "--runs", "4", "--seed", "1", "--json", "--quiet",
+        ]);
+        let mean = v["mean_max_command_step_kt"].as_f64().unwrap();
+        let worst = v["worst_max_command_step_kt"].as_f64().unwrap();
+        assert!(25.0 < mean && mean <= worst && worst < 80.0, "{v}");
+    }
+
+    /// The demo's speed chart marks the controller's decision points (test 1A: top of
+    /// descent, deceleration segment, final change).
+    #[test]
+    fn demo_speed_chart_marks_decision_points() {
+        let out = tmp("demo");
+        run(&["demo", "--out", out.to_str().unwrap()], 0);
+        let svg = std::fs::read_to_string(out.join("speed.svg")).unwrap();
+        assert!(svg.contains("decision points"), "no legend entry");
+        let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+        assert!(html.contains("decision points"), "not explained");
+    }
+}
+
 /// Issue 9 items 3–7: runs stream their rows and survive an interrupt; output is bounded; a
 /// late arrival completes; Monte Carlo reports its failures; no false alarm on time.
 mod issue_9 {

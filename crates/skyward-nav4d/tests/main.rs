@@ -332,8 +332,14 @@ fn continuous_ramp_entry_has_no_phantom_ramp() {
         "EPTA jump listing {listing_epta:.2} s, continuous {cont_epta:.2} s; LPTA {listing_lpta:.2} s / {cont_lpta:.2} s; phantom {phantom_m:.0} m"
     );
     let within = |x: f64, lo: f64, hi: f64| lo - 0.01 < x && x < hi + 0.01;
-    assert!(within(cont_epta, 200.0 / vmax_wp, 200.0 / vf), "{cont_epta}");
-    assert!(within(cont_lpta, 200.0 / vf, 200.0 / vmin_wp), "{cont_lpta}");
+    assert!(
+        within(cont_epta, 200.0 / vmax_wp, 200.0 / vf),
+        "{cont_epta}"
+    );
+    assert!(
+        within(cont_lpta, 200.0 / vf, 200.0 / vmin_wp),
+        "{cont_lpta}"
+    );
     let phantom_s = listing_epta - cont_epta;
     assert!(
         0.7 * phantom_m / vmax_wp < phantom_s && phantom_s < phantom_m / vf,

@@ -997,3 +997,245 @@ mod seed000_runs {
 }
 
 mod fuzz;
+
+/// Issue 14: the speed bug a pilot or an autothrottle can fly. Steps are CAS, measured at every
+/// navigation cycle (3 Hz) by the runner (`ClosedLoopRun::smoothness`).
+mod command_smoothness {
+    use skyward_core::units::{m_s_to_kt, m_to_nmi};
+    use skyward_nav4d::{DecisionPoint, FinalChange, RampEntry};
+    use skyward_studies::seed000::closed_loop::table::table_5_3_setup;
+    use skyward_studies::seed000::closed_loop::*;
+    use skyward_studies::seed000::table_5_3::table_5_3;
+    use std::path::Path;
+
+    const BUNDLED: [&str; 4] = [
+        "headwind.toml",
+        "monte-carlo.toml",
+        "test-1a.toml",
+        "wind-layers.toml",
+    ];
+
+    fn bundled(name: &str) -> (NavScenario, ClosedLoopSetup) {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/nav")
+            .join(name);
+        let sc = NavScenario::load(&path).unwrap();
+        let setup = sc.setup(path.parent().unwrap()).unwrap();
+        (sc, setup)
+    }
+
+    /// Every Table 5-3 test's setup (default options: the thesis' profiles).
+    fn table_setups() -> Vec<(String, ClosedLoopSetup)> {
+        table_5_3()
+            .unwrap()
+            .iter()
+            .map(|row| {
+                let setup = table_5_3_setup(row, &Table53Options::default()).unwrap();
+                (row.test.clone(), setup)
+            })
+            .collect()
+    }
+
+    fn fly(setup: &ClosedLoopSetup) -> ClosedLoopRun {
+        let run = run_closed_loop(setup, ()).unwrap();
+        run.outcome.as_ref().unwrap();
+        run
+    }
+
+    fn kt(step: Option<CommandStep>) -> f64 {
+        step.map_or(0.0, |s| m_s_to_kt(s.step_m_s))
+    }
+
+    fn describe(name: &str, run: &ClosedLoopRun) -> String {
+        let at = |s: Option<CommandStep>| {
+            s.map_or("-".into(), |s| {
+                format!(
+                    "{:.1} s, {:.2} nmi, {:?}",
+                    s.t_s,
+                    m_to_nmi(s.distance_to_go_m),
+                    s.decision
+                )
+            })
+        };
+        let sm = &run.smoothness;
+        format!(
+            "{name:<18} largest {:6.2} kt ({}) | outside decisions {:5.2} kt ({}) | arrival {:+.3} s",
+            kt(sm.max),
+            at(sm.max),
+            kt(sm.max_outside_decisions),
+            at(sm.max_outside_decisions),
+            run.arrival_error_s().unwrap_or(f64::NAN)
+        )
+    }
+
+    /// Item 1, the issue's case: the headwind example (ATA lost about 3.6 nmi out) with the
+    /// default controller. The listing flip-flopped 290 ↔ 248.7 KCAS on every cycle to the fix
+    /// (54 raises and drops of the final-change flag); latched, the final change begins once
+    /// and every sample after it commands V_f (280.4 KTAS), and no step outside the decision
+    /// points exceeds 10 kt (1.4 kt).
+    #[test]
+    fn regress_issue_14_headwind_lost_time_commands_one_schedule() {
+        let (_, mut setup) = bundled("headwind.toml");
+        setup.output_interval_s = 1.0 / 3.0;
+        let mut history = Vec::new();
+        let run = run_closed_loop(&setup, &mut history).unwrap();
+        run.outcome.as_ref().unwrap();
+        println!("{}", describe("headwind", &run));
+        let finals: Vec<&DecisionEvent> = run
+            .smoothness
+            .decisions
+            .iter()
+            .filter(|d| d.decision == DecisionPoint::FinalChange)
+            .collect();
+        assert_eq!(finals.len(), 1, "{:?}", run.smoothness.decisions);
+        let begun = finals[0];
+        println!(
+            "final change begun at {:.1} s, {:.2} nmi, step {:.1} kt",
+            begun.t_s,
+            m_to_nmi(begun.distance_to_go_m),
+            m_s_to_kt(begun.step_m_s)
+        );
+        assert!((3.0..4.0).contains(&m_to_nmi(begun.distance_to_go_m)));
+        let after: Vec<f64> = history
+            .iter()
+            .filter(|h| h.t_s > begun.t_s + 0.5)
+            .map(|h| m_s_to_kt(h.commanded_tas_m_s))
+            .collect();
+        assert!(after.len() > 100);
+        assert!(after.iter().all(|&v| (v - 280.4).abs() < 0.05), "{after:?}");
+        assert!(kt(run.smoothness.max_outside_decisions) < 10.0);
+    }
+
+    /// Item 1 across every bundled example, every Table 5-3 test and a 50-run Monte Carlo
+    /// batch, with `final_change = "ramp"` (the listing ramp entry kept): outside the decision
+    /// points the bug never changes by more than 10 kt from one cycle to the next. The batch
+    /// is the bundled monte-carlo.toml's wind error, pilot delay and weight; it and the
+    /// example are flown without their sensor noise, which moves the bug by itself and is not
+    /// a flip-flop of the logic (VALIDATION.md, issue 14).
+    #[test]
+    fn issue_14_bug_steps_outside_decision_points_at_most_10_kt() {
+        let ramp = |mut s: ClosedLoopSetup| {
+            s.controller.final_change = Some(FinalChange::Ramp);
+            s
+        };
+        let mut worst = Vec::new();
+        let mut check = |name: String, run: &ClosedLoopRun| {
+            println!("{}", describe(&name, run));
+            worst.push((kt(run.smoothness.max_outside_decisions), name));
+        };
+        for name in BUNDLED {
+            let (_, mut setup) = bundled(name);
+            if setup.errors != MeasurementErrors::default() {
+                // monte-carlo.toml's 20-ft altitude noise alone moves the listing ramp entry
+                // (H_INIT = measured altitude) by 20 × 19.078 ft: a 10.3-kt step 18 nmi out.
+                println!(
+                    "{}",
+                    describe(&format!("{name} (noise)"), &fly(&ramp(setup.clone())))
+                );
+                setup.errors = MeasurementErrors::default();
+            }
+            check(name.to_string(), &fly(&ramp(setup)));
+        }
+        for (test, setup) in table_setups() {
+            check(format!("Table 5-3 {test}"), &fly(&ramp(setup)));
+        }
+        let (sc, mut base) = bundled("monte-carlo.toml");
+        base.errors = MeasurementErrors::default();
+        let random = RandomSection {
+            airspeed_noise_kt: None,
+            position_noise_ft: None,
+            ..sc.random.clone()
+        };
+        let base = ramp(base);
+        for i in 0..50 {
+            let mut rng = skyward_batch::rng_for_run(2024, i);
+            let (setup, _) = sample_setup(&base, &random, &mut rng).unwrap();
+            check(format!("batch run {i}"), &fly(&setup));
+        }
+        worst.sort_by(|a, b| b.0.total_cmp(&a.0));
+        println!("largest outside the decision points: {:?}", &worst[..3]);
+        assert_eq!(worst.len(), 4 + 15 + 50);
+        assert!(worst[0].0 <= 10.0, "{:?}", worst[0]);
+    }
+
+    /// Item 2, documented: the jump of the bug at the switch to the deceleration segment with
+    /// the listing ramp entry, per Table 5-3 test (VALIDATION.md, issue 14), kt CAS, ±0.1 kt.
+    /// It is each run's largest step.
+    #[test]
+    fn issue_14_listing_deceleration_segment_jump_per_table_5_3_test() {
+        let published = [
+            ("1A", 46.8),
+            ("1B", 45.0),
+            ("1C", 67.7),
+            ("1D", 35.3),
+            ("2A", 56.0),
+            ("2B", 56.5),
+            ("2C", 29.7),
+            ("2D", 32.9),
+            ("2E", 53.9),
+            ("3A", 49.6),
+            ("3B", 44.9),
+            ("3C", 43.8),
+            ("4A", 41.8),
+            ("4B", 62.7),
+            ("4C", 64.4),
+        ];
+        let mut failures = Vec::new();
+        for ((test, setup), (name, documented_kt)) in table_setups().into_iter().zip(published) {
+            assert_eq!(test, name);
+            let run = fly(&setup);
+            let jump = run
+                .smoothness
+                .decisions
+                .iter()
+                .find(|d| d.decision == DecisionPoint::DecelerationSegment)
+                .expect("the deceleration segment is entered");
+            let jump_kt = m_s_to_kt(jump.step_m_s);
+            println!(
+                "{test}: {jump_kt:.2} kt at {:.1} s ({:.2} nmi); documented {documented_kt} kt",
+                jump.t_s,
+                m_to_nmi(jump.distance_to_go_m)
+            );
+            if (jump_kt - documented_kt).abs() > 0.1 || kt(run.smoothness.max) != jump_kt {
+                failures.push(format!("{test}: {jump_kt:.2} kt"));
+            }
+        }
+        assert!(failures.is_empty(), "{failures:?}");
+    }
+
+    /// Item 2: with `ramp_entry = "continuous"` (and with it `final_change = "ramp"`) every
+    /// Table 5-3 test still arrives within 1 s of its ATA and 2 kt of 250 KIAS, and the bug's
+    /// largest cycle-to-cycle change over the whole flight is at most 10 kt.
+    #[test]
+    fn issue_14_continuous_table_5_3_on_time_and_smooth() {
+        let mut failures = Vec::new();
+        for (test, mut setup) in table_setups() {
+            setup.controller.ramp_entry = RampEntry::Continuous;
+            assert_eq!(setup.controller.final_change_mode(), FinalChange::Ramp);
+            let run = fly(&setup);
+            let a = run.arrival.unwrap();
+            let ias_kt = m_s_to_kt(a.airspeed_error_m_s);
+            println!("{} | IAS {ias_kt:+.2} kt", describe(&test, &run));
+            if a.arrival_error_s.abs() > 1.0 || ias_kt.abs() > 2.0 || kt(run.smoothness.max) > 10.0
+            {
+                failures.push(test);
+            }
+        }
+        assert!(failures.is_empty(), "{failures:?}");
+    }
+
+    /// `nav batch` figures: mean and worst of the runs' largest steps, over the completed runs.
+    #[test]
+    fn monte_carlo_reports_mean_and_worst_bug_step() {
+        let (sc, setup) = bundled("monte-carlo.toml");
+        let s = run_monte_carlo(&setup, &sc.random, 6, 3, BatchHooks::default()).unwrap();
+        let steps: Vec<f64> = s.max_command_steps_m_s.iter().flatten().copied().collect();
+        assert_eq!(steps.len(), s.completed_runs);
+        let mean = steps.iter().sum::<f64>() / steps.len() as f64;
+        let worst = steps.iter().copied().fold(0.0, f64::max);
+        assert_eq!(s.worst_max_command_step_m_s, Some(worst));
+        assert!((s.mean_max_command_step_m_s.unwrap() - mean).abs() < 1e-12);
+        // Every run of the listing profile jumps at the deceleration segment (30–70 kt).
+        assert!(steps.iter().all(|&v| (25.0..80.0).contains(&m_s_to_kt(v))));
+    }
+}

@@ -143,7 +143,7 @@ fn nav_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError> {
     if let Err(e) = std::mem::replace(&mut run.outcome, Ok(RunEnd::Completed)) {
         return Err(CliError::run_failed_keeping(e, run.samples, "history rows"));
     }
-    write_plots(dir, &history, run.arrival, ata_s)
+    write_plots(dir, &history, &run, ata_s)
 }
 
 /// Sections 1 and 2: atmosphere and airspeeds.

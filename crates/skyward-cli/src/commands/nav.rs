@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use skyward_batch::{BatchError, FailureGroup, Summary};
-use skyward_core::units::m_to_nmi;
+use skyward_core::units::{m_s_to_kt, m_to_nmi};
 use skyward_studies::seed000::closed_loop::feasibility::is_lost;
 use skyward_studies::seed000::closed_loop::{
     replay_run, run_monte_carlo, table_5_3_closed_loop, BatchHooks, ClosedLoopError,
@@ -133,6 +133,20 @@ fn print_run_summary(out: &mut Stdout, v: &NavRunReport) -> Result<(), CliError>
             fixed(v.cross_track_ft.unwrap_or(nan), 0),
         ))?,
     }
+    if let (Some(t_s), Some(d_nmi)) = (
+        v.max_command_step_time_s,
+        v.max_command_step_distance_to_go_nmi,
+    ) {
+        out.line(&format!(
+            "speed bug: largest change between navigation cycles {} kt CAS at t = {} s, {} nmi to go{}; {} kt outside the decision points",
+            fixed(v.max_command_step_kt, 1),
+            fixed(t_s, 1),
+            fixed(d_nmi, 2),
+            v.max_command_step_decision
+                .map_or(String::new(), |d| format!(" (decision point: {d})")),
+            fixed(v.max_command_step_outside_decisions_kt, 1),
+        ))?;
+    }
     Ok(())
 }
 
@@ -173,7 +187,7 @@ fn run_cmd(a: &RunArgs) -> Result<(), CliError> {
     let interrupted = stream.interrupted();
     let (rows, history) = stream.finish()?;
     if let Some(dir) = &a.svg {
-        write_plots(dir, &history, run.arrival, ata_s)?;
+        write_plots(dir, &history, &run, ata_s)?;
     }
     let report = NavRunReport::new(&run, ata_s);
     if a.json {
@@ -342,6 +356,11 @@ struct BatchReport {
     sd_error_s: Option<f64>,
     worst_error_s: Option<f64>,
     within_10s_fraction: Option<f64>,
+    /// Mean over the completed runs of each run's largest cycle-to-cycle change of the speed
+    /// bug, kt CAS (`nav run`'s `max_command_step_kt`).
+    mean_max_command_step_kt: Option<f64>,
+    /// The largest of those, kt CAS.
+    worst_max_command_step_kt: Option<f64>,
 }
 
 /// `nav batch --replay INDEX --json`: one run of a batch, alone.
@@ -395,6 +414,8 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
         sd_error_s: s.sd_error_s,
         worst_error_s: s.worst_error_s,
         within_10s_fraction: s.within_10s_fraction,
+        mean_max_command_step_kt: s.mean_max_command_step_m_s.map(m_s_to_kt),
+        worst_max_command_step_kt: s.worst_max_command_step_m_s.map(m_s_to_kt),
     };
     if a.json {
         print_json(&report)?;
@@ -424,6 +445,14 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
                 100.0 * within
             ))?,
             _ => out.line("arrival error: no run completed")?,
+        }
+        if let (Some(mean), Some(worst)) = (
+            report.mean_max_command_step_kt,
+            report.worst_max_command_step_kt,
+        ) {
+            out.line(&format!(
+                "largest speed-bug step per run (kt CAS, one navigation cycle to the next): mean {mean:.1} kt, worst {worst:.1} kt"
+            ))?;
         }
         for g in &report.failures {
             let list: Vec<String> = g.runs.iter().map(usize::to_string).collect();

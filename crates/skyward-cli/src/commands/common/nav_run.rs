@@ -5,10 +5,10 @@ use std::path::Path;
 
 use serde::Serialize;
 use skyward_core::units::{m_s_to_ft_min, m_s_to_kt, m_to_ft, m_to_nmi, nmi_to_m, rad_to_deg};
-use skyward_nav4d::{CockpitSpeed, Segment, WindowStage};
+use skyward_nav4d::{CockpitSpeed, DecisionPoint, Segment, WindowStage};
 use skyward_studies::seed000::closed_loop::feasibility::is_lost;
 use skyward_studies::seed000::closed_loop::{
-    run_closed_loop, Arrival, ClosedLoopRun, HistorySample, NavScenario,
+    run_closed_loop, ClosedLoopRun, HistorySample, NavScenario,
 };
 use skyward_studies::sink::{RunEnd, Sink};
 
@@ -67,6 +67,19 @@ pub struct NavRunReport {
     pub arrival_on_time: Option<bool>,
     /// Predicted miss at the last recorded cycle, s.
     pub last_predicted_miss_s: Option<f64>,
+    /// Largest change of the speed bug from one navigation cycle to the next over the run,
+    /// kt CAS (a Mach bug converted at the current altitude with eq 3-7); 0 before a second
+    /// cycle (issue 14).
+    pub max_command_step_kt: f64,
+    /// Time of the cycle that made it, s.
+    pub max_command_step_time_s: Option<f64>,
+    /// True along-course distance to go then, nmi.
+    pub max_command_step_distance_to_go_nmi: Option<f64>,
+    /// The controller's decision point at that cycle (`top-of-descent`,
+    /// `deceleration-segment`, `final-change`), or none.
+    pub max_command_step_decision: Option<&'static str>,
+    /// Largest step at a cycle that crossed no decision point, kt CAS.
+    pub max_command_step_outside_decisions_kt: f64,
 }
 
 impl NavRunReport {
@@ -75,6 +88,7 @@ impl NavRunReport {
         let a = run.arrival;
         // A predicted miss within the tolerance is on time (issue 9 item 7).
         let lost = run.feasibility.became_lost();
+        let step = run.smoothness.max;
         NavRunReport {
             epta_s: run.start.epta_s,
             lpta_s: run.start.lpta_s,
@@ -97,6 +111,13 @@ impl NavRunReport {
             became_infeasible_miss_s: lost.map(|h| h.predicted_miss_s),
             last_predicted_miss_s: run.feasibility.last_predicted_miss_s(),
             arrival_on_time: a.map(|a| !is_lost(a.arrival_error_s)),
+            max_command_step_kt: m_s_to_kt(run.smoothness.max_step_m_s()),
+            max_command_step_time_s: step.map(|s| s.t_s),
+            max_command_step_distance_to_go_nmi: step.map(|s| m_to_nmi(s.distance_to_go_m)),
+            max_command_step_decision: step.and_then(|s| s.decision).map(DecisionPoint::name),
+            max_command_step_outside_decisions_kt: m_s_to_kt(
+                run.smoothness.max_step_outside_decisions_m_s(),
+            ),
         }
     }
 }
@@ -171,13 +192,15 @@ pub fn history_stream(
 }
 
 /// The three plots of a run, written into `dir` (which must exist: see
-/// [`super::paths::prepare_output_dir`]); returns their figures for an index page.
+/// [`super::paths::prepare_output_dir`]); returns their figures for an index page. The speed
+/// chart marks the controller's decision points (`run.smoothness.decisions`).
 pub fn write_plots(
     dir: &Path,
     h: &[HistorySample],
-    arrival: Option<Arrival>,
+    run: &ClosedLoopRun,
     ata_s: f64,
 ) -> Result<Vec<Figure>, CliError> {
+    let arrival = run.arrival;
     let d = |s: &HistorySample| m_to_nmi(s.distance_to_go_m);
     let mut arrival_pts = Vec::new();
     if let Some(a) = arrival {
@@ -250,11 +273,20 @@ pub fn write_plots(
                 .map(|s| (s.t_s / 60.0, m_s_to_kt(s.cas_m_s)))
                 .collect(),
             SeriesStyle::Solid { color: 4 },
+        )
+        .with_series(
+            "decision points (top of descent, deceleration segment, final change)",
+            run.smoothness
+                .decisions
+                .iter()
+                .map(|d| (d.t_s / 60.0, m_s_to_kt(d.commanded_tas_m_s)))
+                .collect(),
+            SeriesStyle::Points { color: 3 },
         );
     let files = [
         ("window.svg", &window, "The arrival window. At every navigation cycle the controller computes the earliest (EPTA) and latest (LPTA) times it could still reach the waypoint at, flying the fastest and slowest allowed speed schedules; the assigned time (ATA, dashed) must stay between them. As the distance shrinks the window closes onto the ATA, and the dot marks the actual arrival."),
         ("vertical.svg", &vertical, "The vertical profile. The dashed line is the planned descent: cruise, the 3° linear descent that ends at the waypoint altitude one deceleration segment early, then level flight while slowing to 250 KIAS. The solid line is the altitude the 6-DOF 707 flew on the descent-rate bug."),
-        ("speed.svg", &speed, "Speed against command. The dashed line is the commanded true airspeed (the speed bug is shown to the pilot as Mach above 25,000 ft and as CAS below); the solid lines are the flown TAS and CAS. The command rises or falls as the controller trades the remaining time against the remaining distance."),
+        ("speed.svg", &speed, "Speed against command. The dashed line is the commanded true airspeed (the speed bug is shown to the pilot as Mach above 25,000 ft and as CAS below); the solid lines are the flown TAS and CAS. The command rises or falls as the controller trades the remaining time against the remaining distance. The dots mark the controller's decision points, where its logic switches on purpose: the top of descent, the entry into the level deceleration segment (where the thesis' listing makes the command jump: its plans lose a phantom stretch of descent ramp; `[controller] ramp_entry = \"continuous\"` removes the jump) and the start of the final change to 250 KIAS."),
     ];
     let mut figures = Vec::new();
     for (file, chart, explanation) in files {

@@ -65,6 +65,13 @@ pub struct MonteCarloSummary {
     pub within_10s_fraction: Option<f64>,
     /// Arrival error of every run in index order, s (`None` = failed or skipped run).
     pub errors_s: Vec<Option<f64>>,
+    /// Mean over the completed runs of each run's largest cycle-to-cycle change of the speed
+    /// bug, m/s CAS ([`ClosedLoopRun::smoothness`], issue 14); `None` if none completed.
+    pub mean_max_command_step_m_s: Option<f64>,
+    /// The largest of those, m/s CAS.
+    pub worst_max_command_step_m_s: Option<f64>,
+    /// Each run's largest bug step in index order, m/s CAS (`None` = failed or skipped run).
+    pub max_command_steps_m_s: Vec<Option<f64>>,
     /// The failures, grouped by reason, each with its run indices (replay one with
     /// [`replay_run`]).
     pub failures: Vec<FailureGroup>,
@@ -251,11 +258,18 @@ fn one_run(
     index: usize,
     rng: &mut ChaCha8Rng,
     stop: Option<&(dyn Fn() -> bool + Sync)>,
-) -> Option<Run<DrawnInputs, f64>> {
+) -> Option<Run<DrawnInputs, RunFigures>> {
     if stop.is_some_and(|stop| stop()) {
         return None;
     }
     Some(one_started_run(base, random, index, rng))
+}
+
+/// What a batch keeps of one completed run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct RunFigures {
+    arrival_error_s: f64,
+    max_command_step_m_s: f64,
 }
 
 fn one_started_run(
@@ -263,7 +277,7 @@ fn one_started_run(
     random: &RandomSection,
     index: usize,
     rng: &mut ChaCha8Rng,
-) -> Run<DrawnInputs, f64> {
+) -> Run<DrawnInputs, RunFigures> {
     let (s, drawn) = match sample_setup(base, random, rng) {
         Ok(x) => x,
         Err(e) => {
@@ -275,8 +289,13 @@ fn one_started_run(
         }
     };
     let outcome = run_closed_loop(&s, ())
-        .and_then(ClosedLoopRun::arrived)
-        .map(|a| a.arrival_error_s)
+        .and_then(|run| {
+            let max_command_step_m_s = run.smoothness.max_step_m_s();
+            run.arrived().map(|a| RunFigures {
+                arrival_error_s: a.arrival_error_s,
+                max_command_step_m_s,
+            })
+        })
         .map_err(|e| e.to_string());
     Run {
         index,
@@ -305,23 +324,31 @@ pub fn run_monte_carlo(
 ) -> Result<MonteCarloSummary, ClosedLoopError> {
     check_random(random)?;
     base.check()?;
-    let maybe: Vec<Option<Run<DrawnInputs, f64>>> =
+    let maybe: Vec<Option<Run<DrawnInputs, RunFigures>>> =
         run_batch(runs, seed, hooks.progress, |i, rng| {
             one_run(base, random, i, rng, hooks.stop)
         });
     let skipped_runs = maybe.iter().filter(|r| r.is_none()).count();
     let mut errors_s = vec![None; runs];
-    let all: Vec<Run<DrawnInputs, f64>> = maybe.into_iter().flatten().collect();
+    let mut max_command_steps_m_s = vec![None; runs];
+    let all: Vec<Run<DrawnInputs, RunFigures>> = maybe.into_iter().flatten().collect();
     for r in &all {
-        errors_s[r.index] = r.outcome.as_ref().ok().copied();
+        if let Ok(f) = &r.outcome {
+            errors_s[r.index] = Some(f.arrival_error_s);
+            max_command_steps_m_s[r.index] = Some(f.max_command_step_m_s);
+        }
     }
-    let results: Vec<Result<f64, &String>> =
-        all.iter().map(|r| r.outcome.as_ref().copied()).collect();
-    let stats = match Summary::from_results(&results) {
-        Ok((s, _)) => Some(s),
-        Err(BatchError::NoValues) => None,
-        Err(e) => return Err(e.into()),
+    let summary = |pick: fn(&RunFigures) -> f64| {
+        let results: Vec<Result<f64, &String>> =
+            all.iter().map(|r| r.outcome.as_ref().map(pick)).collect();
+        match Summary::from_results(&results) {
+            Ok((s, _)) => Ok(Some(s)),
+            Err(BatchError::NoValues) => Ok(None),
+            Err(e) => Err(ClosedLoopError::from(e)),
+        }
     };
+    let stats = summary(|f| f.arrival_error_s)?;
+    let steps = summary(|f| f.max_command_step_m_s)?;
     let completed_runs = errors_s.iter().flatten().count();
     Ok(MonteCarloSummary {
         requested_runs: runs,
@@ -334,6 +361,9 @@ pub fn run_monte_carlo(
         worst_error_s: stats.as_ref().map(|s| s.worst_abs),
         within_10s_fraction: stats.as_ref().map(|s| s.within_fraction(10.0)),
         errors_s,
+        mean_max_command_step_m_s: steps.as_ref().map(|s| s.mean),
+        worst_max_command_step_m_s: steps.as_ref().map(|s| s.max),
+        max_command_steps_m_s,
         failures: group_failures(&all),
     })
 }

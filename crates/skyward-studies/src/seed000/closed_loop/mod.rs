@@ -9,6 +9,7 @@
 //!  scenario.rs  NavScenario (TOML) ──setup()──► ClosedLoopSetup (SI)        setup.rs
 //!  run.rs       run_closed_loop(&setup, sink) ──► ClosedLoopRun {start, arrival, outcome};
 //!               every history sample ──► sink (crate::sink::Sink) as it is computed
+//!  smoothness.rs  every navigation cycle: the bug's step (CAS) and the decision points
 //!  table.rs     table_5_3_closed_loop(&options) ──► 15 rows, ours vs thesis
 //!  batch.rs     run_monte_carlo(&setup, &random, runs, seed, progress) ──► MonteCarloSummary
 //! ```
@@ -19,6 +20,7 @@ pub mod feasibility;
 pub mod run;
 pub mod scenario;
 pub mod setup;
+pub mod smoothness;
 pub mod table;
 
 pub use batch::{
@@ -36,4 +38,5 @@ pub use setup::{
     sim_wind, ChannelError, ClosedLoopSetup, InitialCondition, MeasurementErrors,
     WaypointConstraint,
 };
+pub use smoothness::{CommandSmoothness, CommandStep, DecisionEvent};
 pub use table::{table_5_3_closed_loop, Table53ClosedLoopRow, Table53Options};

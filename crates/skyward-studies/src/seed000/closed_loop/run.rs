@@ -29,6 +29,7 @@ use std::ops::ControlFlow;
 use crate::seed000::closed_loop::error::ClosedLoopError;
 use crate::seed000::closed_loop::feasibility::FeasibilityWatch;
 use crate::seed000::closed_loop::setup::ClosedLoopSetup;
+use crate::seed000::closed_loop::smoothness::CommandSmoothness;
 use crate::sink::{output_samples, RunEnd, Sink, MAX_OUTPUT_SAMPLES};
 use skyward_nav4d::arrival_window::WindowStage;
 use skyward_nav4d::controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};
@@ -136,6 +137,9 @@ pub struct ClosedLoopRun {
     /// What a late arrival or a lost time looked like from the cockpit (see
     /// [`FeasibilityWatch`]).
     pub feasibility: FeasibilityWatch,
+    /// The speed bug's cycle-to-cycle steps and the controller's decision points (every
+    /// navigation cycle, issue 14).
+    pub smoothness: CommandSmoothness,
     /// The simulated-time limit this run had, s ([`ClosedLoopSetup::time_limit_s`] or the
     /// limit derived from the start window).
     pub time_limit_s: f64,
@@ -236,6 +240,7 @@ pub fn run_closed_loop<K: Sink<HistorySample>>(
         samples: 0,
         last: None,
         feasibility: FeasibilityWatch::default(),
+        smoothness: CommandSmoothness::default(),
         throttle_norm: t.controls.throttle_norm,
         time_limit_s: 0.0,
     };
@@ -275,6 +280,7 @@ pub fn run_closed_loop<K: Sink<HistorySample>>(
         samples: flight.samples,
         last: flight.last,
         feasibility: flight.feasibility,
+        smoothness: flight.smoothness,
         time_limit_s: flight.time_limit_s,
         outcome,
     })
@@ -309,6 +315,7 @@ struct Flight<'a, K> {
     samples: usize,
     last: Option<HistorySample>,
     feasibility: FeasibilityWatch,
+    smoothness: CommandSmoothness,
     throttle_norm: f64,
     time_limit_s: f64,
 }
@@ -369,6 +376,8 @@ impl<K: Sink<HistorySample>> Flight<'_, K> {
             track_rad: self.setup.wind_aware.then_some(track_rad),
         };
         let g = self.nav.update(&mut self.nav_state, &meas)?;
+        let along_m = self.snap(m).along_m;
+        self.smoothness.observe(&g, altitude_m, along_m);
         let (de, dn) = (self.wp_en.0 - east_m, self.wp_en.1 - north_m);
         if de.hypot(dn) > HEADING_FREEZE_M {
             let crab = skyward_core::rotation::wrap_pi(track_rad - m.heading_rad);

@@ -108,6 +108,7 @@ impl Validate for ControllerRanges<'_> {
             &Range::new(0.01, 100.0, "ft/s")
         );
         check!(r, within, c.update_rate_hz, &Range::new(0.1, 100.0, "Hz"));
+        check!(r, within, c.window_closed_s, &Range::new(0.0, 60.0, "s"));
         check!(
             r,
             within,
