@@ -1144,7 +1144,7 @@ mod command_smoothness {
         let random = RandomSection {
             airspeed_noise_kt: None,
             position_noise_ft: None,
-            ..sc.random.clone()
+            ..sc.random
         };
         let base = ramp(base);
         for i in 0..50 {
