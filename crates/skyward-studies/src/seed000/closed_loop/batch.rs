@@ -16,8 +16,8 @@
 use rand::RngCore;
 use serde::Serialize;
 use skyward_batch::{
-    group_failures, rng_for_run, run_batch, BatchError, ChaCha8Rng, FailureGroup, RandomInput, Run,
-    Summary,
+    group_failures, rng_for_run, run_batch_range, BatchError, ChaCha8Rng, FailureGroup,
+    RandomInput, Run, Summary,
 };
 use skyward_core::units::{ft_to_m, kt_to_m_s};
 use skyward_sim::PilotImperfections;
@@ -266,10 +266,13 @@ fn one_run(
 }
 
 /// What a batch keeps of one completed run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct RunFigures {
-    arrival_error_s: f64,
-    max_command_step_m_s: f64,
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RunFigures {
+    /// Arrival − ATA, s (+ late).
+    pub arrival_error_s: f64,
+    /// The run's largest cycle-to-cycle change of the speed bug, m/s CAS
+    /// ([`ClosedLoopRun::smoothness`]).
+    pub max_command_step_m_s: f64,
 }
 
 fn one_started_run(
@@ -322,19 +325,49 @@ pub fn run_monte_carlo(
     seed: u64,
     hooks: BatchHooks<'_>,
 ) -> Result<MonteCarloSummary, ClosedLoopError> {
+    let maybe = monte_carlo_runs(base, random, seed, 0..runs, hooks)?;
+    summarise_monte_carlo(runs, maybe)
+}
+
+/// The runs `indices` of the Monte Carlo [`run_monte_carlo`] would fly with `seed`, in index
+/// order (`None` for a run not started because `hooks.stop` asked to stop). Run `i` draws from
+/// the same stream as in the whole batch, so chunks flown apart (other processes, a cluster's
+/// tasks) and concatenated in index order give [`summarise_monte_carlo`] exactly the whole
+/// batch's runs.
+///
+/// # Errors
+/// Bad random inputs or setup (checked before any run, [`check_random`]).
+pub fn monte_carlo_runs(
+    base: &ClosedLoopSetup,
+    random: &RandomSection,
+    seed: u64,
+    indices: std::ops::Range<usize>,
+    hooks: BatchHooks<'_>,
+) -> Result<Vec<Option<Run<DrawnInputs, RunFigures>>>, ClosedLoopError> {
     check_random(random)?;
     base.check()?;
-    let maybe: Vec<Option<Run<DrawnInputs, RunFigures>>> =
-        run_batch(runs, seed, hooks.progress, |i, rng| {
-            one_run(base, random, i, rng, hooks.stop)
-        });
-    let skipped_runs = maybe.iter().filter(|r| r.is_none()).count();
+    Ok(run_batch_range(indices, seed, hooks.progress, |i, rng| {
+        one_run(base, random, i, rng, hooks.stop)
+    }))
+}
+
+/// The summary of a Monte Carlo of `runs` runs from its runs `maybe` (all of `0..runs`, in
+/// index order; `None` for a run not started).
+///
+/// # Errors
+/// A statistic that cannot be formed (non-finite arrival errors).
+pub fn summarise_monte_carlo(
+    runs: usize,
+    maybe: Vec<Option<Run<DrawnInputs, RunFigures>>>,
+) -> Result<MonteCarloSummary, ClosedLoopError> {
+    let skipped_runs =
+        maybe.iter().filter(|r| r.is_none()).count() + runs.saturating_sub(maybe.len());
     let mut errors_s = vec![None; runs];
     let mut max_command_steps_m_s = vec![None; runs];
     let all: Vec<Run<DrawnInputs, RunFigures>> = maybe.into_iter().flatten().collect();
     for r in &all {
-        if let Ok(f) = &r.outcome {
-            errors_s[r.index] = Some(f.arrival_error_s);
+        if let (Ok(f), Some(slot)) = (&r.outcome, errors_s.get_mut(r.index)) {
+            *slot = Some(f.arrival_error_s);
             max_command_steps_m_s[r.index] = Some(f.max_command_step_m_s);
         }
     }
