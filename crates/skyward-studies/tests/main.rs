@@ -998,9 +998,9 @@ mod seed000_runs {
 
 mod fuzz;
 
+mod nesc;
 #[path = "suite/seed001.rs"]
 mod seed001;
-mod nesc;
 
 /// Issue 14: the speed bug a pilot or an autothrottle can fly. Steps are CAS, measured at every
 /// navigation cycle (3 Hz) by the runner (`ClosedLoopRun::smoothness`).
