@@ -35,7 +35,7 @@ use skyward_cli::writers::Columns;
 use skyward_core::units::m_s_to_kt;
 use skyward_studies::seed000::closed_loop::{
     monte_carlo_runs, run_monte_carlo, summarise_monte_carlo, BatchHooks, ClosedLoopError,
-    DrawnInputs, NavScenario,
+    DrawnInputs, NavScenario, RunFigures,
 };
 use skyward_studies::seed000::fly::{fly, Scenario};
 use skyward_studies::sink::RunEnd;
@@ -418,12 +418,13 @@ fn nav_batch(
     json_text(&report)
 }
 
-/// One run of a chunk as it travels between processes: the arrival error's bits (exact), or
-/// the failure message.
+/// One run of a chunk as it travels between processes: the arrival error's and the largest
+/// speed-bug step's bits (exact), or the failure message.
 #[derive(serde::Serialize, serde::Deserialize)]
 struct ChunkRun {
     index: usize,
     error_s_bits: Option<u64>,
+    max_command_step_m_s_bits: Option<u64>,
     failure: Option<String>,
 }
 
@@ -461,7 +462,12 @@ fn nav_batch_chunk(
         .flatten()
         .map(|r| ChunkRun {
             index: r.index,
-            error_s_bits: r.outcome.as_ref().ok().map(|e| e.to_bits()),
+            error_s_bits: r.outcome.as_ref().ok().map(|f| f.arrival_error_s.to_bits()),
+            max_command_step_m_s_bits: r
+                .outcome
+                .as_ref()
+                .ok()
+                .map(|f| f.max_command_step_m_s.to_bits()),
             failure: r.outcome.err(),
         })
         .collect();
@@ -472,7 +478,7 @@ fn nav_batch_chunk(
 /// [`nav_batch_chunk`] covering `0..runs` (any order of chunks; runs are put in index order).
 #[pyfunction]
 fn nav_batch_merge(runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<String> {
-    let mut slots: Vec<Option<skyward_batch::Run<DrawnInputs, f64>>> = vec![None; runs];
+    let mut slots: Vec<Option<skyward_batch::Run<DrawnInputs, RunFigures>>> = vec![None; runs];
     for text in &chunks {
         let chunk: Vec<ChunkRun> = serde_json::from_str(text)
             .map_err(|e| DataError::new_err(format!("not a nav_batch_chunk result: {e}")))?;
@@ -483,10 +489,13 @@ fn nav_batch_merge(runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<Stri
             *slot = Some(skyward_batch::Run {
                 index: r.index,
                 inputs: None,
-                outcome: match (r.error_s_bits, r.failure) {
-                    (Some(bits), _) => Ok(f64::from_bits(bits)),
-                    (None, Some(f)) => Err(f),
-                    (None, None) => Err("run returned nothing".into()),
+                outcome: match (r.error_s_bits, r.max_command_step_m_s_bits, r.failure) {
+                    (Some(error), Some(step), _) => Ok(RunFigures {
+                        arrival_error_s: f64::from_bits(error),
+                        max_command_step_m_s: f64::from_bits(step),
+                    }),
+                    (_, _, Some(f)) => Err(f),
+                    _ => Err("run returned nothing".into()),
                 },
             });
         }
