@@ -38,6 +38,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod aml_fighter;
 pub mod autopilot_gains;
 pub mod catalog;
 pub mod fighter_tvc;
@@ -47,8 +48,8 @@ pub mod point_mass;
 pub mod schema;
 
 pub use catalog::{
-    bundled_point_performance_names, load_aircraft, load_jet_transport, load_point_performance,
-    parse_aircraft, Aircraft,
+    bundled_point_performance_names, load_aircraft, load_aml_fighter, load_jet_transport,
+    load_point_performance, parse_aircraft, Aircraft,
 };
 pub use performance::{
     CanardTrim, DataRange, PerfAircraft, PerformanceLimits, PointPerformance, PowerSetting, Thrust,
