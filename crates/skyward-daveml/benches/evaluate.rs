@@ -18,8 +18,8 @@ fn nesc_model(rel: &str) -> PathBuf {
         Ok(dir) => PathBuf::from(dir),
         Err(_) => PathBuf::from(env!("CARGO_MANIFEST_DIR"))
             .ancestors()
-            .map(|a| a.join("shared/data/nesc"))
-            .find(|p| p.is_dir())
+            .flat_map(|a| [a.join("data/nesc"), a.join("shared/data/nesc")])
+            .find(|p| p.join("models/f16").is_dir())
             .expect("shared/data/nesc not found above the crate (set SKYWARD_NESC_DATA)"),
     };
     base.join("models").join(rel)

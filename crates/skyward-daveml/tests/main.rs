@@ -14,8 +14,8 @@ fn nesc_data() -> PathBuf {
     }
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     here.ancestors()
-        .map(|a| a.join("shared/data/nesc"))
-        .find(|p| p.join("models").is_dir())
+        .flat_map(|a| [a.join("data/nesc"), a.join("shared/data/nesc")])
+        .find(|p| p.join("models/f16").is_dir())
         .unwrap_or_else(|| panic!("shared/data/nesc not found above {}", here.display()))
 }
 

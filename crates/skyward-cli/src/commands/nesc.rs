@@ -4,7 +4,7 @@
 //!   or any scenario file; CSV with `time` and the spec §2 columns in NASA's names and units,
 //!   one row per output interval (0.1 s by default); `--json` the final state and run time.
 //! * `nesc check [--json] [--svg DIR] [--data DIR]` — every bundled case whose reference
-//!   trajectories are in the data folder (default: `shared/data/nesc` beside the repository),
+//!   trajectories are in the data folder (default: the bundled `data/nesc`, a copy of `shared/data/nesc`),
 //!   per case and variable the worst excursion outside the core tools' envelope as a fraction
 //!   of the margin (spec §7.4), pass/fail (exit 1 if any case fails); `--svg` NASA's
 //!   difference plots (ours and each tool minus the tools' mean).
@@ -61,7 +61,7 @@ pub struct CheckArgs {
     #[arg(long, value_name = "DIR")]
     pub svg: Option<PathBuf>,
     /// Folder with the reference trajectories (Atmos_NN_*/Atmos_NN_sim_KK.csv.gz); default
-    /// shared/data/nesc beside the repository.
+    /// the bundled data/nesc (a copy of shared/data/nesc).
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
 }

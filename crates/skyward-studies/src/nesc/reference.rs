@@ -141,11 +141,16 @@ pub fn load_case(data_dir: &Path, case: u32) -> Result<Vec<ToolRun>, NescError> 
     Ok(runs)
 }
 
-/// The shared data folder `shared/data/nesc` beside the repository: the first ancestor of the
-/// repository root that contains it (the checkout may sit in a worktree folder).
+/// The NESC data folder: the repository's bundled copy `data/nesc` (the tools' trajectories
+/// and the vehicle files, copied unchanged from `shared/data/nesc`, see its `PROVENANCE.md`),
+/// else the first ancestor of the repository root with `shared/data/nesc`.
 pub fn default_data_dir() -> PathBuf {
     let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let repo = repo.canonicalize().unwrap_or(repo);
+    let bundled = repo.join("data/nesc");
+    if bundled.join("Atmos_01_DroppedSphere").is_dir() {
+        return bundled;
+    }
     repo.ancestors()
         .map(|a| a.join("shared/data/nesc"))
         .find(|p| p.is_dir())
