@@ -8,8 +8,8 @@
 //! the command each step (THRTL runs every cycle, spec §4.21). Frames: the earth frame of spec
 //! §2.1 (x north, y east, z down).
 
+use crate::geometry::PathAngles;
 use nalgebra::Vector3;
-use skyward_core::rotation::{dcm_body_from_ned, EulerAngles};
 
 pub use skyward_aircraft::aml_fighter::Throttle;
 
@@ -129,29 +129,18 @@ impl ManeuverCommand {
     }
 }
 
-/// Heading ψ_m and path angle θ_m of a velocity in earth axes, rad (spec §2.4:
-/// ψ_m = atan2(ẏ, ẋ), θ_m = atan2(−ż, V_h)). For exactly vertical flight ψ_m = 0.
-#[inline]
-pub fn path_angles(velocity_m_s: &Vector3<f64>) -> (f64, f64) {
-    let vh = velocity_m_s.x.hypot(velocity_m_s.y);
-    let psi = if vh > 0.0 {
-        velocity_m_s.y.atan2(velocity_m_s.x)
-    } else {
-        0.0
-    };
-    (psi, (-velocity_m_s.z).atan2(vh))
-}
-
 /// Unit normal a_n of the maneuver plane rotated `rho_rad` about the velocity (spec §2.4,
-/// NORPLN in its defining form): the second row of R_T(ψ_m, θ_m, ρ), earth axes.
+/// NORPLN in its defining form), earth axes: [`crate::geometry::plane_normal`] at the
+/// velocity's path angles ([`PathAngles::of_velocity`], heading 0 in vertical flight).
 /// `None` for a zero or non-finite velocity.
 pub fn plane_normal(velocity_m_s: &Vector3<f64>, rho_rad: f64) -> Option<Vector3<f64>> {
     if !(velocity_m_s.norm_squared() > 0.0 && velocity_m_s.iter().all(|v| v.is_finite())) {
         return None;
     }
-    let (psi, theta) = path_angles(velocity_m_s);
-    let d = dcm_body_from_ned(&EulerAngles::new(rho_rad, theta, psi));
-    Some(Vector3::new(d[(1, 0)], d[(1, 1)], d[(1, 2)]))
+    Some(crate::geometry::plane_normal(
+        &PathAngles::of_velocity(velocity_m_s, 0.0),
+        rho_rad,
+    ))
 }
 
 #[cfg(test)]

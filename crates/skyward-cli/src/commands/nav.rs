@@ -14,6 +14,7 @@ use skyward_studies::seed000::closed_loop::{
 };
 use skyward_studies::sink::RunEnd;
 
+use crate::commands::common::batch_text::{counts_line, failure_lines, outcome, BatchCounts};
 use crate::commands::common::nav_run::{fly_scenario, history_stream, write_plots, NavRunReport};
 use crate::commands::common::paths::prepare_output_dir;
 use crate::error::{CliError, RunError};
@@ -439,21 +440,21 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
     let s = run_monte_carlo(&setup, &scenario.random, runs, seed, hooks)?;
     progress.finish();
     let report = BatchReport::new(s, seed);
+    let counts = BatchCounts {
+        requested: report.requested_runs,
+        completed: report.completed_runs,
+        failed: report.failed_runs,
+        skipped: report.skipped_runs,
+    };
     if a.json {
         print_json(&report)?;
     } else {
         let mut out = Stdout::new();
-        out.line(&format!(
-            "{}: {} runs requested (seed {seed}), {} completed, {} failed{}",
-            a.scenario.display(),
-            report.requested_runs,
-            report.completed_runs,
-            report.failed_runs,
-            if report.skipped_runs > 0 {
-                format!(", {} not started (interrupted)", report.skipped_runs)
-            } else {
-                String::new()
-            }
+        out.line(&counts_line(
+            &a.scenario.display().to_string(),
+            "runs",
+            seed,
+            counts,
         ))?;
         match (
             report.mean_error_s,
@@ -476,16 +477,8 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
                 "largest speed-bug step per run (kt CAS, one navigation cycle to the next): mean {mean:.1} kt, worst {worst:.1} kt"
             ))?;
         }
-        for g in &report.failures {
-            let list: Vec<String> = g.runs.iter().map(usize::to_string).collect();
-            out.line(&format!(
-                "failed, {} run{}: {} (runs {}; e.g. {})",
-                g.runs.len(),
-                if g.runs.len() == 1 { "" } else { "s" },
-                g.reason,
-                list.join(", "),
-                g.example
-            ))?;
+        for line in failure_lines(&report.failures) {
+            out.line(&line)?;
         }
         if let Some(g) = report.failures.first() {
             out.line(&format!(
@@ -496,22 +489,7 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
         }
         out.finish()?;
     }
-    if report.skipped_runs > 0 {
-        return Err(CliError::Interrupted(format!(
-            "after {} of {} runs ({} not started); the summary above is over the runs that finished",
-            report.requested_runs - report.skipped_runs,
-            report.requested_runs,
-            report.skipped_runs
-        )));
-    }
-    if report.failed_runs > 0 {
-        return Err(RunError::BatchFailures {
-            failed: report.failed_runs,
-            requested: report.requested_runs,
-        }
-        .into());
-    }
-    Ok(())
+    outcome(counts)
 }
 
 /// `nav batch --replay INDEX`: run `INDEX` of the batch alone, with its draws.

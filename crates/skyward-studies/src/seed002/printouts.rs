@@ -18,24 +18,9 @@ use std::fmt::Write as _;
 use serde::Serialize;
 use skyward_data::format::fixed;
 
-/// The 15 state questions as the report prints them (Figure 12, spec §6).
-pub const QUESTION_NAMES: [&str; 15] = [
-    "IS OPPONENT IN FRONT OF ME",
-    "AM I BEHIND OPPONENT",
-    "CAN I SEE OPPONENT",
-    "CAN OPPONENT NOT SEE ME",
-    "CAN I FIRE AT OPPONENT",
-    "CAN OPPONENT NOT FIRE AT ME",
-    "IS OPPONENT WITHIN CERTAIN CONE OF ME",
-    "AM I OUTSIDE CERTAIN CONE OF OPPONENT",
-    "IS CLOSURE RATE FAVORABLE",
-    "CAN I STAY IN WEAPONS DEL. ENVELOPE",
-    "NOT DEFENSIVE OR OPPONENT CAN'T GET",
-    "NOT DEFENSIVE OR OPPONENT CAN'T STAY",
-    "LINE OF SIGHT ANGLE WITHIN LIMITS",
-    "RATE OF LOS WITHIN LIMITS",
-    "WILL I HAVE AN ENERGY ADVANTAGE",
-];
+/// The 15 state questions as the report prints them (Figure 12, spec §6): the tactics' own
+/// table, so the printout and the questions cannot drift apart.
+pub use skyward_aml::tactics::statet::QUESTION_NAMES;
 
 /// Width of the label column of Figures 11 and 12.
 const LABEL_WIDTH: usize = 40;

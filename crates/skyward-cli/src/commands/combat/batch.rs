@@ -8,7 +8,8 @@ use skyward_studies::seed002::file::EngagementFile;
 use skyward_studies::seed002::EngagementSetup;
 use skyward_studies::sink::BatchHooks;
 
-use crate::error::{CliError, RunError};
+use crate::commands::common::batch_text::{counts_line, failure_lines, outcome, BatchCounts};
+use crate::error::CliError;
 use crate::interrupt::Interrupt;
 use crate::output::{print_json, Stdout};
 use crate::ranges::NAV_RUNS;
@@ -57,21 +58,21 @@ pub fn run(a: &BatchArgs) -> Result<(), CliError> {
         },
     );
     progress.finish();
+    let counts = BatchCounts {
+        requested: s.requested_runs,
+        completed: s.completed_runs,
+        failed: s.failed_runs,
+        skipped: s.skipped_runs,
+    };
     if a.json {
         print_json(&s)?;
     } else {
         let mut out = Stdout::new();
-        out.line(&format!(
-            "{}: {} engagements (seed {seed}), {} completed, {} failed{}",
-            a.engagement.display(),
-            s.requested_runs,
-            s.completed_runs,
-            s.failed_runs,
-            if s.skipped_runs > 0 {
-                format!(", {} not started (interrupted)", s.skipped_runs)
-            } else {
-                String::new()
-            }
+        out.line(&counts_line(
+            &a.engagement.display().to_string(),
+            "engagements",
+            seed,
+            counts,
         ))?;
         out.line(&format!(
             "{:<28} {:>12} {:>12} {:>12} {:>12}",
@@ -89,31 +90,10 @@ pub fn run(a: &BatchArgs) -> Result<(), CliError> {
                 100.0 * share
             ))?;
         }
-        for g in &s.failures {
-            out.line(&format!(
-                "failed, {} run{}: {} (e.g. run {}: {})",
-                g.runs.len(),
-                if g.runs.len() == 1 { "" } else { "s" },
-                g.reason,
-                g.runs[0],
-                g.example
-            ))?;
+        for line in failure_lines(&s.failures) {
+            out.line(&line)?;
         }
         out.finish()?;
     }
-    if s.skipped_runs > 0 {
-        return Err(CliError::Interrupted(format!(
-            "after {} of {} runs",
-            s.requested_runs - s.skipped_runs,
-            s.requested_runs
-        )));
-    }
-    if s.failed_runs > 0 {
-        return Err(RunError::BatchFailures {
-            failed: s.failed_runs,
-            requested: s.requested_runs,
-        }
-        .into());
-    }
-    Ok(())
+    outcome(counts)
 }

@@ -3,6 +3,7 @@
 //! navigation run with its report, history CSV and plots (used by `nav run` and `demo`).
 
 pub mod atmosphere;
+pub mod batch_text;
 pub mod nav_run;
 pub mod nesc;
 pub mod paths;
