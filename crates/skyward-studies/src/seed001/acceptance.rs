@@ -179,9 +179,17 @@ pub fn gains(rows: &[ComparisonRow]) -> (Check, Check) {
         if sign_ok {
             sign.passed += 1;
         } else {
+            // A seed gain of one print unit is a true gain between 0 and 2 units.
+            let rounding = if seed_gain.abs() <= unit && ours.abs() < unit {
+                " (both within one print unit of 0)"
+            } else {
+                ""
+            };
             sign.misses.push(Miss {
                 entry: label(r1),
-                reason: format!("gain seed {seed_gain:+.2}, ours {ours:+.3}: sign differs"),
+                reason: format!(
+                    "gain seed {seed_gain:+.2}, ours {ours:+.3}: sign differs{rounding}"
+                ),
             });
         }
         let off = if seed_gain == 0.0 {

@@ -113,6 +113,26 @@ pub struct Polar {
     pub cl: Vec<f64>,
     /// C_D values.
     pub cd: TableValues,
+    /// The parabola that replaces the piecewise-linear rows at small C_L (absent: the rows
+    /// are linear in C_L everywhere).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub low_lift: Option<LowLiftFit>,
+}
+
+/// The low-lift part of each polar row as its least-squares parabola
+/// C_D = a + b·C_L + c·C_L² through the row's cells with C_L ≤ `fit_cl_max`: the parabola
+/// below `blend_from_cl`, the table from `fit_cl_max` on, a smoothstep blend between. Its
+/// slope dC_D/dC_L at small C_L is the one the thrust-vectoring optimum at 1 g depends on
+/// (tan ε* ≈ dC_D/dC_L), which the chord of two 4-digit cells does not give.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LowLiftFit {
+    /// Largest C_L of the cells the parabola is fitted to (and where the table takes over).
+    pub fit_cl_max: f64,
+    /// C_L below which the parabola alone is used.
+    pub blend_from_cl: f64,
+    /// Why the polar is read this way.
+    pub provenance: String,
 }
 
 /// C_D,WB = cd0(M) + lift_drag_scale(M)·[C_D,polar(C_L, M) − C_D,polar(0, M)]
@@ -309,6 +329,9 @@ impl Validate for TabularAero {
             axis(r, "mach", &p.mach, &ranges::MACH);
             axis(r, "cl", &p.cl, &ranges::CL);
             table(r, "cd", &p.cd, p.mach.len(), p.cl.len(), &ranges::CD);
+            if let Some(fit) = &p.low_lift {
+                r.nested("low_lift", |r| fit.validate_against(r, &p.cl));
+            }
         });
         r.nested("calibration", |r| {
             let c = &self.calibration;
@@ -357,6 +380,39 @@ impl Validate for TabularAero {
                 }
             }
         });
+    }
+}
+
+impl LowLiftFit {
+    /// Fewest C_L cells a parabola (three coefficients) is fitted to.
+    pub const MIN_CELLS: usize = 4;
+
+    /// 0 < `blend_from_cl` < `fit_cl_max` ≤ the last C_L breakpoint, with at least
+    /// [`LowLiftFit::MIN_CELLS`] breakpoints up to `fit_cl_max`.
+    fn validate_against(&self, r: &mut ValidationReport, cl: &[f64]) {
+        let last = cl.last().copied().unwrap_or(0.0);
+        r.in_range("fit_cl_max", self.fit_cl_max, 0.0, last);
+        if !(self.blend_from_cl >= 0.0 && self.blend_from_cl < self.fit_cl_max) {
+            r.push(
+                "blend_from_cl",
+                format!(
+                    "a value in [0, fit_cl_max {})",
+                    skyward_data::format::num(self.fit_cl_max)
+                ),
+                skyward_data::format::num(self.blend_from_cl),
+            );
+        }
+        let cells = cl.iter().filter(|&&c| c <= self.fit_cl_max).count();
+        if cells < Self::MIN_CELLS {
+            r.push(
+                "fit_cl_max",
+                format!(
+                    "at least {} polar C_L breakpoints up to it",
+                    Self::MIN_CELLS
+                ),
+                format!("{cells}"),
+            );
+        }
     }
 }
 

@@ -5,6 +5,7 @@
 //! (`skyward perf calibrate`). Canard trim (eq 26) is always on.
 
 pub mod file;
+pub mod low_lift;
 pub mod model;
 
 pub use file::{FighterTvcFile, MODEL_FORM};

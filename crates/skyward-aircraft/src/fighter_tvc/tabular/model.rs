@@ -8,6 +8,7 @@ use skyward_core::units::{deg_to_rad, KG_PER_LB, M2_PER_FT2, M_PER_FT, N_PER_LBF
 use skyward_core::TableError;
 
 use super::file::{EngineTable, FighterTvcFile, TableValues};
+use super::low_lift::LowLiftPolar;
 use crate::performance::{
     CanardTrim, DataRange, PerformanceLimits, PointPerformance, PowerSetting, Thrust, TrimError,
 };
@@ -47,6 +48,8 @@ pub struct FighterTvc {
     pub cl_max: f64,
     /// C_D,polar(M, C_L).
     pub polar: Table2D,
+    /// The polar rows' low-lift parabolas (`None`: linear in C_L everywhere).
+    pub low_lift: Option<LowLiftPolar>,
     /// cd0(M) of the calibration.
     pub cd0: Table1D,
     /// lift_drag_scale(M) of the calibration.
@@ -138,6 +141,12 @@ impl FighterTvcFile {
             nozzle_xz_m: (g.nozzle_x_ft * M_PER_FT, g.nozzle_z_ft * M_PER_FT),
             cl_max: a.cl_max,
             polar: grid(&a.polar.mach, &a.polar.cl, &a.polar.cd, 1.0, 1.0)?,
+            low_lift: a
+                .polar
+                .low_lift
+                .as_ref()
+                .map(|fit| LowLiftPolar::fit(&a.polar.mach, &a.polar.cl, &a.polar.cd.values, fit))
+                .transpose()?,
             cd0: one(&a.calibration.mach, &a.calibration.cd0)?,
             lift_drag_scale: one(&a.calibration.mach, &a.calibration.lift_drag_scale)?,
             cl4: one(&a.calibration.mach, &a.calibration.cl4)?,
@@ -206,10 +215,21 @@ impl FighterTvc {
         }
     }
 
+    /// The polar C_D,polar(C_L, M): the table (linear in C_L, extended beyond its ends),
+    /// read below the file's `low_lift.fit_cl_max` as the rows' least-squares parabolas
+    /// ([`LowLiftPolar`]).
+    pub fn polar_cd(&self, cl: f64, mach: f64) -> f64 {
+        let table = extended(&self.polar, mach, cl);
+        match &self.low_lift {
+            Some(p) => p.blend(cl, mach, table),
+            None => table,
+        }
+    }
+
     /// The polar's lift-dependent drag C_D,polar(C_L, M) − C_D,polar(0, M) (before the
     /// calibrated scale).
     pub fn polar_shape(&self, cl: f64, mach: f64) -> f64 {
-        extended(&self.polar, mach, cl) - at2(&self.polar, mach, 0.0)
+        self.polar_cd(cl, mach) - self.polar_cd(0.0, mach)
     }
 
     /// The Reynolds-number correction ΔC_D,Re(M, h) at pressure altitude `pressure_altitude_m`.
