@@ -8,9 +8,16 @@ messages, JSON keys and CSV column names.
 * ``skyward.nav.run(scenario)``, ``skyward.nav.batch(scenario, runs, seed)``: the 4-D
   controller; ``skyward.distributed.nav_batch(...)`` runs the batch on a Ray cluster with the
   local batch's result bit for bit.
+* ``skyward.perf.point(...)``, ``skyward.perf.envelope(...)``: thrust-vectoring point
+  performance (``skyward perf point/envelope``).
+* ``skyward.combat.run(engagement)``, ``skyward.combat.batch(engagement, runs, seed)``: AML air
+  combat; ``skyward.distributed.combat_batch(...)`` on Ray, bit for bit.
+* ``skyward.nesc.run(case)``: a NASA NESC check-case (number 1–10 or a file).
 
-A scenario is a path, TOML text, or a dict (``skyward.load_toml(path)`` gives one to edit);
-it is validated on use. Summaries are dicts with the CLI's JSON keys; time histories are
+A scenario is a path, TOML text, a dict, or a :class:`Scenario` (``Scenario.from_path(p)``,
+edited as a dict); an aircraft for ``perf`` is a name, a path or an :class:`Aircraft`
+(``Aircraft.from_path("f15-stol-simple")``). Documents are validated on use (``.validate()``
+checks one without running it). Summaries are dicts with the CLI's JSON keys; time histories are
 dicts of numpy arrays keyed by the CLI's CSV column names (``pandas.DataFrame(h)``).
 
 Errors: bad input raises :class:`DataError` (a ``ValueError``) with the CLI's message
@@ -20,17 +27,23 @@ computed so far) and ``summary`` attached.
 
 from . import _skyward
 from ._errors import DataError, RunError
+from ._objects import Aircraft, Scenario
 from ._source import load_toml
 from ._vector import airspeed, atmosphere
-from . import b707, nav, distributed
+from . import b707, combat, nav, nesc, perf, distributed
 
 __all__ = [
+    "Aircraft",
     "DataError",
     "RunError",
     "airspeed",
     "atmosphere",
+    "Scenario",
     "b707",
+    "combat",
     "distributed",
     "load_toml",
     "nav",
+    "nesc",
+    "perf",
 ]

@@ -30,7 +30,9 @@ def source_args(scenario, base_dir=None):
     current directory); bundled aircraft names always resolve.
     """
     if isinstance(scenario, dict):
-        return tomli_w.dumps(scenario), True, None if base_dir is None else str(base_dir)
+        if base_dir is None:
+            base_dir = getattr(scenario, "base_dir", None)  # a skyward.Scenario knows its folder
+        return tomli_w.dumps(dict(scenario)), True, None if base_dir is None else str(base_dir)
     if isinstance(scenario, pathlib.PurePath):
         return str(scenario), False, None
     if isinstance(scenario, str):

@@ -1,7 +1,6 @@
 """The 4-D navigation controller flying the 707 (seed 000), as ``skyward nav …``."""
 
 import json
-import struct
 
 import numpy as np
 
@@ -61,6 +60,6 @@ def batch_errors(scenario, runs=None, seed=None, base_dir=None):
     runs, seed = batch_plan(scenario, runs, seed, base_dir)
     out = np.full(runs, np.nan)
     for r in json.loads(batch_chunk(scenario, 0, runs, seed, base_dir)):
-        if r["error_s_bits"] is not None:
-            out[r["index"]] = struct.unpack("<d", struct.pack("<Q", r["error_s_bits"]))[0]
+        if r["figures"] is not None:
+            out[r["index"]] = r["figures"]["arrival_error_s"]
     return out

@@ -26,8 +26,10 @@ def root():
 def cli_json():
     """Run ``skyward ARGS --json`` and return the parsed JSON (the contract Python matches)."""
 
-    def run(*args):
-        out = subprocess.run([cli_binary(), *map(str, args), "--json"], capture_output=True, text=True)
-        return out.returncode, (json.loads(out.stdout) if out.stdout.strip() else None), out.stderr
+    def run(*args, json_flag=True):
+        argv = [cli_binary(), *map(str, args)] + (["--json"] if json_flag else [])
+        out = subprocess.run(argv, capture_output=True, text=True)
+        parsed = json.loads(out.stdout) if json_flag and out.stdout.strip() else None
+        return out.returncode, parsed, out.stderr
 
     return run

@@ -218,13 +218,23 @@ pub fn bundled_point_performance_names() -> Vec<&'static str> {
 /// model form without point performance.
 pub fn load_point_performance(name_or_path: &str) -> Result<PerfAircraft, DataError> {
     let (file, text) = aircraft_source(name_or_path)?;
-    parse_aircraft(&text, &file)?
+    parse_point_performance(&text, &file)
+}
+
+/// [`parse_aircraft`] of TOML text (named `file` in messages) whose model form implements
+/// [`crate::PointPerformance`].
+///
+/// # Errors
+/// As [`parse_aircraft`], plus [`DataError::Parse`] naming `aircraft.model` for a model form
+/// without point performance.
+pub fn parse_point_performance(text: &str, file: &str) -> Result<PerfAircraft, DataError> {
+    parse_aircraft(text, file)?
         .into_point_performance()
         .map_err(|other| {
             let (line, column) =
-                skyward_data::load::locate(&text, "aircraft.model").unwrap_or((0, 0));
+                skyward_data::load::locate(text, "aircraft.model").unwrap_or((0, 0));
             DataError::Parse {
-                file,
+                file: file.to_string(),
                 line,
                 column,
                 field: "aircraft.model".into(),

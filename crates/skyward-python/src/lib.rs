@@ -11,9 +11,15 @@
 //! that started and failed (exit 1) is returned to Python with the rows computed so far, which
 //! raises `skyward.RunError` with them attached. Long calls release the GIL.
 
+mod chunks;
+mod combat;
+mod nesc;
+mod objects;
+mod perf;
+
 use std::path::{Path, PathBuf};
 
-use numpy::{IntoPyArray, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -55,7 +61,7 @@ create_exception!(
 
 /// The Python exception of a CLI error, by the CLI's exit code (2 → DataError, 130 →
 /// KeyboardInterrupt, else RunError); the message is the CLI's.
-fn py_err(e: CliError) -> PyErr {
+pub(crate) fn py_err(e: CliError) -> PyErr {
     match e.exit_code() {
         2 => DataError::new_err(e.to_string()),
         130 => PyKeyboardInterrupt::new_err(e.to_string()),
@@ -63,7 +69,7 @@ fn py_err(e: CliError) -> PyErr {
     }
 }
 
-fn json_text<T: serde::Serialize>(report: &T) -> PyResult<String> {
+pub(crate) fn json_text<T: serde::Serialize>(report: &T) -> PyResult<String> {
     // Through a `Value`, as the CLI prints it (sorted keys).
     serde_json::to_value(report)
         .and_then(|v| serde_json::to_string(&v))
@@ -72,7 +78,7 @@ fn json_text<T: serde::Serialize>(report: &T) -> PyResult<String> {
 
 /// Where a scenario comes from: a file, or TOML text (named `name` in messages; aircraft
 /// paths relative to `dir`).
-enum Source {
+pub(crate) enum Source {
     File(PathBuf),
     Text {
         text: String,
@@ -82,7 +88,7 @@ enum Source {
 }
 
 impl Source {
-    fn new(source: String, is_text: bool, base_dir: Option<String>) -> Self {
+    pub(crate) fn new(source: String, is_text: bool, base_dir: Option<String>) -> Self {
         if is_text {
             Source::Text {
                 text: source,
@@ -95,17 +101,29 @@ impl Source {
     }
 
     /// The directory aircraft paths are relative to.
-    fn dir(&self) -> &Path {
+    pub(crate) fn dir(&self) -> &Path {
         match self {
             Source::File(p) => p.parent().unwrap_or(Path::new(".")),
             Source::Text { dir, .. } => dir,
         }
     }
 
-    fn label(&self) -> String {
+    pub(crate) fn label(&self) -> String {
         match self {
             Source::File(p) => p.display().to_string(),
             Source::Text { name, .. } => name.clone(),
+        }
+    }
+
+    /// The document: `load(path)` of a file, `parse(text, name)` of text.
+    pub(crate) fn read<T, E>(
+        &self,
+        load: impl FnOnce(&Path) -> Result<T, E>,
+        parse: impl FnOnce(&str, &str) -> Result<T, E>,
+    ) -> Result<T, E> {
+        match self {
+            Source::File(p) => load(p),
+            Source::Text { text, name, .. } => parse(text, name),
         }
     }
 
@@ -125,7 +143,7 @@ impl Source {
 }
 
 /// One numpy array per column of `columns`, over `rows`.
-fn columns_dict<'py, T>(
+pub(crate) fn columns_dict<'py, T>(
     py: Python<'py>,
     columns: Columns<T>,
     rows: &[T],
@@ -151,33 +169,55 @@ fn atmosphere_model(
     model_from_args(arg, isa_dev_k)
 }
 
-/// `f` at every input on all cores, as five columns in input order; the first error in input
-/// order is returned (each value is computed alone, so the values do not depend on the
-/// thread count).
-fn in_parallel<X: Sync>(
-    inputs: &[X],
-    f: impl Fn(&X) -> Result<[f64; 5], CliError> + Sync,
-) -> Result<[Vec<f64>; 5], CliError> {
-    const CHUNK: usize = 8192;
-    let parts: Vec<Result<[Vec<f64>; 5], CliError>> = inputs
-        .par_chunks(CHUNK)
-        .map(|chunk| {
-            let mut out: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(chunk.len()));
-            for x in chunk {
-                for (column, value) in out.iter_mut().zip(f(x)?) {
-                    column.push(value);
-                }
-            }
-            Ok(out)
-        })
-        .collect();
-    let mut all: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(inputs.len()));
-    for part in parts {
-        for (column, values) in all.iter_mut().zip(part?) {
-            column.extend(values);
+/// Five new float arrays of length `n`, filled by `f(i)` for every index `i` on all cores,
+/// written straight into the numpy buffers (no intermediate copies), in a dict under `names`.
+/// The first error in index order is raised; each value is computed alone, so the values do
+/// not depend on the thread count. The GIL is released while filling.
+fn five_columns<'py>(
+    py: Python<'py>,
+    n: usize,
+    names: [&str; 5],
+    f: impl Fn(usize) -> Result<[f64; 5], CliError> + Sync,
+) -> PyResult<Bound<'py, PyDict>> {
+    const CHUNK: usize = 16_384;
+    // SAFETY: every element is written below before the arrays reach Python; on an error the
+    // arrays are dropped unread.
+    let arrays: [Bound<'py, PyArray1<f64>>; 5] =
+        std::array::from_fn(|_| unsafe { PyArray1::new(py, n, false) });
+    {
+        // SAFETY: the arrays are new, contiguous and not shared with Python yet.
+        let mut slices: Vec<&mut [f64]> = Vec::with_capacity(5);
+        for a in &arrays {
+            slices.push(unsafe { a.as_slice_mut() }?);
         }
+        let [c0, c1, c2, c3, c4]: [&mut [f64]; 5] = slices
+            .try_into()
+            .map_err(|_| RunError::new_err("five columns"))?;
+        let fill = || -> Result<(), CliError> {
+            c0.par_chunks_mut(CHUNK)
+                .zip(c1.par_chunks_mut(CHUNK))
+                .zip(c2.par_chunks_mut(CHUNK))
+                .zip(c3.par_chunks_mut(CHUNK))
+                .zip(c4.par_chunks_mut(CHUNK))
+                .enumerate()
+                .map(|(k, ((((c0, c1), c2), c3), c4))| {
+                    for j in 0..c0.len() {
+                        let [v0, v1, v2, v3, v4] = f(k * CHUNK + j)?;
+                        (c0[j], c1[j], c2[j], c3[j], c4[j]) = (v0, v1, v2, v3, v4);
+                    }
+                    Ok(())
+                })
+                .collect::<Vec<Result<(), CliError>>>()
+                .into_iter()
+                .collect()
+        };
+        py.detach(fill).map_err(py_err)?;
     }
-    Ok(all)
+    let d = PyDict::new(py);
+    for (name, a) in names.into_iter().zip(arrays) {
+        d.set_item(name, a)?;
+    }
+    Ok(d)
 }
 
 /// The standard atmosphere at each altitude (geometric, m): the four arrays
@@ -192,25 +232,7 @@ fn atmosphere<'py>(
     isa_dev_k: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let model = atmosphere_model(model, isa_dev_k).map_err(py_err)?;
-    let h: Vec<f64> = altitude_m.as_array().iter().copied().collect();
-    let columns = py
-        .detach(|| {
-            in_parallel(&h, |&v| {
-                let a = air_at(
-                    &model,
-                    checked_altitude_m(&model, v, AltitudeUnit::M, "altitude_m")?,
-                )?;
-                Ok([
-                    a.temperature_k,
-                    a.pressure_pa,
-                    a.density_kg_m3,
-                    a.speed_of_sound_m_s,
-                    a.dynamic_viscosity_pa_s(),
-                ])
-            })
-        })
-        .map_err(py_err)?;
-    let d = PyDict::new(py);
+    let h = altitude_m.as_slice()?;
     let names = [
         "temperature_k",
         "pressure_pa",
@@ -218,10 +240,19 @@ fn atmosphere<'py>(
         "speed_of_sound_m_s",
         "dynamic_viscosity_pa_s",
     ];
-    for (name, v) in names.into_iter().zip(columns) {
-        d.set_item(name, v.into_pyarray(py))?;
-    }
-    Ok(d)
+    five_columns(py, h.len(), names, |i| {
+        let a = air_at(
+            &model,
+            checked_altitude_m(&model, h[i], AltitudeUnit::M, "altitude_m")?,
+        )?;
+        Ok([
+            a.temperature_k,
+            a.pressure_pa,
+            a.density_kg_m3,
+            a.speed_of_sound_m_s,
+            a.dynamic_viscosity_pa_s(),
+        ])
+    })
 }
 
 /// Every airspeed at each (altitude m, speed) pair, US 1976 with ISA+`isa_dev_k`: the arrays
@@ -258,8 +289,8 @@ fn airspeed<'py>(
         }
         Ok(s)
     };
-    let h: Vec<f64> = altitude_m.as_array().iter().copied().collect();
-    let x: Vec<f64> = value.as_array().iter().copied().collect();
+    let h = altitude_m.as_slice()?;
+    let x = value.as_slice()?;
     if h.len() != x.len() {
         return Err(DataError::new_err(format!(
             "altitude_m has {} values and {kind} {}",
@@ -267,38 +298,26 @@ fn airspeed<'py>(
             x.len()
         )));
     }
-    let pairs: Vec<(f64, f64)> = h.into_iter().zip(x).collect();
-    let columns = py
-        .detach(|| {
-            in_parallel(&pairs, |&(hm, v)| {
-                let air = air_at(
-                    &model,
-                    checked_altitude_m(&model, hm, AltitudeUnit::M, "altitude_m")?,
-                )?;
-                let s = airspeeds_from_args(&speed(v)?, &air)?;
-                Ok([
-                    m_s_to_kt(s.tas_m_s),
-                    m_s_to_kt(s.eas_m_s),
-                    m_s_to_kt(s.cas_m_s),
-                    s.mach,
-                    s.qbar_pa,
-                ])
-            })
-        })
-        .map_err(py_err)?;
-    let d = PyDict::new(py);
-    for (name, v) in ["tas_kt", "eas_kt", "cas_kt", "mach", "qbar_pa"]
-        .into_iter()
-        .zip(columns)
-    {
-        d.set_item(name, v.into_pyarray(py))?;
-    }
-    Ok(d)
+    let names = ["tas_kt", "eas_kt", "cas_kt", "mach", "qbar_pa"];
+    five_columns(py, h.len(), names, |i| {
+        let air = air_at(
+            &model,
+            checked_altitude_m(&model, h[i], AltitudeUnit::M, "altitude_m")?,
+        )?;
+        let s = airspeeds_from_args(&speed(x[i])?, &air)?;
+        Ok([
+            m_s_to_kt(s.tas_m_s),
+            m_s_to_kt(s.eas_m_s),
+            m_s_to_kt(s.cas_m_s),
+            s.mach,
+            s.qbar_pa,
+        ])
+    })
 }
 
 /// What a flight returns to the package: the report's JSON, the history's columns, and the
 /// CLI's failure message when the run failed (the package raises `RunError` with the rows).
-type RunResult<'py> = (String, Bound<'py, PyDict>, Option<String>);
+pub(crate) type RunResult<'py> = (String, Bound<'py, PyDict>, Option<String>);
 
 /// `skyward b707 fly`: a scenario flown by the autopilot. `(report_json, history, error)`.
 #[pyfunction]
@@ -359,17 +378,24 @@ fn nav_run(
     Ok((report, columns_dict(py, HISTORY_COLUMNS, &rows)?, error))
 }
 
+/// `skyward WORDS FLAGS…` parsed by the CLI's own parser (its flag names, ranges and
+/// messages; a bad flag raises `DataError` with clap's message).
+pub(crate) fn parse_command(words: &[&str], flags: Vec<String>) -> PyResult<Command> {
+    let argv = std::iter::once("skyward")
+        .chain(words.iter().copied())
+        .map(String::from)
+        .chain(flags);
+    Ok(Cli::try_parse_from(argv)
+        .map_err(|e| DataError::new_err(e.render().to_string()))?
+        .command)
+}
+
 /// `skyward b707 trim --json` with these flags (e.g. `["--alt-ft", "30000", "--mach", "0.8"]`):
 /// the trim report's JSON. The flags are parsed by the CLI's own parser, so the names, ranges
 /// and messages are the CLI's.
 #[pyfunction]
 fn b707_trim(py: Python<'_>, flags: Vec<String>) -> PyResult<String> {
-    let argv = ["skyward", "b707", "trim"]
-        .into_iter()
-        .map(String::from)
-        .chain(flags);
-    let cli = Cli::try_parse_from(argv).map_err(|e| DataError::new_err(e.render().to_string()))?;
-    let Command::B707(B707Command::Trim(a)) = cli.command else {
+    let Command::B707(B707Command::Trim(a)) = parse_command(&["b707", "trim"], flags)? else {
         return Err(DataError::new_err(
             "b707 trim: the flags name another command",
         ));
@@ -418,20 +444,10 @@ fn nav_batch(
     json_text(&report)
 }
 
-/// One run of a chunk as it travels between processes: the arrival error's and the largest
-/// speed-bug step's bits (exact), or the failure message.
-#[derive(serde::Serialize, serde::Deserialize)]
-struct ChunkRun {
-    index: usize,
-    error_s_bits: Option<u64>,
-    max_command_step_m_s_bits: Option<u64>,
-    failure: Option<String>,
-}
-
 /// Runs `start..stop` of the Monte Carlo `nav_batch` would fly with `runs` and `seed`, as an
-/// opaque text for [`nav_batch_merge`]: each run draws from its stream of the whole batch,
-/// so merging every chunk of `0..runs` gives exactly the local batch's summary, whatever the
-/// chunking and wherever the chunks ran (Ray tasks, Dask, a job array).
+/// opaque text for [`nav_batch_merge`] ([`chunks`]): each run draws from its stream of the
+/// whole batch, so merging every chunk of `0..runs` gives exactly the local batch's summary,
+/// whatever the chunking and wherever the chunks ran (Ray tasks, Dask, a job array).
 #[pyfunction]
 #[pyo3(signature = (source, start, stop, seed, is_text = false, base_dir = None))]
 fn nav_batch_chunk(
@@ -457,54 +473,15 @@ fn nav_batch_chunk(
             )?)
         })
         .map_err(py_err)?;
-    let chunk: Vec<ChunkRun> = runs
-        .into_iter()
-        .flatten()
-        .map(|r| ChunkRun {
-            index: r.index,
-            error_s_bits: r.outcome.as_ref().ok().map(|f| f.arrival_error_s.to_bits()),
-            max_command_step_m_s_bits: r
-                .outcome
-                .as_ref()
-                .ok()
-                .map(|f| f.max_command_step_m_s.to_bits()),
-            failure: r.outcome.err(),
-        })
-        .collect();
-    serde_json::to_string(&chunk).map_err(|e| RunError::new_err(e.to_string()))
+    chunks::encode(runs)
 }
 
 /// The `nav batch --json` summary of `runs` runs with `seed` from the chunks of
 /// [`nav_batch_chunk`] covering `0..runs` (any order of chunks; runs are put in index order).
 #[pyfunction]
 fn nav_batch_merge(runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<String> {
-    let mut slots: Vec<Option<skyward_batch::Run<DrawnInputs, RunFigures>>> = vec![None; runs];
-    for text in &chunks {
-        let chunk: Vec<ChunkRun> = serde_json::from_str(text)
-            .map_err(|e| DataError::new_err(format!("not a nav_batch_chunk result: {e}")))?;
-        for r in chunk {
-            let slot = slots.get_mut(r.index).ok_or_else(|| {
-                DataError::new_err(format!("chunk run {} is outside 0..{runs}", r.index))
-            })?;
-            *slot = Some(skyward_batch::Run {
-                index: r.index,
-                inputs: None,
-                outcome: match (r.error_s_bits, r.max_command_step_m_s_bits, r.failure) {
-                    (Some(error), Some(step), _) => Ok(RunFigures {
-                        arrival_error_s: f64::from_bits(error),
-                        max_command_step_m_s: f64::from_bits(step),
-                    }),
-                    (_, _, Some(f)) => Err(f),
-                    _ => Err("run returned nothing".into()),
-                },
-            });
-        }
-    }
-    if let Some(missing) = slots.iter().position(Option::is_none) {
-        return Err(DataError::new_err(format!(
-            "the chunks do not cover every run: run {missing} of 0..{runs} is missing"
-        )));
-    }
+    let slots: Vec<Option<skyward_batch::Run<DrawnInputs, RunFigures>>> =
+        chunks::merge(runs, &chunks, "nav_batch_chunk")?;
     let s = summarise_monte_carlo(runs, slots).map_err(|e| py_err(CliError::from(e)))?;
     json_text(&BatchReport::new(s, seed))
 }
@@ -523,5 +500,9 @@ fn _skyward(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nav_batch, m)?)?;
     m.add_function(wrap_pyfunction!(nav_batch_chunk, m)?)?;
     m.add_function(wrap_pyfunction!(nav_batch_merge, m)?)?;
+    combat::register(m)?;
+    nesc::register(m)?;
+    objects::register(m)?;
+    perf::register(m)?;
     Ok(())
 }

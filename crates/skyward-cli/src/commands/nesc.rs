@@ -75,16 +75,20 @@ pub fn run_cmd(c: &NescCommand) -> Result<(), CliError> {
 }
 
 /// The scenario path of `N` (a bundled case) or a file.
-fn scenario_path(arg: &str) -> Result<PathBuf, CliError> {
+///
+/// # Errors
+/// Exit 2 naming `CASE` for a case number without a bundled file.
+pub fn scenario_path(arg: &str) -> Result<PathBuf, CliError> {
     match arg.parse::<u32>() {
         Ok(n) => bundled_case(n).map_err(|e| CliError::bad_argument("CASE", e)),
         Err(_) => Ok(PathBuf::from(arg)),
     }
 }
 
-/// `nesc run --json`: the final state (the CSV columns' names and units) and the run time.
+/// `nesc run --json`: the final state (the CSV columns' names and units) and the run time (the
+/// JSON keys are a contract; the Python binding hands the same report over).
 #[derive(Debug, Serialize)]
-struct RunReport {
+pub struct RunReport {
     scenario: String,
     title: String,
     case: Option<u32>,
@@ -93,6 +97,31 @@ struct RunReport {
     /// Wall-clock time of the simulation (setup excluded), s.
     run_time_s: f64,
     final_state: BTreeMap<&'static str, f64>,
+}
+
+impl RunReport {
+    /// The report of a run of `scenario` (named `label`) that ended with `end`, its samples
+    /// and its wall-clock time, s.
+    pub fn new(
+        label: String,
+        scenario: &NescScenario,
+        end: RunEnd,
+        samples: &[EarthOutputs],
+        run_time_s: f64,
+    ) -> Self {
+        RunReport {
+            scenario: label,
+            title: scenario.title.clone(),
+            case: scenario.case,
+            completed: end == RunEnd::Completed,
+            samples: samples.len(),
+            run_time_s,
+            final_state: samples
+                .last()
+                .map(|o| NESC_COLUMNS.iter().map(|(n, f)| (*n, f(o))).collect())
+                .unwrap_or_default(),
+        }
+    }
 }
 
 fn run_one(a: &RunArgs) -> Result<(), CliError> {
@@ -117,18 +146,13 @@ fn run_one(a: &RunArgs) -> Result<(), CliError> {
         }
     };
     let last: Option<&EarthOutputs> = samples.last();
-    let final_state = last
-        .map(|o| NESC_COLUMNS.iter().map(|(n, f)| (*n, f(o))).collect())
-        .unwrap_or_default();
-    let report = RunReport {
-        scenario: path.display().to_string(),
-        title: scenario.title.clone(),
-        case: scenario.case,
-        completed: end == RunEnd::Completed,
-        samples: samples.len(),
+    let report = RunReport::new(
+        path.display().to_string(),
+        &scenario,
+        end,
+        &samples,
         run_time_s,
-        final_state,
-    };
+    );
     if a.json {
         print_json(&report)?;
     } else {

@@ -7,7 +7,7 @@
 //! (an aircraft left its data's envelope) is counted and listed by reason with its index.
 
 use serde::Serialize;
-use skyward_batch::{group_failures, rng_for_run, run_batch, FailureGroup, Run, Summary};
+use skyward_batch::{group_failures, rng_for_run, run_batch_range, FailureGroup, Run, Summary};
 
 use super::run::{run_engagement, EngagementRun};
 use super::setup::EngagementSetup;
@@ -81,9 +81,31 @@ pub fn run_combat_batch(
     seed: u64,
     hooks: BatchHooks<'_>,
 ) -> CombatBatchSummary {
-    let maybe = run_batch(runs, seed, hooks.progress, |i, rng| {
+    summarise_combat_batch(runs, seed, combat_batch_runs(setup, seed, 0..runs, hooks))
+}
+
+/// Runs `indices` of the batch with `seed` (run `i` from stream `i` of the whole batch), in
+/// index order; `None` for a run not started because `hooks.stop` said so. Chunks of
+/// `0..runs` run anywhere (threads, processes, a cluster) and merged in index order give
+/// exactly [`run_combat_batch`]'s summary through [`summarise_combat_batch`].
+pub fn combat_batch_runs(
+    setup: &EngagementSetup,
+    seed: u64,
+    indices: std::ops::Range<usize>,
+    hooks: BatchHooks<'_>,
+) -> Vec<Option<Run<(), EngagementSummary>>> {
+    run_batch_range(indices, seed, hooks.progress, |i, rng| {
         one_run(setup, i, rng, hooks.stop)
-    });
+    })
+}
+
+/// The batch summary of `runs` runs with `seed` from every run's result in index order
+/// (`None`: skipped).
+pub fn summarise_combat_batch(
+    runs: usize,
+    seed: u64,
+    maybe: Vec<Option<Run<(), EngagementSummary>>>,
+) -> CombatBatchSummary {
     let skipped_runs = maybe.iter().filter(|r| r.is_none()).count();
     let all: Vec<Run<(), EngagementSummary>> = maybe.into_iter().flatten().collect();
     let done: Vec<&EngagementSummary> =
@@ -170,5 +192,11 @@ mod tests {
         // Another seed, another batch.
         let other = run_combat_batch(&setup, 12, 6, BatchHooks::default());
         assert_ne!(other.statistics, one.statistics);
+        // Chunks of 0..12 merged in index order are the whole batch, bit for bit.
+        let mut chunks = Vec::new();
+        for range in [0..5, 5..7, 7..12] {
+            chunks.extend(combat_batch_runs(&setup, 5, range, BatchHooks::default()));
+        }
+        assert_eq!(summarise_combat_batch(12, 5, chunks), one);
     }
 }

@@ -2,10 +2,10 @@
 //! summarises (issue 11 item 4): duration, closest approach, and per aircraft the offensive
 //! and weapon times (MEINTL, spec §4.10) and the final altitude and Mach.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// One aircraft's outcome. Times s, altitude ft.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SideSummary {
     /// Accumulated offensive time (|deviation| < 60° and |angle off| < 60°), s.
     pub offensive_time_s: f64,
@@ -20,7 +20,7 @@ pub struct SideSummary {
 }
 
 /// The summary of one engagement.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EngagementSummary {
     /// Simulated duration, s (t_end − t_start for a completed run).
     pub duration_s: f64,

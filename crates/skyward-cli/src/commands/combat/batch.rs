@@ -1,6 +1,6 @@
 //! `skyward combat batch`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use skyward_studies::seed002::batch::run_combat_batch;
@@ -15,13 +15,16 @@ use crate::output::{print_json, Stdout};
 use crate::ranges::NAV_RUNS;
 use crate::writers::Progress;
 
+/// Engagements of a batch when `--runs` is not given.
+pub const DEFAULT_RUNS: usize = 1000;
+
 /// `skyward combat batch`.
 #[derive(Debug, Args)]
 pub struct BatchArgs {
     /// Engagement TOML file (randomisation is switched on whatever its `randomize`).
     engagement: PathBuf,
     /// Number of engagements, 1…1,000,000.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = DEFAULT_RUNS)]
     runs: usize,
     /// Batch seed (default: the file's `seed`). Run i uses ChaCha8 stream i of this seed:
     /// the same result bit for bit on any number of threads.
@@ -35,14 +38,30 @@ pub struct BatchArgs {
     quiet: bool,
 }
 
-pub fn run(a: &BatchArgs) -> Result<(), CliError> {
-    let mut file = EngagementFile::load(&a.engagement)?;
+/// The setup and seed of `combat batch` over `file` (aircraft relative to `dir`): randomisation
+/// on whatever the file's `randomize`, `runs` checked on [`NAV_RUNS`], the seed `seed` else the
+/// file's.
+///
+/// # Errors
+/// Exit 2: `--runs` out of range, a bad engagement setting or aircraft file.
+pub fn batch_setup(
+    mut file: EngagementFile,
+    dir: &Path,
+    runs: usize,
+    seed: Option<u64>,
+) -> Result<(EngagementSetup, u64), CliError> {
     file.randomize = true;
-    NAV_RUNS.check(a.runs as f64)?;
-    let seed = a.seed.unwrap_or(file.seed);
-    let setup = EngagementSetup::new(
-        &file,
-        a.engagement.parent().unwrap_or(std::path::Path::new(".")),
+    NAV_RUNS.check(runs as f64)?;
+    let seed = seed.unwrap_or(file.seed);
+    Ok((EngagementSetup::new(&file, dir)?, seed))
+}
+
+pub fn run(a: &BatchArgs) -> Result<(), CliError> {
+    let (setup, seed) = batch_setup(
+        EngagementFile::load(&a.engagement)?,
+        a.engagement.parent().unwrap_or(Path::new(".")),
+        a.runs,
+        a.seed,
     )?;
     let progress = Progress::new(a.runs as u64, a.quiet || a.json);
     let callback = progress.callback();

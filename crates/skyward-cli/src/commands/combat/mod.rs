@@ -2,11 +2,11 @@
 //! (NASA CR-2583): one engagement with the report's printouts, a time history and a Tacview
 //! replay; Monte Carlo batches; the matrix of standard geometries; the legacy deck importer.
 
-mod batch;
+pub mod batch;
 mod import_deck;
 mod matrix;
 pub mod output;
-mod run;
+pub mod run;
 
 use clap::Subcommand;
 use skyward_studies::seed002::EngagementError;

@@ -7,7 +7,9 @@ use serde::Serialize;
 use skyward_batch::rng_for_run;
 use skyward_studies::seed002::file::EngagementFile;
 use skyward_studies::seed002::summary::EngagementSummary;
-use skyward_studies::seed002::{run_engagement, EngagementSetup};
+use skyward_studies::seed002::{
+    run_engagement, EngagementRun, EngagementSample, EngagementSetup, Printout,
+};
 use skyward_studies::sink::RunEnd;
 
 use super::output::{AcmiStream, Printer, Tee, COMBAT_COLUMNS};
@@ -39,15 +41,39 @@ pub struct RunArgs {
     json: bool,
 }
 
-/// `combat run --json`: the summary (times s, altitudes ft) and how the run ended.
+/// `combat run --json`: the summary (times s, altitudes ft) and how the run ended (the JSON
+/// keys are a contract; the Python binding hands the same report over).
 #[derive(Debug, Serialize)]
-struct RunReport<'a> {
+pub struct RunReport<'a> {
     title: &'a str,
     seed: u64,
     completed: bool,
     error: Option<String>,
     #[serde(flatten)]
     summary: &'a EngagementSummary,
+}
+
+impl<'a> RunReport<'a> {
+    /// The report of `run`, flown from `setup`.
+    pub fn new(setup: &'a EngagementSetup, run: &'a EngagementRun) -> Self {
+        RunReport {
+            title: &setup.title,
+            seed: setup.seed,
+            completed: matches!(run.outcome, Ok(RunEnd::Completed)),
+            error: run.outcome.as_ref().err().map(|e| e.to_string()),
+            summary: &run.summary,
+        }
+    }
+}
+
+/// Fly `setup` as `combat run` does: run 0 of a batch with the file's seed (`combat batch
+/// --seed S` run 0 is the same engagement), samples to `sink`, printouts to `printouts`.
+pub fn fly_engagement(
+    setup: &EngagementSetup,
+    sink: impl skyward_studies::sink::Sink<EngagementSample>,
+    printouts: impl skyward_studies::sink::Sink<Printout>,
+) -> EngagementRun {
+    run_engagement(setup, &mut rng_for_run(setup.seed, 0), sink, printouts)
 }
 
 pub fn run(a: &RunArgs) -> Result<(), CliError> {
@@ -71,13 +97,7 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
         ids: ids.clone(),
         error: None,
     };
-    // A single run is run 0 of a batch with the file's seed (`combat batch --seed S`).
-    let run = run_engagement(
-        &setup,
-        &mut rng_for_run(setup.seed, 0),
-        &mut tee,
-        &mut printer,
-    );
+    let run = fly_engagement(&setup, &mut tee, &mut printer);
     if let Some(e) = printer.error.take() {
         return Err(e);
     }
@@ -88,13 +108,7 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
     let s = &run.summary;
     if a.json {
         out.finish()?;
-        print_json(&RunReport {
-            title: &setup.title,
-            seed: setup.seed,
-            completed: matches!(run.outcome, Ok(RunEnd::Completed)),
-            error: run.outcome.as_ref().err().map(|e| e.to_string()),
-            summary: s,
-        })?;
+        print_json(&RunReport::new(&setup, &run))?;
     } else {
         out.line(&format!(
             "{} ({}): {} s in {} steps, {} decisions",

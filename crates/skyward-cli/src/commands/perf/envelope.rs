@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use clap::Args;
-use skyward_aircraft::{PerformanceLimits, PointPerformance, PowerSetting};
+use skyward_aircraft::{PerfAircraft, PerformanceLimits, PointPerformance, PowerSetting};
 use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF};
 use skyward_perf::doghouse::{doghouse, Doghouse, DoghousePoint, DoghouseSpec};
 use skyward_perf::envelope::{sustained_envelopes, Boundary, SustainedEnvelope};
@@ -396,9 +396,11 @@ pub const DOGHOUSE_COLUMNS: Columns<DoghouseRow> = &[
     }),
 ];
 
-fn write_grid_csv(path: &Path, grid: &PsGrid) -> Result<(), CliError> {
+/// The rows of `--csv`, in the file's order (altitude, Mach, load factor, Case), skipping the
+/// cells without a force balance.
+pub fn grid_rows(grid: &PsGrid) -> Vec<GridRow> {
     let s = &grid.spec;
-    let mut csv = RecordCsv::create(path, GRID_COLUMNS)?;
+    let mut rows = Vec::new();
     for alt in 0..s.pressure_altitude_m.count {
         for m in 0..s.mach.count {
             for (l, &n) in s.load_factors.iter().enumerate() {
@@ -407,7 +409,7 @@ fn write_grid_csv(path: &Path, grid: &PsGrid) -> Result<(), CliError> {
                     if x.ps_m_s.is_nan() {
                         continue;
                     }
-                    csv.record(&GridRow {
+                    rows.push(GridRow {
                         mach: s.mach.value(m),
                         altitude_m: s.pressure_altitude_m.value(alt),
                         load_factor: n,
@@ -416,44 +418,54 @@ fn write_grid_csv(path: &Path, grid: &PsGrid) -> Result<(), CliError> {
                         nozzle_rad: x.nozzle_rad,
                         lift_limit_load_factor: x.lift_limit_load_factor,
                         attainable: x.attainable(),
-                    })?;
+                    });
                 }
             }
         }
     }
-    csv.finish()
+    rows
 }
 
-fn write_envelope_csv(path: &Path, envelopes: &[SustainedEnvelope]) -> Result<(), CliError> {
-    let mut csv = RecordCsv::create(path, ENVELOPE_COLUMNS)?;
+/// The rows of `--envelope-csv`: every interval of every envelope row.
+pub fn envelope_rows(envelopes: &[SustainedEnvelope]) -> Vec<EnvelopeCsvRow> {
+    let mut rows = Vec::new();
     for env in envelopes {
         for row in &env.rows {
             for iv in &row.intervals {
-                csv.record(&EnvelopeCsvRow {
+                rows.push(EnvelopeCsvRow {
                     load_factor: env.load_factor,
                     case: env.case.number(),
                     altitude_m: row.pressure_altitude_m,
                     low: iv.low,
                     high: iv.high,
-                })?;
+                });
             }
         }
     }
-    csv.finish()
+    rows
 }
 
-fn write_doghouse_csv(path: &Path, doghouses: &[Doghouse]) -> Result<(), CliError> {
-    let mut csv = RecordCsv::create(path, DOGHOUSE_COLUMNS)?;
+/// The rows of `--doghouse-csv`: every point of every doghouse and Case.
+pub fn doghouse_rows(doghouses: &[Doghouse]) -> Vec<DoghouseRow> {
+    let mut rows = Vec::new();
     for d in doghouses {
         for cd in &d.cases {
             for p in &cd.points {
-                csv.record(&DoghouseRow {
+                rows.push(DoghouseRow {
                     altitude_m: d.spec.pressure_altitude_m,
                     case: cd.case.number(),
                     point: *p,
-                })?;
+                });
             }
         }
+    }
+    rows
+}
+
+fn write_csv<T>(path: &Path, columns: Columns<T>, rows: &[T]) -> Result<(), CliError> {
+    let mut csv = RecordCsv::create(path, columns)?;
+    for row in rows {
+        csv.record(row)?;
     }
     csv.finish()
 }
@@ -601,16 +613,28 @@ fn print_summary(out: &mut Stdout, aircraft: &str, r: &EnvelopeResults) -> Resul
     Ok(())
 }
 
+/// [`request`] of `args` for `aircraft` (resolved from `args.aircraft` or given otherwise),
+/// the power setting checked first.
+///
+/// # Errors
+/// Exit 2 naming the flag and its range.
+pub fn checked_request(
+    args: &EnvelopeArgs,
+    aircraft: &PerfAircraft,
+) -> Result<EnvelopeRequest, CliError> {
+    let power = power_of(args.power);
+    check_power(aircraft, power)?;
+    let (mach_range, alt_range) = point_ranges(aircraft, power);
+    request(args, &**aircraft, power, mach_range, alt_range)
+}
+
 /// Run `skyward perf envelope`.
 ///
 /// # Errors
 /// Exit 2 for bad flags (before any computation), 1 for a failed point or output.
 pub fn run(args: &EnvelopeArgs) -> Result<(), CliError> {
     let aircraft = resolve_aircraft(&args.aircraft)?;
-    let power = power_of(args.power);
-    check_power(&aircraft, power)?;
-    let (mach_range, alt_range) = point_ranges(&aircraft, power);
-    let request = request(args, &*aircraft, power, mach_range, alt_range)?;
+    let request = checked_request(args, &aircraft)?;
     for path in [&args.csv, &args.envelope_csv, &args.doghouse_csv]
         .into_iter()
         .flatten()
@@ -629,13 +653,13 @@ pub fn run(args: &EnvelopeArgs) -> Result<(), CliError> {
     let results = compute(&*aircraft, &request, &progress)?;
     progress.finish();
     if let Some(path) = &args.csv {
-        write_grid_csv(path, &results.grid)?;
+        write_csv(path, GRID_COLUMNS, &grid_rows(&results.grid))?;
     }
     if let Some(path) = &args.envelope_csv {
-        write_envelope_csv(path, &results.envelopes)?;
+        write_csv(path, ENVELOPE_COLUMNS, &envelope_rows(&results.envelopes))?;
     }
     if let Some(path) = &args.doghouse_csv {
-        write_doghouse_csv(path, &results.doghouses)?;
+        write_csv(path, DOGHOUSE_COLUMNS, &doghouse_rows(&results.doghouses))?;
     }
     let mut out = Stdout::new();
     print_summary(&mut out, aircraft.name(), &results)?;

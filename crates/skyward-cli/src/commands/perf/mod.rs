@@ -15,7 +15,7 @@ pub mod tables;
 
 use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
-use skyward_aircraft::{PointPerformance, PowerSetting};
+use skyward_aircraft::{PerfAircraft, PointPerformance, PowerSetting};
 use skyward_core::units::{
     ft_to_m, m_s_to_kt, KG_PER_LB, M_PER_FT, M_PER_NMI, N_PER_LBF, PA_PER_PSF,
 };
@@ -119,7 +119,7 @@ pub struct PointArgs {
 /// The `perf point --json` report (issue 10 item 5). `null` marks a quantity that does not
 /// exist at the point (a turn that cannot be sustained, no corner speed below M_max).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-struct PointReport {
+pub struct PointReport {
     mach: f64,
     /// Pressure altitude, ft.
     altitude_ft: f64,
@@ -193,13 +193,26 @@ fn perf_error(e: PerfError) -> CliError {
 
 fn point(args: &PointArgs) -> Result<(), CliError> {
     let aircraft = aircraft::resolve_aircraft(&args.aircraft)?;
+    let report = point_report(args, &aircraft)?;
+    if args.json {
+        return print_json(&report);
+    }
+    print_text(&report, aircraft.name())
+}
+
+/// The `perf point` report of `aircraft` (already resolved from `args.aircraft`, or given
+/// otherwise, e.g. edited in Python) at the point `args` names, every input checked first.
+///
+/// # Errors
+/// Exit 2 naming the flag for an input out of range, 1 for a failed computation.
+pub fn point_report(args: &PointArgs, aircraft: &PerfAircraft) -> Result<PointReport, CliError> {
     let limits = aircraft.limits();
     let power = match args.power {
         PowerArg::Mil => PowerSetting::Military,
         PowerArg::MaxAb => PowerSetting::MaxAfterburner,
     };
-    aircraft::check_power(&aircraft, power)?;
-    let (mach, alt_ft) = aircraft::check_point(&aircraft, power, args.mach, args.alt_ft)?;
+    aircraft::check_power(aircraft, power)?;
+    let (mach, alt_ft) = aircraft::check_point(aircraft, power, args.mach, args.alt_ft)?;
     let weight_n = match args.weight_lb {
         Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
         None => aircraft.weight_n(),
@@ -232,10 +245,7 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
         let ps = p.specific_excess_power(n, case).map_err(perf_error)?;
         report.ps_at_load_factor_fps = Some(ps.ps_m_s / M_PER_FT);
     }
-    if args.json {
-        return print_json(&report);
-    }
-    print_text(&report, aircraft.name())
+    Ok(report)
 }
 
 fn report(

@@ -14,7 +14,7 @@
 //! reason, and is counted and listed with the failures.
 
 use rand::RngCore;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use skyward_batch::{
     group_failures, rng_for_run, run_batch_range, BatchError, ChaCha8Rng, FailureGroup,
     RandomInput, Run, Summary,
@@ -257,7 +257,7 @@ fn one_run(
 }
 
 /// What a batch keeps of one completed run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RunFigures {
     /// Arrival − ATA, s (+ late).
     pub arrival_error_s: f64,
