@@ -2,7 +2,18 @@
 
 from ._skyward import DataError, RunError
 
+import json
+
 __all__ = ["DataError", "RunError"]
+
+
+def run_result(report, rows, error):
+    """``(summary, rows)`` of an extension run's ``(report JSON, rows, error)``; a failed run
+    (``error`` set) raises RunError with both attached."""
+    summary = json.loads(report)
+    if error is not None:
+        raise_run_error(error, summary, rows)
+    return summary, rows
 
 
 def raise_run_error(message, summary, rows):

@@ -3,7 +3,7 @@
 import json
 
 from . import _skyward
-from ._errors import raise_run_error
+from ._errors import run_result
 from ._flags import to_flags
 from ._source import source_args
 
@@ -31,8 +31,4 @@ def fly(scenario, base_dir=None):
     keyed by the ``--csv`` column names. A failed run raises RunError with ``rows`` and
     ``summary`` attached.
     """
-    report, rows, error = _skyward.b707_fly(*source_args(scenario, base_dir))
-    summary = json.loads(report)
-    if error is not None:
-        raise_run_error(error, summary, rows)
-    return summary, rows
+    return run_result(*_skyward.b707_fly(*source_args(scenario, base_dir)))

@@ -4,7 +4,7 @@
 import json
 
 from . import _skyward
-from ._errors import raise_run_error
+from ._errors import run_result
 from ._source import source_args
 
 __all__ = ["batch", "batch_chunk", "batch_merge", "batch_plan", "run"]
@@ -19,11 +19,7 @@ def run(engagement, base_dir=None):
     a path, TOML text, a dict or a :class:`skyward.Scenario`. A failed run raises RunError
     with ``rows`` and ``summary``.
     """
-    report, rows, error = _skyward.combat_run(*source_args(engagement, base_dir))
-    summary = json.loads(report)
-    if error is not None:
-        raise_run_error(error, summary, rows)
-    return summary, rows
+    return run_result(*_skyward.combat_run(*source_args(engagement, base_dir)))
 
 
 def batch(engagement, runs=None, seed=None, base_dir=None):

@@ -5,7 +5,7 @@ import json
 import numpy as np
 
 from . import _skyward
-from ._errors import raise_run_error
+from ._errors import run_result
 from ._source import source_args
 
 __all__ = ["batch", "batch_chunk", "batch_errors", "batch_merge", "batch_plan", "run"]
@@ -18,11 +18,7 @@ def run(scenario, base_dir=None):
     arrival_error_s, …``); ``history`` the ``--csv`` columns as numpy arrays. A failed run
     raises RunError with ``rows`` (history so far) and ``summary``.
     """
-    report, rows, error = _skyward.nav_run(*source_args(scenario, base_dir))
-    summary = json.loads(report)
-    if error is not None:
-        raise_run_error(error, summary, rows)
-    return summary, rows
+    return run_result(*_skyward.nav_run(*source_args(scenario, base_dir)))
 
 
 def batch(scenario, runs=None, seed=None, base_dir=None):

@@ -1,10 +1,9 @@
 """The NASA NESC atmospheric check-cases on the rotating-earth 6-DOF, as ``skyward nesc run``."""
 
-import json
 import numbers
 
 from . import _skyward
-from ._errors import raise_run_error
+from ._errors import run_result
 from ._source import source_args
 
 __all__ = ["run"]
@@ -23,8 +22,4 @@ def run(case, base_dir=None):
         source, is_text, base = str(case), False, None
     else:
         source, is_text, base = source_args(case, base_dir)
-    report, rows, error = _skyward.nesc_run(source, is_text, base)
-    summary = json.loads(report)
-    if error is not None:
-        raise_run_error(error, summary, rows)
-    return summary, rows
+    return run_result(*_skyward.nesc_run(source, is_text, base))
