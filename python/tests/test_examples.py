@@ -24,3 +24,15 @@ def test_ray_example_matches_local(root):
     pytest.importorskip("ray")
     local, on_ray = load(root, "ray_batch").main(runs=8)
     assert local == on_ray
+
+
+def test_perf_sweep_example_plots(root, tmp_path):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "sweep.png"
+    mach, ps = load(root, "perf_sweep").main(out=str(out))
+    assert out.stat().st_size > 10_000
+    light, mid, heavy = ps.values()
+    # At every Mach the lighter aircraft has the more excess power, and P_s·W = (T − D)·V
+    # falls with weight too (the induced drag grows with the lift, i.e. with W).
+    assert (light > mid).all() and (mid > heavy).all()
+    assert (30_000 * light > 35_000 * mid).all() and (35_000 * mid > 45_000 * heavy).all()
