@@ -40,10 +40,10 @@ def batch_chunk(engagement, start, stop, seed, base_dir=None):
     """Engagements ``start..stop`` of the batch with ``seed`` (each from its own stream of the
     whole batch), as an opaque string for :func:`batch_merge`. Engine-neutral."""
     source, is_text, base = source_args(engagement, base_dir)
-    return _skyward.combat_batch_chunk(source, int(start), int(stop), int(seed), is_text, base)
+    return _skyward.batch_chunk("combat", source, int(start), int(stop), int(seed), is_text, base)
 
 
 def batch_merge(runs, seed, chunks):
     """The batch statistics from chunks covering ``0..runs`` (any order): identical to
     :func:`batch` with the same runs and seed."""
-    return json.loads(_skyward.combat_batch_merge(int(runs), int(seed), list(chunks)))
+    return json.loads(_skyward.batch_merge("combat", int(runs), int(seed), list(chunks)))

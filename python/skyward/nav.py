@@ -41,13 +41,13 @@ def batch_chunk(scenario, start, stop, seed, base_dir=None):
     whole batch), as an opaque string for :func:`batch_merge`. Engine-neutral: call it from
     Ray, Dask or a job array."""
     source, is_text, base = source_args(scenario, base_dir)
-    return _skyward.nav_batch_chunk(source, int(start), int(stop), int(seed), is_text, base)
+    return _skyward.batch_chunk("nav", source, int(start), int(stop), int(seed), is_text, base)
 
 
 def batch_merge(runs, seed, chunks):
     """The batch summary from chunks covering ``0..runs`` (in any order): identical to
     :func:`batch` with the same runs and seed."""
-    return json.loads(_skyward.nav_batch_merge(int(runs), int(seed), list(chunks)))
+    return json.loads(_skyward.batch_merge("nav", int(runs), int(seed), list(chunks)))
 
 
 def batch_errors(scenario, runs=None, seed=None, base_dir=None):

@@ -12,7 +12,61 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use skyward_batch::Run;
 
-use crate::{DataError, RunError};
+use crate::{combat, nav_chunk_runs, nav_summary, py_err, DataError, RunError, Source};
+
+/// Runs `start..stop` of the `system` (`"nav"` or `"combat"`) batch of `source` with `seed`,
+/// as an opaque text for [`batch_merge`]: each run draws from its stream of the whole batch,
+/// so merging every chunk of `0..runs` gives exactly the local batch's summary, whatever the
+/// chunking and wherever the chunks ran (Ray tasks, Dask, a job array).
+#[pyfunction]
+#[pyo3(signature = (system, source, start, stop, seed, is_text = false, base_dir = None))]
+#[allow(clippy::too_many_arguments)]
+fn batch_chunk(
+    py: Python<'_>,
+    system: &str,
+    source: String,
+    start: usize,
+    stop: usize,
+    seed: u64,
+    is_text: bool,
+    base_dir: Option<String>,
+) -> PyResult<String> {
+    let src = Source::new(source, is_text, base_dir);
+    let indices = start..stop.max(start);
+    match system {
+        "nav" => encode(
+            py.detach(|| nav_chunk_runs(&src, seed, indices))
+                .map_err(py_err)?,
+        ),
+        "combat" => encode(
+            py.detach(|| combat::chunk_runs(&src, seed, indices))
+                .map_err(py_err)?,
+        ),
+        other => Err(unknown_system(other)),
+    }
+}
+
+/// The `system` batch's `--json` summary of `runs` runs with `seed` from the chunks of
+/// [`batch_chunk`] covering `0..runs` (any order of chunks; runs are put in index order).
+#[pyfunction]
+fn batch_merge(system: &str, runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<String> {
+    match system {
+        "nav" => nav_summary(runs, seed, merge(runs, &chunks)?),
+        "combat" => combat::summary(runs, seed, merge(runs, &chunks)?),
+        other => Err(unknown_system(other)),
+    }
+}
+
+fn unknown_system(system: &str) -> PyErr {
+    DataError::new_err(format!("system {system:?}: expected \"nav\" or \"combat\""))
+}
+
+/// Add this module's functions to the extension.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(batch_chunk, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_merge, m)?)?;
+    Ok(())
+}
 
 /// One run of a chunk: its index and its figures, or why it failed.
 #[derive(Serialize, Deserialize)]
@@ -23,7 +77,7 @@ struct ChunkRun<T> {
 }
 
 /// The runs of one chunk as text (skipped runs, `None`, are left out: a chunk never stops).
-pub fn encode<I, T: Serialize>(runs: Vec<Option<Run<I, T>>>) -> PyResult<String> {
+fn encode<I, T: Serialize>(runs: Vec<Option<Run<I, T>>>) -> PyResult<String> {
     let chunk: Vec<ChunkRun<T>> = runs
         .into_iter()
         .flatten()
@@ -45,17 +99,16 @@ pub fn encode<I, T: Serialize>(runs: Vec<Option<Run<I, T>>>) -> PyResult<String>
 /// Every run of `0..runs` from `chunks` (any order), in index order.
 ///
 /// # Errors
-/// `DataError` for a text that is not a chunk (`what` names the chunk function), a run outside
-/// `0..runs`, or a run no chunk covers.
-pub fn merge<I, T: DeserializeOwned>(
+/// `DataError` for a text that is not a chunk of this system, a run outside `0..runs`, or a
+/// run no chunk covers.
+fn merge<I, T: DeserializeOwned>(
     runs: usize,
     chunks: &[String],
-    what: &str,
 ) -> PyResult<Vec<Option<Run<I, T>>>> {
     let mut slots: Vec<Option<Run<I, T>>> = (0..runs).map(|_| None).collect();
     for text in chunks {
         let chunk: Vec<ChunkRun<T>> = serde_json::from_str(text)
-            .map_err(|e| DataError::new_err(format!("not a {what} result: {e}")))?;
+            .map_err(|e| DataError::new_err(format!("not a batch_chunk result: {e}")))?;
         for r in chunk {
             let slot = slots.get_mut(r.index).ok_or_else(|| {
                 DataError::new_err(format!("chunk run {} is outside 0..{runs}", r.index))

@@ -14,7 +14,7 @@ use skyward_studies::seed002::summary::EngagementSummary;
 use skyward_studies::seed002::EngagementSetup;
 use skyward_studies::sink::{BatchHooks, RunEnd};
 
-use crate::{chunks, columns_dict, json_text, py_err, RunResult, Source};
+use crate::{columns_dict, json_text, py_err, RunResult, Source};
 
 fn engagement(src: &Source) -> Result<EngagementFile, CliError> {
     Ok(src.read(EngagementFile::load, EngagementFile::parse)?)
@@ -106,40 +106,29 @@ fn combat_batch(
     json_text(&s)
 }
 
-/// Engagements `start..stop` of the batch with `seed` (each from its stream of the whole
-/// batch), as an opaque text for [`combat_batch_merge`].
-#[pyfunction]
-#[pyo3(signature = (source, start, stop, seed, is_text = false, base_dir = None))]
-fn combat_batch_chunk(
-    py: Python<'_>,
-    source: String,
-    start: usize,
-    stop: usize,
+/// Engagements `indices` of the batch with `seed`, each from its stream of the whole batch
+/// (for [`chunks`]).
+pub(crate) fn chunk_runs(
+    src: &Source,
     seed: u64,
-    is_text: bool,
-    base_dir: Option<String>,
-) -> PyResult<String> {
-    let src = Source::new(source, is_text, base_dir);
-    let runs = py
-        .detach(|| -> Result<_, CliError> {
-            let (setup, _) = batch_setup(engagement(&src)?, src.dir(), 1, Some(seed))?;
-            Ok(combat_batch_runs(
-                &setup,
-                seed,
-                start..stop.max(start),
-                BatchHooks::default(),
-            ))
-        })
-        .map_err(py_err)?;
-    chunks::encode(runs)
+    indices: std::ops::Range<usize>,
+) -> Result<Vec<Option<skyward_batch::Run<(), EngagementSummary>>>, CliError> {
+    let (setup, _) = batch_setup(engagement(src)?, src.dir(), 1, Some(seed))?;
+    Ok(combat_batch_runs(
+        &setup,
+        seed,
+        indices,
+        BatchHooks::default(),
+    ))
 }
 
-/// The `combat batch --json` statistics of `runs` runs with `seed` from the chunks of
-/// [`combat_batch_chunk`] covering `0..runs` (any order).
-#[pyfunction]
-fn combat_batch_merge(runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<String> {
-    let slots: Vec<Option<skyward_batch::Run<(), EngagementSummary>>> =
-        chunks::merge(runs, &chunks, "combat_batch_chunk")?;
+/// The `combat batch --json` statistics of `runs` runs with `seed` from every run in index
+/// order.
+pub(crate) fn summary(
+    runs: usize,
+    seed: u64,
+    slots: Vec<Option<skyward_batch::Run<(), EngagementSummary>>>,
+) -> PyResult<String> {
     json_text(&summarise_combat_batch(runs, seed, slots))
 }
 
@@ -148,7 +137,5 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(combat_run, m)?)?;
     m.add_function(wrap_pyfunction!(combat_batch_plan, m)?)?;
     m.add_function(wrap_pyfunction!(combat_batch, m)?)?;
-    m.add_function(wrap_pyfunction!(combat_batch_chunk, m)?)?;
-    m.add_function(wrap_pyfunction!(combat_batch_merge, m)?)?;
     Ok(())
 }

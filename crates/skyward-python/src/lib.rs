@@ -444,44 +444,30 @@ fn nav_batch(
     json_text(&report)
 }
 
-/// Runs `start..stop` of the Monte Carlo `nav_batch` would fly with `runs` and `seed`, as an
-/// opaque text for [`nav_batch_merge`] ([`chunks`]): each run draws from its stream of the
-/// whole batch, so merging every chunk of `0..runs` gives exactly the local batch's summary,
-/// whatever the chunking and wherever the chunks ran (Ray tasks, Dask, a job array).
-#[pyfunction]
-#[pyo3(signature = (source, start, stop, seed, is_text = false, base_dir = None))]
-fn nav_batch_chunk(
-    py: Python<'_>,
-    source: String,
-    start: usize,
-    stop: usize,
+/// Runs `indices` of the Monte Carlo `nav_batch` would fly with `seed`, each drawn from its
+/// stream of the whole batch (for [`chunks`]).
+pub(crate) fn nav_chunk_runs(
+    src: &Source,
     seed: u64,
-    is_text: bool,
-    base_dir: Option<String>,
-) -> PyResult<String> {
-    let src = Source::new(source, is_text, base_dir);
-    let runs = py
-        .detach(|| -> Result<_, CliError> {
-            let scenario = src.nav()?;
-            let setup = scenario.setup(src.dir())?;
-            Ok(monte_carlo_runs(
-                &setup,
-                &scenario.random,
-                seed,
-                start..stop.max(start),
-                BatchHooks::default(),
-            )?)
-        })
-        .map_err(py_err)?;
-    chunks::encode(runs)
+    indices: std::ops::Range<usize>,
+) -> Result<Vec<Option<skyward_batch::Run<DrawnInputs, RunFigures>>>, CliError> {
+    let scenario = src.nav()?;
+    let setup = scenario.setup(src.dir())?;
+    Ok(monte_carlo_runs(
+        &setup,
+        &scenario.random,
+        seed,
+        indices,
+        BatchHooks::default(),
+    )?)
 }
 
-/// The `nav batch --json` summary of `runs` runs with `seed` from the chunks of
-/// [`nav_batch_chunk`] covering `0..runs` (any order of chunks; runs are put in index order).
-#[pyfunction]
-fn nav_batch_merge(runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<String> {
-    let slots: Vec<Option<skyward_batch::Run<DrawnInputs, RunFigures>>> =
-        chunks::merge(runs, &chunks, "nav_batch_chunk")?;
+/// The `nav batch --json` summary of `runs` runs with `seed` from every run in index order.
+pub(crate) fn nav_summary(
+    runs: usize,
+    seed: u64,
+    slots: Vec<Option<skyward_batch::Run<DrawnInputs, RunFigures>>>,
+) -> PyResult<String> {
     let s = summarise_monte_carlo(runs, slots).map_err(|e| py_err(CliError::from(e)))?;
     json_text(&BatchReport::new(s, seed))
 }
@@ -498,8 +484,7 @@ fn _skyward(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nav_run, m)?)?;
     m.add_function(wrap_pyfunction!(nav_batch_plan, m)?)?;
     m.add_function(wrap_pyfunction!(nav_batch, m)?)?;
-    m.add_function(wrap_pyfunction!(nav_batch_chunk, m)?)?;
-    m.add_function(wrap_pyfunction!(nav_batch_merge, m)?)?;
+    chunks::register(m)?;
     combat::register(m)?;
     nesc::register(m)?;
     objects::register(m)?;
