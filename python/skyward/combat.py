@@ -27,13 +27,13 @@ def batch(engagement, runs=None, seed=None, base_dir=None):
     statistics dict, bit for bit the CLI's for the same file, runs (default 1000) and seed
     (default the file's)."""
     source, is_text, base = source_args(engagement, base_dir)
-    return json.loads(_skyward.combat_batch(source, is_text, base, runs, seed))
+    return json.loads(_skyward.batch("combat", source, is_text, base, runs, seed))
 
 
 def batch_plan(engagement, runs=None, seed=None, base_dir=None):
     """``(runs, seed)`` a batch of this engagement uses (checked as the CLI checks them)."""
     source, is_text, base = source_args(engagement, base_dir)
-    return _skyward.combat_batch_plan(source, is_text, base, runs, seed)
+    return _skyward.batch_plan("combat", source, is_text, base, runs, seed)
 
 
 def batch_chunk(engagement, start, stop, seed, base_dir=None):

@@ -26,14 +26,14 @@ def batch(scenario, runs=None, seed=None, base_dir=None):
     the CLI's for the same scenario, runs and seed (failed runs are counted and grouped in
     ``failures``, not raised)."""
     source, is_text, base = source_args(scenario, base_dir)
-    return json.loads(_skyward.nav_batch(source, is_text, base, runs, seed))
+    return json.loads(_skyward.batch("nav", source, is_text, base, runs, seed))
 
 
 def batch_plan(scenario, runs=None, seed=None, base_dir=None):
     """``(runs, seed)`` a batch of this scenario uses: the arguments', else the scenario's
     ``[random]`` table's, else 100 and 0 (checked as the CLI checks them)."""
     source, is_text, base = source_args(scenario, base_dir)
-    return _skyward.nav_batch_plan(source, is_text, base, runs, seed)
+    return _skyward.batch_plan("nav", source, is_text, base, runs, seed)
 
 
 def batch_chunk(scenario, start, stop, seed, base_dir=None):

@@ -1,4 +1,6 @@
-//! The engine-neutral chunk format of every distributed batch (`nav`, `combat`): a chunk is
+//! The batches of every system (`nav`, `combat`) behind one set of functions — `batch`,
+//! `batch_plan`, `batch_chunk`, `batch_merge`, each naming its system — and the
+//! engine-neutral chunk format of every distributed batch: a chunk is
 //! the runs `start..stop` of a batch, each drawn from its stream of the whole batch, as JSON
 //! text that travels between processes (Ray tasks, Dask, a job array); merging the chunks that
 //! cover `0..runs` puts the runs back in index order for the batch's own summary, so the
@@ -12,7 +14,59 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use skyward_batch::Run;
 
-use crate::{combat, nav_chunk_runs, nav_summary, py_err, DataError, RunError, Source};
+use crate::{
+    combat, json_text, nav_batch_report, nav_chunk_runs, nav_plan, nav_summary, py_err, DataError,
+    RunError, Source,
+};
+
+/// `(runs, seed)` a batch of `system` (`"nav"` or `"combat"`) over `source` uses: the
+/// arguments', else the file's or the command's defaults, checked as the CLI checks them.
+#[pyfunction]
+#[pyo3(signature = (system, source, is_text = false, base_dir = None, runs = None, seed = None))]
+fn batch_plan(
+    py: Python<'_>,
+    system: &str,
+    source: String,
+    is_text: bool,
+    base_dir: Option<String>,
+    runs: Option<usize>,
+    seed: Option<u64>,
+) -> PyResult<(usize, u64)> {
+    let src = Source::new(source, is_text, base_dir);
+    match system {
+        "nav" => py.detach(|| nav_plan(&src, runs, seed)),
+        "combat" => py.detach(|| combat::plan(&src, runs, seed).map(|(_, r, s)| (r, s))),
+        other => return Err(unknown_system(other)),
+    }
+    .map_err(py_err)
+}
+
+/// `skyward nav batch --json` or `skyward combat batch --json` of `source`: the summary's
+/// JSON, on all cores.
+#[pyfunction]
+#[pyo3(signature = (system, source, is_text = false, base_dir = None, runs = None, seed = None))]
+fn batch(
+    py: Python<'_>,
+    system: &str,
+    source: String,
+    is_text: bool,
+    base_dir: Option<String>,
+    runs: Option<usize>,
+    seed: Option<u64>,
+) -> PyResult<String> {
+    let src = Source::new(source, is_text, base_dir);
+    match system {
+        "nav" => json_text(
+            &py.detach(|| nav_batch_report(&src, runs, seed))
+                .map_err(py_err)?,
+        ),
+        "combat" => json_text(
+            &py.detach(|| combat::batch(&src, runs, seed))
+                .map_err(py_err)?,
+        ),
+        other => Err(unknown_system(other)),
+    }
+}
 
 /// Runs `start..stop` of the `system` (`"nav"` or `"combat"`) batch of `source` with `seed`,
 /// as an opaque text for [`batch_merge`]: each run draws from its stream of the whole batch,
@@ -63,6 +117,8 @@ fn unknown_system(system: &str) -> PyErr {
 
 /// Add this module's functions to the extension.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(batch_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(batch, m)?)?;
     m.add_function(wrap_pyfunction!(batch_chunk, m)?)?;
     m.add_function(wrap_pyfunction!(batch_merge, m)?)?;
     Ok(())

@@ -7,7 +7,7 @@ use skyward_cli::commands::combat::output::COMBAT_COLUMNS;
 use skyward_cli::commands::combat::run::{fly_engagement, RunReport};
 use skyward_cli::error::{CliError, RunError as CliRunError};
 use skyward_studies::seed002::batch::{
-    combat_batch_runs, run_combat_batch, summarise_combat_batch,
+    combat_batch_runs, run_combat_batch, summarise_combat_batch, CombatBatchSummary,
 };
 use skyward_studies::seed002::file::EngagementFile;
 use skyward_studies::seed002::summary::EngagementSummary;
@@ -56,9 +56,9 @@ fn combat_run(
     Ok((report, columns_dict(py, COMBAT_COLUMNS, &rows)?, error))
 }
 
-/// The setup and seed of a `combat batch` of `runs` (default 1000) with `seed` (default the
-/// file's), checked as the CLI checks them.
-fn plan(
+/// The setup, runs and seed of a `combat batch` of `runs` (default 1000) with `seed` (default
+/// the file's), checked as the CLI checks them.
+pub(crate) fn plan(
     src: &Source,
     runs: Option<usize>,
     seed: Option<u64>,
@@ -68,42 +68,14 @@ fn plan(
     Ok((setup, runs, seed))
 }
 
-/// `(runs, seed)` a `combat batch` of this engagement uses (the arguments', else 1000 and the
-/// file's seed), checked as the CLI checks them.
-#[pyfunction]
-#[pyo3(signature = (source, is_text = false, base_dir = None, runs = None, seed = None))]
-fn combat_batch_plan(
-    py: Python<'_>,
-    source: String,
-    is_text: bool,
-    base_dir: Option<String>,
+/// `skyward combat batch --json`: the statistics, on all cores.
+pub(crate) fn batch(
+    src: &Source,
     runs: Option<usize>,
     seed: Option<u64>,
-) -> PyResult<(usize, u64)> {
-    let src = Source::new(source, is_text, base_dir);
-    py.detach(|| plan(&src, runs, seed).map(|(_, runs, seed)| (runs, seed)))
-        .map_err(py_err)
-}
-
-/// `skyward combat batch --json`: the statistics' JSON, on all cores.
-#[pyfunction]
-#[pyo3(signature = (source, is_text = false, base_dir = None, runs = None, seed = None))]
-fn combat_batch(
-    py: Python<'_>,
-    source: String,
-    is_text: bool,
-    base_dir: Option<String>,
-    runs: Option<usize>,
-    seed: Option<u64>,
-) -> PyResult<String> {
-    let src = Source::new(source, is_text, base_dir);
-    let s = py
-        .detach(|| -> Result<_, CliError> {
-            let (setup, runs, seed) = plan(&src, runs, seed)?;
-            Ok(run_combat_batch(&setup, runs, seed, BatchHooks::default()))
-        })
-        .map_err(py_err)?;
-    json_text(&s)
+) -> Result<CombatBatchSummary, CliError> {
+    let (setup, runs, seed) = plan(src, runs, seed)?;
+    Ok(run_combat_batch(&setup, runs, seed, BatchHooks::default()))
 }
 
 /// Engagements `indices` of the batch with `seed`, each from its stream of the whole batch
@@ -135,7 +107,5 @@ pub(crate) fn summary(
 /// Add this module's functions to the extension.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(combat_run, m)?)?;
-    m.add_function(wrap_pyfunction!(combat_batch_plan, m)?)?;
-    m.add_function(wrap_pyfunction!(combat_batch, m)?)?;
     Ok(())
 }

@@ -406,42 +406,25 @@ fn b707_trim(py: Python<'_>, flags: Vec<String>) -> PyResult<String> {
 
 /// The runs and seed a `nav batch` of this scenario uses (the arguments', else the
 /// scenario's `[random]` table's, else 100 and 0), checked as the CLI checks them.
-#[pyfunction]
-#[pyo3(signature = (source, is_text = false, base_dir = None, runs = None, seed = None))]
-fn nav_batch_plan(
-    source: String,
-    is_text: bool,
-    base_dir: Option<String>,
+pub(crate) fn nav_plan(
+    src: &Source,
     runs: Option<usize>,
     seed: Option<u64>,
-) -> PyResult<(usize, u64)> {
-    let src = Source::new(source, is_text, base_dir);
-    let scenario = src.nav().map_err(py_err)?;
-    batch_size_and_seed(&scenario, &src.label(), runs, seed).map_err(py_err)
+) -> Result<(usize, u64), CliError> {
+    batch_size_and_seed(&src.nav()?, &src.label(), runs, seed)
 }
 
-/// `skyward nav batch --json`: the Monte Carlo summary's JSON, on all cores.
-#[pyfunction]
-#[pyo3(signature = (source, is_text = false, base_dir = None, runs = None, seed = None))]
-fn nav_batch(
-    py: Python<'_>,
-    source: String,
-    is_text: bool,
-    base_dir: Option<String>,
+/// `skyward nav batch --json`: the Monte Carlo summary, on all cores.
+pub(crate) fn nav_batch_report(
+    src: &Source,
     runs: Option<usize>,
     seed: Option<u64>,
-) -> PyResult<String> {
-    let src = Source::new(source, is_text, base_dir);
-    let report = py
-        .detach(|| -> Result<_, CliError> {
-            let scenario = src.nav()?;
-            let (runs, seed) = batch_size_and_seed(&scenario, &src.label(), runs, seed)?;
-            let setup = scenario.setup(src.dir())?;
-            let s = run_monte_carlo(&setup, &scenario.random, runs, seed, BatchHooks::default())?;
-            Ok(BatchReport::new(s, seed))
-        })
-        .map_err(py_err)?;
-    json_text(&report)
+) -> Result<BatchReport, CliError> {
+    let scenario = src.nav()?;
+    let (runs, seed) = batch_size_and_seed(&scenario, &src.label(), runs, seed)?;
+    let setup = scenario.setup(src.dir())?;
+    let s = run_monte_carlo(&setup, &scenario.random, runs, seed, BatchHooks::default())?;
+    Ok(BatchReport::new(s, seed))
 }
 
 /// Runs `indices` of the Monte Carlo `nav_batch` would fly with `seed`, each drawn from its
@@ -482,8 +465,6 @@ fn _skyward(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(b707_fly, m)?)?;
     m.add_function(wrap_pyfunction!(b707_trim, m)?)?;
     m.add_function(wrap_pyfunction!(nav_run, m)?)?;
-    m.add_function(wrap_pyfunction!(nav_batch_plan, m)?)?;
-    m.add_function(wrap_pyfunction!(nav_batch, m)?)?;
     chunks::register(m)?;
     combat::register(m)?;
     nesc::register(m)?;
