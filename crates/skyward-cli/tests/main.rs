@@ -2741,6 +2741,306 @@ mod combat {
         assert!(replay.contains("Event=Message|101|"), "no envelope event");
     }
 
+    /// One parsed ACMI 2.2 file: global properties (object 0 before the first frame), frames
+    /// of `(time, [(id, T components)])`, the events and every object's latest properties.
+    #[derive(Default)]
+    struct Acmi {
+        globals: std::collections::HashMap<String, String>,
+        frames: Vec<(f64, Vec<(u64, Vec<Option<f64>>)>)>,
+        events: Vec<(String, Vec<u64>, String)>,
+        objects: std::collections::HashMap<u64, std::collections::HashMap<String, String>>,
+    }
+
+    /// A validator written from Tacview's "Technical Reference – ACMI flight recordings 2.2",
+    /// independent of the writer: UTF-8 with an optional BOM; the two header lines first; then
+    /// lines that are a time frame `#seconds` (never decreasing), an object removal `-id`, a
+    /// comment `//…`, or `id,Key=Value,…` with the id in hexadecimal (no prefix, no leading
+    /// zeros), commas inside values escaped `\,` and a value continued on the next line by a
+    /// trailing backslash; `T=` with 3, 5, 6 or 9 `|`-separated components, each a number or
+    /// empty (unchanged), longitude/latitude in degrees relative to ReferenceLongitude/
+    /// ReferenceLatitude, altitude in metres; `ReferenceTime` ISO 8601 UTC; events
+    /// `0,Event=Type|id|…|text` with a known type.
+    fn parse_acmi(text: &str) -> Result<Acmi, String> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        if text.contains('\r') {
+            return Err("CR in a file written with LF line endings".into());
+        }
+        // Logical lines: a trailing (unescaped) backslash continues the value.
+        let mut lines: Vec<String> = Vec::new();
+        let mut pending = String::new();
+        for raw in text.split_terminator('\n') {
+            let trailing = raw.len() - raw.trim_end_matches('\\').len();
+            if trailing % 2 == 1 {
+                pending.push_str(&raw[..raw.len() - 1]);
+                pending.push('\n');
+            } else {
+                pending.push_str(raw);
+                lines.push(std::mem::take(&mut pending));
+            }
+        }
+        if !pending.is_empty() {
+            return Err("file ends inside a continued line".into());
+        }
+        if lines.first().map(String::as_str) != Some("FileType=text/acmi/tacview")
+            || lines.get(1).map(String::as_str) != Some("FileVersion=2.2")
+        {
+            return Err(format!("bad header: {:?}", &lines[..lines.len().min(2)]));
+        }
+        // Split at unescaped commas and unescape `\,` and `\\`.
+        let split = |line: &str| -> Vec<String> {
+            let mut out = vec![String::new()];
+            let mut chars = line.chars();
+            while let Some(c) = chars.next() {
+                match c {
+                    '\\' => match chars.next() {
+                        Some(n @ (',' | '\\')) => out.last_mut().unwrap().push(n),
+                        Some(n) => {
+                            out.last_mut().unwrap().push('\\');
+                            out.last_mut().unwrap().push(n);
+                        }
+                        None => out.last_mut().unwrap().push('\\'),
+                    },
+                    ',' => out.push(String::new()),
+                    c => out.last_mut().unwrap().push(c),
+                }
+            }
+            out
+        };
+        let hex_id = |s: &str| -> Result<u64, String> {
+            let ok = !s.is_empty()
+                && s.chars()
+                    .all(|c| c.is_ascii_hexdigit() && !c.is_ascii_uppercase())
+                && (s == "0" || !s.starts_with('0'));
+            if !ok {
+                return Err(format!("object id '{s}' is not lower-case hexadecimal"));
+            }
+            u64::from_str_radix(s, 16).map_err(|e| format!("id '{s}': {e}"))
+        };
+        let mut acmi = Acmi::default();
+        for (n, line) in lines.iter().enumerate().skip(2) {
+            let at = |m: String| format!("line {}: {m}: {line}", n + 1);
+            if line.starts_with("//") {
+                continue;
+            }
+            if let Some(t) = line.strip_prefix('#') {
+                let t: f64 = t.parse().map_err(|_| at("bad time frame".into()))?;
+                if !t.is_finite() || acmi.frames.last().is_some_and(|f| t < f.0) {
+                    return Err(at("time frames must be finite and non-decreasing".into()));
+                }
+                acmi.frames.push((t, Vec::new()));
+                continue;
+            }
+            if let Some(id) = line.strip_prefix('-') {
+                let id = hex_id(id).map_err(at)?;
+                acmi.objects
+                    .remove(&id)
+                    .ok_or_else(|| at("removing an unknown object".into()))?;
+                continue;
+            }
+            let fields = split(line);
+            let id = hex_id(&fields[0]).map_err(at)?;
+            if fields.len() < 2 {
+                return Err(at("an object line needs at least one property".into()));
+            }
+            for field in &fields[1..] {
+                let (key, value) = field
+                    .split_once('=')
+                    .ok_or_else(|| at(format!("property '{field}' has no '='")))?;
+                if !(key.starts_with(|c: char| c.is_ascii_alphabetic())
+                    && key.chars().all(|c| c.is_ascii_alphanumeric()))
+                {
+                    return Err(at(format!("bad property name '{key}'")));
+                }
+                if id == 0 {
+                    if key == "Event" {
+                        let parts: Vec<&str> = value.split('|').collect();
+                        let kinds = [
+                            "Message",
+                            "Bookmark",
+                            "Debug",
+                            "LeftArea",
+                            "Destroyed",
+                            "TakenOff",
+                            "Landed",
+                            "Timeout",
+                        ];
+                        if parts.len() < 2 || !kinds.contains(&parts[0]) {
+                            return Err(at(format!("bad event '{value}'")));
+                        }
+                        let ids = parts[1..parts.len() - 1]
+                            .iter()
+                            .map(|s| hex_id(s))
+                            .collect::<Result<Vec<u64>, String>>()
+                            .map_err(at)?;
+                        if let Some(u) = ids.iter().find(|i| !acmi.objects.contains_key(i)) {
+                            return Err(at(format!("event names unknown object {u:x}")));
+                        }
+                        acmi.events.push((
+                            parts[0].to_string(),
+                            ids,
+                            parts[parts.len() - 1].to_string(),
+                        ));
+                    } else if acmi.frames.is_empty() {
+                        acmi.globals.insert(key.to_string(), value.to_string());
+                    }
+                    continue;
+                }
+                let Some(frame) = acmi.frames.last_mut() else {
+                    return Err(at("object state before the first time frame".into()));
+                };
+                if key == "T" {
+                    let t: Vec<Option<f64>> = value
+                        .split('|')
+                        .map(|c| {
+                            if c.is_empty() {
+                                Ok(None)
+                            } else {
+                                c.parse::<f64>()
+                                    .ok()
+                                    .filter(|v| v.is_finite())
+                                    .map(Some)
+                                    .ok_or(())
+                            }
+                        })
+                        .collect::<Result<_, ()>>()
+                        .map_err(|()| at(format!("T component not a number: {value}")))?;
+                    if ![3, 5, 6, 9].contains(&t.len()) {
+                        return Err(at(format!("T has {} components", t.len())));
+                    }
+                    frame.1.push((id, t));
+                }
+                acmi.objects
+                    .entry(id)
+                    .or_default()
+                    .insert(key.to_string(), value.to_string());
+            }
+        }
+        Ok(acmi)
+    }
+
+    #[test]
+    fn acmi_replay_passes_an_independent_2_2_validator_and_matches_the_csv() {
+        let csv = tmp("validate.csv");
+        let acmi = tmp("validate.acmi");
+        run(
+            &[
+                "combat",
+                "run",
+                &example_path("examples/combat/offensive.toml"),
+                "--csv",
+                csv.to_str().unwrap(),
+                "--acmi",
+                acmi.to_str().unwrap(),
+            ],
+            0,
+        );
+        let text = std::fs::read_to_string(&acmi).unwrap();
+        let a = parse_acmi(&text).unwrap();
+        // Global properties: ISO 8601 UTC reference time and a reference point in degrees.
+        let time = &a.globals["ReferenceTime"];
+        let b = time.as_bytes();
+        assert!(
+            time.len() == 20
+                && b[4] == b'-'
+                && b[7] == b'-'
+                && b[10] == b'T'
+                && b[13] == b':'
+                && b[16] == b':'
+                && time.ends_with('Z'),
+            "{time}"
+        );
+        let lon0: f64 = a.globals["ReferenceLongitude"].parse().unwrap();
+        let lat0: f64 = a.globals["ReferenceLatitude"].parse().unwrap();
+        assert!((-180.0..=180.0).contains(&lon0) && (-90.0..=90.0).contains(&lat0));
+        assert_eq!(
+            a.globals["Title"],
+            "generic fighter vs generic fighter, offensive start"
+        );
+        // Both aircraft, introduced with name, type tags, colour and coalition.
+        assert_eq!(a.objects.len(), 2);
+        for (id, color, coalition) in [(0x101, "Blue", "Allies"), (0x102, "Red", "Enemies")] {
+            let o = &a.objects[&id];
+            assert!(o["Name"].starts_with("GENF"), "{o:?}");
+            assert_eq!(o["Type"], "Air+FixedWing");
+            assert_eq!(o["Color"], color);
+            assert_eq!(o["Coalition"], coalition);
+        }
+        // One frame per CSV row, at the CSV's times, each with both aircraft's full T.
+        let rows: Vec<Vec<f64>> = std::fs::read_to_string(&csv)
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(a.frames.len(), rows.len());
+        assert_eq!(a.frames.len(), 1921);
+        // The tangent-plane placement, independently: Δlat = x/R, Δlon = y/(R cos lat0), with
+        // R = 6,371 km; altitude m; roll, pitch, yaw deg. The writer rounds to 1e-7 deg
+        // (1.1 cm) and 0.1 m / 0.1 deg.
+        let r = 6_371_000.0;
+        let ft = 0.3048;
+        let mut worst = [0.0f64; 6];
+        for (frame, row) in a.frames.iter().zip(&rows) {
+            assert!((frame.0 - row[0]).abs() < 1e-4, "{} vs {}", frame.0, row[0]);
+            assert_eq!(frame.1.len(), 2);
+            for (side, (id, t)) in frame.1.iter().enumerate() {
+                assert_eq!(*id, 0x101 + side as u64);
+                assert_eq!(t.len(), 6);
+                let t: Vec<f64> = t.iter().map(|c| c.unwrap()).collect();
+                let c = 3 + 15 * side; // a_x_ft or t_x_ft
+                let expect = [
+                    (row[c + 1] * ft / (r * lat0.to_radians().cos())).to_degrees(),
+                    (row[c] * ft / r).to_degrees(),
+                    row[c + 2] * ft,
+                    row[c + 8],
+                    row[c + 7],
+                    row[c + 6],
+                ];
+                for k in 0..6 {
+                    worst[k] = worst[k].max((t[k] - expect[k]).abs());
+                }
+                assert!((-180.0..=180.0).contains(&(lon0 + t[0])));
+                assert!((-90.0..=90.0).contains(&(lat0 + t[1])));
+                assert!((-180.0..=180.0).contains(&t[3]) && (-90.0..=90.0).contains(&t[4]));
+            }
+        }
+        assert!(worst[0] <= 5.1e-8 && worst[1] <= 5.1e-8, "{worst:?}");
+        assert!(
+            worst[2] <= 0.051 && worst[3..].iter().all(|w| *w <= 0.051),
+            "{worst:?}"
+        );
+        // Events: the weapon-envelope and offensive-cone messages name an aircraft.
+        assert!(a.events.len() > 2, "{}", a.events.len());
+        for (kind, ids, text) in &a.events {
+            assert_eq!(kind, "Message");
+            assert_eq!(ids.len(), 1);
+            assert!(
+                text.ends_with(" entered") || text.ends_with(" left"),
+                "{text}"
+            );
+        }
+        // The validator itself rejects what the grammar forbids.
+        let head = "FileType=text/acmi/tacview\nFileVersion=2.2\n";
+        for bad in [
+            "FileVersion=2.2\nFileType=text/acmi/tacview\n",
+            "FileType=text/acmi/tacview\nFileVersion=2.2\n101,T=1|2|3\n",
+            "FileType=text/acmi/tacview\nFileVersion=2.2\n#1\n#0.5\n",
+            "FileType=text/acmi/tacview\nFileVersion=2.2\n#0\n0x101,T=1|2|3\n",
+            "FileType=text/acmi/tacview\nFileVersion=2.2\n#0\n101,T=1|2|3|4\n",
+            "FileType=text/acmi/tacview\nFileVersion=2.2\n#0\n101,Name=a,b\n",
+            "FileType=text/acmi/tacview\nFileVersion=2.2\n#0\n0,Event=Message|102|x\n",
+            "FileType=text/acmi/tacview\r\nFileVersion=2.2\r\n",
+        ] {
+            assert!(parse_acmi(bad).is_err(), "accepted {bad:?}");
+        }
+        let ok = parse_acmi(&format!(
+            "\u{feff}{head}0,Title=a\\, b\\\ncontinued\n#0\n1a,T=1||3,Name=x\n-1a\n"
+        ))
+        .unwrap();
+        assert_eq!(ok.globals["Title"], "a, b\ncontinued");
+        assert!(ok.objects.is_empty());
+    }
+
     #[test]
     fn print_shows_the_three_figures() {
         let (out, _) = run(

@@ -262,6 +262,7 @@ pub fn eqmott(
     let mut command = if new_command { *cmd } else { state.command };
     command.throttle = cmd.throttle;
     command.speed_brake = cmd.speed_brake;
+    command.load_factor_ratio = cmd.load_factor_ratio;
     if command.kind == ManeuverKind::Turn {
         check_turn(&command)?;
         // Re-orthogonalise a_n against the velocity (spec §4.3 proposal).

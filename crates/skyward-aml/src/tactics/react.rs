@@ -112,6 +112,13 @@ impl Decision {
         &self.outcomes[self.selected]
     }
 
+    /// `true` when the chosen trial keeps the installed turn (a recovery holding its plane):
+    /// the runner then passes the command on with the installed serial, so no new transition
+    /// roll starts, and only the load-factor ratio changes.
+    pub fn keeps_installed(&self) -> bool {
+        self.chosen().trial.held
+    }
+
     /// The chosen maneuver as the command the dynamics fly, at `throttle` (THRTL's) and with
     /// `serial` (a new serial installs it, spec §4.3 B). The load-factor ratio is n/n_max of
     /// the decision (the dynamics re-evaluate n = ratio·n_max every step).
@@ -324,7 +331,13 @@ pub fn decide<A: TacticalAircraft, R: Rng + ?Sized>(
     // Pull-out check on the predicted states (Skyward's addition): when every standard trial
     // ends where a pull-out could not bottom out above the margin, fly the dive recovery now.
     if set.class == TrialClass::Standard && outcomes[..len].iter().all(|o| o.ground_risk) {
-        set = dive_recovery_set(&path, limits.n_max, set.rho_s_rad);
+        set = dive_recovery_set(
+            &path,
+            limits.n_max,
+            set.rho_s_rad,
+            &own.present,
+            &c.recovery,
+        );
         outcomes[0] = eval(&set.trials()[0])?;
         len = 1;
     }

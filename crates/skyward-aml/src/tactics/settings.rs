@@ -269,6 +269,10 @@ pub struct RecoveryTable {
     pub pullout_delay_s: f64,
     /// Lowest acceptable bottom of the pull-out, ft above the ground.
     pub pullout_margin_ft: f64,
+    /// On a path steeper than this, |θ_m| ≥ it, the recoveries keep the present turn's plane
+    /// instead of commanding ρ = 0 (dive) or ρ = 180° (low speed) afresh, deg; 90 = never
+    /// (Skyward's choice, README "AML tactics settings").
+    pub steep_path_deg: f64,
 }
 
 impl Default for RecoveryTable {
@@ -282,6 +286,7 @@ impl Default for RecoveryTable {
             pullout_check: true,
             pullout_delay_s: 2.0,
             pullout_margin_ft: 1000.0,
+            steep_path_deg: 80.0,
         }
     }
 }
@@ -367,6 +372,12 @@ impl Validate for RecoveryTable {
         check!(r, within, self.dive_recovery_ceiling_ft, &ALTITUDE_FT);
         check!(r, within, self.pullout_delay_s, &Range::new(0.0, 30.0, "s"));
         check!(r, within, self.pullout_margin_ft, &ALTITUDE_FT);
+        check!(
+            r,
+            within,
+            self.steep_path_deg,
+            &Range::new(45.0, 90.0, "deg")
+        );
     }
 }
 
@@ -436,6 +447,8 @@ pub struct RecoveryConfig {
     pub lowspeed_set: LowSpeedSet,
     /// Pull-out check on, with its delay (s) and margin (m).
     pub pullout: Option<(f64, f64)>,
+    /// |θ_m| beyond which the recoveries keep the present turn's plane, rad.
+    pub steep_path_rad: f64,
 }
 
 /// One aircraft's tactics in SI, built once from [`TacticsSettings`] (spec §5, §6).
@@ -508,6 +521,7 @@ impl TacticsSettings {
                 pullout: r
                     .pullout_check
                     .then_some((r.pullout_delay_s, r.pullout_margin_ft * M_PER_FT)),
+                steep_path_rad: r.steep_path_deg.to_radians(),
             },
         }
     }

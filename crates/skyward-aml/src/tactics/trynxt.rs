@@ -48,6 +48,9 @@ pub struct Trial {
     pub load_factor: f64,
     /// `true` for the intercept trial.
     pub intercept: bool,
+    /// `true` when a recovery keeps the present turn's plane ([`held_recovery_plane`]): the
+    /// installed command goes on (no new transition roll), at this trial's load factor.
+    pub held: bool,
 }
 
 impl Trial {
@@ -59,6 +62,7 @@ impl Trial {
             normal_ned: plane_normal(path, rho_rad),
             load_factor,
             intercept: false,
+            held: false,
         }
     }
 
@@ -76,6 +80,7 @@ impl Trial {
             normal_ned: plane_normal(path, rho),
             load_factor: n,
             intercept: false,
+            held: false,
         }
     }
 
@@ -228,11 +233,64 @@ pub fn intercept_load(
     }
 }
 
-/// The dive-recovery set: one turn in the pull-up plane ρ = 0 at n_max (spec §5.4).
-pub fn dive_recovery_set(path: &PathAngles, n_max: f64, rho_s_rad: f64) -> TrialSet {
+/// The present turn's plane normal when a recovery keeps it instead of commanding its plane
+/// ρ (0 pull-up, π nose-lowering) afresh: on a path steeper than the settings'
+/// `steep_path_rad`.
+///
+/// Skyward's reading of the recoveries' "turn in plane ρ" (spec §5.4 `[DESIGN PROPOSAL]`):
+/// near the vertical the heading ψ_m, and with it ρ, is set by a small horizontal velocity
+/// that the pull itself swings round, so ρ recomputed at each decision jumps by tens of
+/// degrees; each new plane starts another transition roll at p_max that holds the pre-roll
+/// forces (§4.3 C), and the aircraft corkscrews about the vertical at a constant path angle
+/// until it meets the ground or the minimum Mach. Any turn plane through a near-vertical
+/// velocity bends the path away from the vertical, and a fixed plane containing the velocity
+/// becomes the plane ρ as the path leaves it, so the plane in hand is kept.
+pub fn held_recovery_plane(
+    path: &PathAngles,
+    present: &PresentManeuver,
+    rec: &super::settings::RecoveryConfig,
+) -> Option<Vector3<f64>> {
+    match present {
+        PresentManeuver::Turn { normal_ned } if path.path_rad.abs() >= rec.steep_path_rad => {
+            Some(*normal_ned)
+        }
+        _ => None,
+    }
+}
+
+/// The dive-recovery set: one turn in the pull-up plane at n_max (spec §5.4): ρ = 0, or the
+/// present plane when [`held_recovery_plane`] keeps it.
+pub fn dive_recovery_set(
+    x_path: &PathAngles,
+    n_max: f64,
+    rho_s_rad: f64,
+    present: &PresentManeuver,
+    rec: &super::settings::RecoveryConfig,
+) -> TrialSet {
     let mut set = TrialSet::new(TrialClass::DiveRecovery, rho_s_rad);
-    set.push_unique(Trial::turn(path, 0.0, 0, n_max));
+    set.push_unique(recovery_turn(x_path, present, 0.0, 0, n_max, rec));
     set
+}
+
+/// A recovery's turn in plane `rho_rad` (`increments` of Δρ) at `n`, or in the present plane
+/// when [`held_recovery_plane`] keeps it.
+fn recovery_turn(
+    path: &PathAngles,
+    present: &PresentManeuver,
+    rho_rad: f64,
+    increments: i32,
+    n: f64,
+    rec: &super::settings::RecoveryConfig,
+) -> Trial {
+    match held_recovery_plane(path, present, rec) {
+        Some(normal_ned) => Trial {
+            rho_rad: plane_roll_rad(path, &normal_ned),
+            normal_ned,
+            held: true,
+            ..Trial::turn(path, rho_rad, increments, n)
+        },
+        None => Trial::turn(path, rho_rad, increments, n),
+    }
 }
 
 /// Altitude lost by a pull-out from the dive angle `dive_rad` at speed `speed_m_s` begun after
@@ -308,7 +366,7 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
 
     let mut set;
     if dive_table || floor || pullout {
-        set = dive_recovery_set(path, n_max, rho_s);
+        set = dive_recovery_set(path, n_max, rho_s, &x.present, rec);
     } else if low_speed {
         set = TrialSet::new(TrialClass::LowSpeedRecovery, rho_s);
         let climbing = path.path_rad > 0.0;
@@ -326,7 +384,14 @@ pub fn set_up_trials(x: &TrialInputs, c: &TacticsConfig) -> TrialSet {
             } else {
                 n_max
             };
-            set.push_unique(Trial::turn(path, core::f64::consts::PI, n_half, n));
+            set.push_unique(recovery_turn(
+                path,
+                &x.present,
+                core::f64::consts::PI,
+                n_half,
+                n,
+                rec,
+            ));
         }
     } else {
         set = standard_set(x, c, rho_s);
@@ -491,6 +556,52 @@ mod tests {
         let set = set_up_trials(&inputs(0.0, 1.5), &c);
         assert_eq!(set.trials()[0].kind, TrialKind::StraightUpright);
         assert_eq!(set.trials().len(), 1);
+    }
+
+    #[test]
+    fn recoveries_keep_the_present_plane_only_on_a_steep_path() {
+        let c = TacticsConfig::default();
+        assert_eq!(c.recovery.steep_path_rad, 80f64.to_radians());
+        // The present turn: a plane 120° round from the pull-up plane.
+        let present = |x: &TrialInputs| PresentManeuver::Turn {
+            normal_ned: plane_normal(&x.path, 120f64.to_radians()),
+        };
+        // Diving 85° (steeper than 80°): the dive recovery keeps that plane, held, at n_max.
+        let mut x = inputs(-85.0, 6.0);
+        x.present = present(&x);
+        let set = set_up_trials(&x, &c);
+        assert_eq!(set.class, TrialClass::DiveRecovery);
+        let t = set.trials()[0];
+        let PresentManeuver::Turn { normal_ned } = x.present else {
+            unreachable!()
+        };
+        assert!(t.held && t.normal_ned == normal_ned && t.load_factor == 6.0);
+        assert!(
+            (t.rho_rad - 120f64.to_radians()).abs() < 1e-9,
+            "{}",
+            t.rho_rad
+        );
+        // Diving 60°: the spec's pull-up plane ρ = 0 afresh (RECANG 30° < 60°).
+        let mut x = inputs(-60.0, 6.0);
+        x.present = present(&x);
+        let t = set_up_trials(&x, &c).trials()[0];
+        assert!(!t.held && t.rho_rad == 0.0);
+        assert!((t.normal_ned - plane_normal(&x.path, 0.0)).norm() < 1e-15);
+        // Climbing 85° at n_max 0.4: the low-speed recovery keeps the plane too.
+        let mut x = inputs(85.0, 0.4);
+        x.present = present(&x);
+        let set = set_up_trials(&x, &c);
+        assert_eq!(set.class, TrialClass::LowSpeedRecovery);
+        assert!(set.trials()[0].held);
+        // A straight present maneuver has no plane to keep.
+        let x = inputs(-85.0, 6.0);
+        assert!(!set_up_trials(&x, &c).trials()[0].held);
+        // steep_path_deg = 90: never kept.
+        let mut never = c;
+        never.recovery.steep_path_rad = core::f64::consts::FRAC_PI_2;
+        let mut x = inputs(-85.0, 6.0);
+        x.present = present(&x);
+        assert!(!set_up_trials(&x, &never).trials()[0].held);
     }
 
     #[test]

@@ -145,7 +145,15 @@ pub fn fly_from(
                     below += 1;
                 }
                 planes.insert(chosen.increments);
-                commands[i] = d.command(commands[i].throttle, serials[i]);
+                if d.keeps_installed() {
+                    // As the engagement runner: a held recovery plane keeps its serial.
+                    serials[i] -= 1;
+                    commands[i].load_factor_ratio = d
+                        .command(commands[i].throttle, serials[i])
+                        .load_factor_ratio;
+                } else {
+                    commands[i] = d.command(commands[i].throttle, serials[i]);
+                }
             }
         }
         tactics_s += clock.elapsed().as_secs_f64();

@@ -26,7 +26,9 @@ use crate::commands::common::perf_charts::{case_label, doghouse_chart, ps_map_ch
 use crate::error::{CliError, RunError};
 use crate::interrupt::Interrupt;
 use crate::output::Stdout;
-use crate::writers::{write_index, write_svg, Figure, LegendCorner, LineChart, SeriesStyle};
+use crate::writers::{
+    write_bar_svg, write_index, write_svg, BarChart, Figure, LegendCorner, LineChart, SeriesStyle,
+};
 
 /// Run `skyward demo`: the atmosphere and airspeed tour, the 707 against the thesis' Table
 /// 5-1, and thesis test 1A in closed loop; plots and an `index.html` go to `--out`.
@@ -453,11 +455,6 @@ fn combat_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError>
         "north, ft",
     );
     let mut altitude = LineChart::new("AML engagement, altitude", "time, s", "altitude, ft");
-    let mut offensive = LineChart::new(
-        "AML engagement, accumulated offensive time (|deviation| and |angle off| < 60°)",
-        "time, s",
-        "offensive time, s",
-    );
     for (i, name) in names.into_iter().enumerate() {
         let style = SeriesStyle::Solid { color: i };
         track = track.with_series(
@@ -474,19 +471,11 @@ fn combat_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError>
                 .collect(),
             style,
         );
-        offensive = offensive.with_series(
-            name,
-            kept.iter()
-                .map(|k| (k.t_s, k.sides[i].offensive_time_s))
-                .collect(),
-            style,
-        );
     }
     let mut figures = Vec::new();
     for (name, chart, explanation) in [
         ("ground_track.svg", &track, "Both aircraft seen from above. The attacker starts 6,000 ft behind a slower target that is turning away; each aircraft decides about once a second which of its trial maneuvers (turns in planes around its velocity, or straight flight) scores best on fifteen yes/no questions about the predicted geometry, and flies it. The Tacview replay of the same run is engagement.acmi (open it in Tacview)."),
         ("altitude.svg", &altitude, "Altitude of both aircraft over the engagement: the logic trades speed for height and back as it turns, within the aircraft data's Mach range."),
-        ("offensive_time.svg", &offensive, "Accumulated offensive time of each aircraft (MEINTL): time with the opponent within 60° of its velocity and itself within 60° of the opponent's tail. The attacker keeps the advantage it starts with."),
     ] {
         write_svg(chart, &dir.join(name))?;
         figures.push(Figure {
@@ -495,5 +484,55 @@ fn combat_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError>
             explanation: explanation.into(),
         });
     }
+    // The offensive-time bars: both bundled engagements, the neutral one flown for its summary.
+    let neutral = combat_summary(
+        "examples/combat/neutral.toml",
+        include_str!("../../../../examples/combat/neutral.toml"),
+    )?;
+    let runs = [("offensive start", s), ("neutral head-on pass", &neutral)];
+    let mut bars = BarChart::new(
+        "AML engagements, offensive time of each aircraft (|deviation| and |angle off| < 60°)",
+        "bundled engagement (examples/combat/), initial geometry",
+        "offensive time, s",
+        runs.iter()
+            .map(|(name, r)| format!("{name}, {} s", r.duration_s))
+            .collect(),
+    );
+    for (i, name) in names.into_iter().enumerate() {
+        let side = |r: &skyward_studies::seed002::summary::EngagementSummary| {
+            [r.attacker.offensive_time_s, r.target.offensive_time_s][i]
+        };
+        bars = bars.with_series(name, runs.iter().map(|(_, r)| side(r)).collect(), i);
+    }
+    write_bar_svg(&bars, &dir.join("offensive_time.svg"))?;
+    figures.push(Figure {
+        file: "offensive_time.svg".into(),
+        caption: bars.title.clone(),
+        explanation: "Offensive time of each aircraft (MEINTL) in the two bundled engagements: time with the opponent within 60° of its velocity and itself within 60° of the opponent's tail. From the offensive start the attacker keeps the advantage it starts with; the neutral head-on pass, flown with the same logic on both sides, shares it out.".into(),
+    });
     Ok(figures)
+}
+
+/// The summary of one bundled engagement (seed run 0), its failure exit 1.
+fn combat_summary(
+    file: &str,
+    text: &str,
+) -> Result<skyward_studies::seed002::summary::EngagementSummary, CliError> {
+    use skyward_studies::seed002::file::EngagementFile;
+    use skyward_studies::seed002::{run_engagement, EngagementSetup};
+    let setup = EngagementSetup::new(&EngagementFile::parse(text, file)?, Path::new("."))?;
+    let run = run_engagement(
+        &setup,
+        &mut skyward_batch::rng_for_run(setup.seed, 0),
+        (),
+        (),
+    );
+    match run.outcome {
+        Ok(_) => Ok(run.summary),
+        Err(e) => Err(CliError::run_failed_keeping(
+            RunError::Combat(Box::new(e)),
+            0,
+            "samples",
+        )),
+    }
 }

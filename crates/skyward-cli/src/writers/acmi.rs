@@ -10,7 +10,7 @@
 //! 0,Title=…
 //! 0,DataSource=Skyward
 //! #0                                               a frame: seconds after ReferenceTime
-//! 101,T=0.0000000|0.0000000|6096.0|0.0|0.0|0.0,Name=F-4E,Color=Blue,Type=Air+FixedWing
+//! 101,T=0|0|6096|0|0|0,Name=F-4E,Color=Blue,Type=Air+FixedWing,Coalition=Allies
 //! 0,Event=Message|101|W1 envelope entered          an event (global object 0)
 //! ```
 //!
@@ -44,6 +44,8 @@ pub struct AcmiObject {
     pub color: &'static str,
     /// `Type=` tags, e.g. `Air+FixedWing`.
     pub kind: &'static str,
+    /// `Coalition=`: the side Tacview groups the object with (e.g. `Allies`, `Enemies`).
+    pub coalition: &'static str,
 }
 
 /// One object's state in a frame: flat-earth position and attitude.
@@ -155,10 +157,11 @@ impl<W: Write> AcmiWriter<W> {
                 self.introduced[i] = true;
                 let _ = write!(
                     self.line,
-                    ",Name={},Color={},Type={}",
+                    ",Name={},Color={},Type={},Coalition={}",
                     escape(&o.name),
                     o.color,
-                    o.kind
+                    o.kind,
+                    escape(o.coalition)
                 );
             }
             self.line.push('\n');
@@ -223,12 +226,14 @@ mod tests {
                 name: "F-4E".into(),
                 color: "Blue",
                 kind: "Air+FixedWing",
+                coalition: "Allies",
             },
             AcmiObject {
                 id: 0x102,
                 name: "GENF".into(),
                 color: "Red",
                 kind: "Air+FixedWing",
+                coalition: "Enemies",
             },
         ];
         let mut w =
@@ -257,8 +262,8 @@ FileVersion=2.2
 0,Title=A vs B\\, neutral
 0,DataSource=Skyward
 #0
-101,T=0|0|6096|0|2.5|90,Name=F-4E,Color=Blue,Type=Air+FixedWing
-102,T=0.0179864|0.0089932|6096|0|2.5|90,Name=GENF,Color=Red,Type=Air+FixedWing
+101,T=0|0|6096|0|2.5|90,Name=F-4E,Color=Blue,Type=Air+FixedWing,Coalition=Allies
+102,T=0.0179864|0.0089932|6096|0|2.5|90,Name=GENF,Color=Red,Type=Air+FixedWing,Coalition=Enemies
 #0.0625
 101,T=0|0.0000899|6096|0|2.5|90
 102,T=0.0178066|0.0089932|6096|0|2.5|90

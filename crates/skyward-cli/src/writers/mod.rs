@@ -1,8 +1,9 @@
-//! File writers for command output: CSV tables, SVG line charts, an HTML index of figures,
+//! File writers for command output: CSV tables, SVG line and bar charts, an HTML index of figures,
 //! Tacview ACMI replays, and a progress bar for long batches. They live in the CLI, not in the physics crates
 //! (style §1); every error is a [`crate::error::CliError::Output`] naming the file.
 
 pub mod acmi;
+pub mod bars;
 pub mod contour;
 pub mod csv;
 pub mod html;
@@ -10,6 +11,7 @@ pub mod progress;
 pub mod stream;
 pub mod svg;
 
+pub use self::bars::{write_bar_svg, BarChart};
 pub use self::csv::{Columns, RecordCsv};
 pub use self::html::{write_index, Figure};
 pub use self::progress::Progress;

@@ -18,7 +18,7 @@ use super::{invalid_output, output_error};
 use crate::error::CliError;
 
 /// Chart size in pixels (SVG user units).
-const SIZE_PX: (u32, u32) = (960, 600);
+pub(crate) const SIZE_PX: (u32, u32) = (960, 600);
 
 /// Tableau 10: distinct, print- and colour-blind-friendlier than primaries.
 const PALETTE: [RGBColor; 10] = [
@@ -33,6 +33,11 @@ const PALETTE: [RGBColor; 10] = [
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
 ];
+
+/// Palette colour `color` (wrapping around the 10 colours).
+pub(crate) fn palette_color(color: usize) -> RGBColor {
+    PALETTE[color % PALETTE.len()]
+}
 
 /// How a series is drawn; `color` indexes a fixed 10-colour palette (wrapping around).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -77,7 +82,7 @@ impl SeriesStyle {
         | SeriesStyle::Dotted { color }
         | SeriesStyle::Thin { color }
         | SeriesStyle::Markers { color }) = self;
-        PALETTE[color % PALETTE.len()]
+        palette_color(color)
     }
 }
 
@@ -373,7 +378,7 @@ fn finite_segments(points: &[(f64, f64)]) -> impl Iterator<Item = &[(f64, f64)]>
 
 /// Tick values like 0.30000000000000004 print as 0.3: round to 12 significant digits, and
 /// turn −0 into 0.
-fn round_tick(v: f64) -> f64 {
+pub(crate) fn round_tick(v: f64) -> f64 {
     if v == 0.0 || !v.is_finite() {
         return 0.0;
     }

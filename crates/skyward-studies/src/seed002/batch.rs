@@ -132,6 +132,7 @@ pub fn replay_run(setup: &EngagementSetup, seed: u64, index: usize) -> Engagemen
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::seed002::error::EngagementError;
     use crate::seed002::file::EngagementFile;
     use std::path::Path;
 
@@ -170,5 +171,58 @@ mod tests {
         // Another seed, another batch.
         let other = run_combat_batch(&setup, 12, 6, BatchHooks::default());
         assert_ne!(other.statistics, one.statistics);
+    }
+
+    /// The four runs of `combat batch examples/combat/offensive.toml --runs 10000 --seed 1`
+    /// that stopped before the recoveries kept their plane on a steep path (each corkscrewed
+    /// about the vertical: a new plane at every decision, each starting a transition roll)
+    /// now fly the full 120 s; with `steep_path_deg = 90` (never keep) they stop as before,
+    /// at the same steps.
+    #[test]
+    fn the_batch_runs_that_corkscrewed_about_the_vertical_now_complete() {
+        use skyward_aml::AmlError;
+        let mut f = EngagementFile::parse(
+            include_str!("../../../../examples/combat/offensive.toml"),
+            "offensive.toml",
+        )
+        .unwrap();
+        let setup = EngagementSetup::new(&f, Path::new(".")).unwrap();
+        let stopped = [
+            (3830, "attacker", 74.875, false),
+            (4771, "attacker", 62.875, true),
+            (4813, "target", 80.375, true),
+            (9046, "target", 85.1875, true),
+        ];
+        for (run, ..) in stopped {
+            let r = replay_run(&setup, 1, run);
+            assert!(r.outcome.is_ok(), "run {run}: {:?}", r.outcome);
+            assert_eq!(r.summary.duration_s, 120.0, "run {run}");
+            for s in [&r.summary.attacker, &r.summary.target] {
+                assert!(
+                    s.final_altitude_ft > 0.0 && s.final_mach > 0.2,
+                    "run {run}: {s:?}"
+                );
+            }
+        }
+        f.attacker.recovery.steep_path_deg = 90.0;
+        f.target.recovery.steep_path_deg = 90.0;
+        let never = EngagementSetup::new(&f, Path::new(".")).unwrap();
+        for (run, side, t, ground) in stopped {
+            match replay_run(&never, 1, run).outcome {
+                Err(EngagementError::Aircraft {
+                    side: s,
+                    t_s,
+                    source,
+                }) => {
+                    assert_eq!((s, t_s), (side, t), "run {run}");
+                    assert_eq!(
+                        matches!(source, AmlError::GroundImpact { .. }),
+                        ground,
+                        "run {run}: {source}"
+                    );
+                }
+                other => panic!("run {run}: {other:?}"),
+            }
+        }
     }
 }

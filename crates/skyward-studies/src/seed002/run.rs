@@ -324,8 +324,14 @@ fn fly<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
                 .step(t, &own, &opponent, own_ac, rng)
                 .map_err(fail(i, t))?;
             if let Some(d) = decision {
-                side.serial += 1;
-                side.command = d.command(side.throttle, side.serial);
+                if d.keeps_installed() {
+                    // A recovery holding its plane: same serial, only the load factor.
+                    side.command.load_factor_ratio =
+                        d.command(side.throttle, side.serial).load_factor_ratio;
+                } else {
+                    side.serial += 1;
+                    side.command = d.command(side.throttle, side.serial);
+                }
                 side.cell = Some(d.chosen().cell);
                 summary.decisions += 1;
                 if setup.print_trials {

@@ -9,7 +9,7 @@ use crate::args::finite_f64;
 use crate::commands::common::paths::prepare_output_dir;
 use crate::error::CliError;
 use crate::output::{print_json, Stdout};
-use crate::writers::{write_svg, LineChart, SeriesStyle};
+use crate::writers::{write_bar_svg, BarChart};
 
 /// `skyward combat matrix`.
 #[derive(Debug, Args)]
@@ -79,37 +79,50 @@ pub fn run(a: &MatrixArgs) -> Result<(), CliError> {
     out.finish()
 }
 
-/// The offensive-time share of A per geometry (1 offensive … 4 head-on), one series per energy.
+/// Grouped bars of the offensive time of A and B per initial geometry, one pair of bars per
+/// energy (a missing cell leaves its bar out).
 fn write_chart(
     dir: &std::path::Path,
     a: &str,
     b: &str,
     cells: &[MatrixCell],
 ) -> Result<(), CliError> {
-    let mut chart = LineChart::new(
-        &format!("{a} vs {b}: A's share of the offensive time (1 offensive, 2 defensive, 3 neutral, 4 head-on)"),
-        "initial geometry",
-        "A offensive time / (A + B), %",
+    let mut chart = BarChart::new(
+        &format!(
+            "{a} (A) vs {b} (B): offensive time per initial geometry, {} s engagements",
+            skyward_studies::seed002::matrix::MATRIX_DURATION_S
+        ),
+        "initial geometry, as A sees it (B ahead, behind, abeam, head-on)",
+        "offensive time, s",
+        Geometry::ALL.iter().map(|g| g.name().to_string()).collect(),
     );
-    chart.y_range = Some((0.0, 100.0));
-    chart.x_range = Some((0.5, 4.5));
+    // A in blues, B in oranges/browns; the lighter shade of each is the low energy.
+    let colors = [[0, 9], [1, 5]];
     for (k, e) in ENERGIES.iter().enumerate() {
-        let points = Geometry::ALL
-            .iter()
-            .enumerate()
-            .filter_map(|(g, geo)| {
-                cells
-                    .iter()
-                    .find(|c| c.geometry == *geo && c.energy == e.name)
-                    .and_then(|c| c.a_offensive_share)
-                    .map(|s| ((g + 1) as f64, 100.0 * s))
-            })
-            .collect();
-        chart = chart.with_series(
-            &format!("{} energy ({:.0} ft, M {})", e.name, e.altitude_ft, e.mach),
-            points,
-            SeriesStyle::Points { color: k },
-        );
+        for (side, name) in [a, b].into_iter().enumerate() {
+            let values = Geometry::ALL
+                .iter()
+                .map(|geo| {
+                    cells
+                        .iter()
+                        .find(|c| c.geometry == *geo && c.energy == e.name)
+                        .map_or(f64::NAN, |c| {
+                            [c.a_offensive_time_s, c.b_offensive_time_s][side]
+                        })
+                })
+                .collect();
+            chart = chart.with_series(
+                &format!(
+                    "{} {name}, {} energy ({:.0} ft, M {})",
+                    ["A", "B"][side],
+                    e.name,
+                    e.altitude_ft,
+                    e.mach
+                ),
+                values,
+                colors[side][k],
+            );
+        }
     }
-    write_svg(&chart, &dir.join("matrix.svg"))
+    write_bar_svg(&chart, &dir.join("matrix.svg"))
 }

@@ -66,12 +66,14 @@ pub fn acmi_objects(ids: [&str; 2]) -> Vec<AcmiObject> {
             name: format!("{} (attacker)", ids[0]),
             color: "Blue",
             kind: "Air+FixedWing",
+            coalition: "Allies",
         },
         AcmiObject {
             id: 0x102,
             name: format!("{} (target)", ids[1]),
             color: "Red",
             kind: "Air+FixedWing",
+            coalition: "Enemies",
         },
     ]
 }

@@ -37,6 +37,13 @@ pub struct RunArgs {
     /// The engagement summary as JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// Fly run INDEX of `combat batch --seed SEED` (its own random stream), e.g. a failed
+    /// run the batch listed; default run 0.
+    #[arg(long = "run", value_name = "INDEX", default_value_t = 0)]
+    run_index: usize,
+    /// The batch seed for `--run` (default: the file's `seed`).
+    #[arg(long)]
+    seed: Option<u64>,
 }
 
 /// `combat run --json`: the summary (times s, altitudes ft) and how the run ended.
@@ -44,6 +51,7 @@ pub struct RunArgs {
 struct RunReport<'a> {
     title: &'a str,
     seed: u64,
+    run: usize,
     completed: bool,
     error: Option<String>,
     #[serde(flatten)]
@@ -71,10 +79,12 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
         ids: ids.clone(),
         error: None,
     };
-    // A single run is run 0 of a batch with the file's seed (`combat batch --seed S`).
+    // A single run is run `--run` (0) of a batch with `--seed` or the file's seed
+    // (`combat batch --seed S`).
+    let seed = a.seed.unwrap_or(setup.seed);
     let run = run_engagement(
         &setup,
-        &mut rng_for_run(setup.seed, 0),
+        &mut rng_for_run(seed, a.run_index),
         &mut tee,
         &mut printer,
     );
@@ -90,7 +100,8 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
         out.finish()?;
         print_json(&RunReport {
             title: &setup.title,
-            seed: setup.seed,
+            seed,
+            run: a.run_index,
             completed: matches!(run.outcome, Ok(RunEnd::Completed)),
             error: run.outcome.as_ref().err().map(|e| e.to_string()),
             summary: s,
