@@ -57,6 +57,18 @@ pub fn dcm_body_from_ned(euler: &EulerAngles) -> Matrix3<f64> {
     let (sp, cp) = euler.roll_rad.sin_cos();
     let (st, ct) = euler.pitch_rad.sin_cos();
     let (sy, cy) = euler.yaw_rad.sin_cos();
+    dcm_body_from_ned_sin_cos([sy, cy], [st, ct], [sp, cp])
+}
+
+/// [`dcm_body_from_ned`] from the sines and cosines `[sin, cos]` of yaw ψ, pitch θ and roll φ
+/// (for callers that hold them already, e.g. built from vector components without
+/// trigonometric calls).
+#[inline]
+pub fn dcm_body_from_ned_sin_cos(
+    [sy, cy]: [f64; 2],
+    [st, ct]: [f64; 2],
+    [sp, cp]: [f64; 2],
+) -> Matrix3<f64> {
     Matrix3::new(
         ct * cy,
         ct * sy,

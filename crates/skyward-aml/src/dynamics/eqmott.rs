@@ -155,20 +155,14 @@ pub fn wind_roll_rad(phi_m: f64, theta_m: f64, weight_n: f64, lift_n: f64) -> f6
     wind_roll(SinCos::of(phi_m), SinCos::of(theta_m), weight_n, lift_n).angle()
 }
 
-/// R_T(ψ, θ, φ) of spec §2.2 from sine/cosine pairs (= `dcm_body_from_ned`).
+/// R_T(ψ, θ, φ) of spec §2.2 from sine/cosine pairs: core's
+/// [`skyward_core::rotation::dcm_body_from_ned_sin_cos`].
 #[inline]
 pub fn dcm_3_2_1(psi: SinCos, theta: SinCos, phi: SinCos) -> Matrix3<f64> {
-    let (sy, cy, st, ct, sp, cp) = (psi.sin, psi.cos, theta.sin, theta.cos, phi.sin, phi.cos);
-    Matrix3::new(
-        ct * cy,
-        ct * sy,
-        -st,
-        sp * st * cy - cp * sy,
-        sp * st * sy + cp * cy,
-        sp * ct,
-        cp * st * cy + sp * sy,
-        cp * st * sy - sp * cy,
-        cp * ct,
+    skyward_core::rotation::dcm_body_from_ned_sin_cos(
+        [psi.sin, psi.cos],
+        [theta.sin, theta.cos],
+        [phi.sin, phi.cos],
     )
 }
 

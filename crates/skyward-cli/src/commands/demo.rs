@@ -508,7 +508,7 @@ fn combat_section(out: &mut Stdout, dir: &Path) -> Result<Vec<Figure>, CliError>
     figures.push(Figure {
         file: "offensive_time.svg".into(),
         caption: bars.title.clone(),
-        explanation: "Offensive time of each aircraft (MEINTL) in the two bundled engagements: time with the opponent within 60° of its velocity and itself within 60° of the opponent's tail. From the offensive start the attacker keeps the advantage it starts with; the neutral head-on pass, flown with the same logic on both sides, shares it out.".into(),
+        explanation: "Offensive time of each aircraft (MEINTL) in the two bundled engagements: time with the opponent within 60° of its velocity and itself within 60° of the opponent's tail. Each bar is run 0 of the file's seed. From the offensive start the attacker keeps the advantage it starts with (over 10,000 randomised runs, combat batch --seed 1: 90.4 s against 11.5 s on average); after the neutral head-on pass, flown with the same logic and aircraft on both sides, neither gets behind the other in this run (10,000 runs: 3.2 s each on average, up to 80 s).".into(),
     });
     Ok(figures)
 }

@@ -13,7 +13,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::svg::{palette_color, round_tick, SIZE_PX};
+use super::svg::{draw_legend, house_mesh, palette_color, round_tick, SIZE_PX};
 use super::{invalid_output, output_error};
 use crate::error::CliError;
 
@@ -149,17 +149,13 @@ fn draw<DB: DrawingBackend>(
     // The category names are drawn below the axis by hand, centred on their groups; the
     // numeric x ticks are blank.
     let y_ticks = |y: &f64| format!("{}", round_tick(*y));
-    ctx.configure_mesh()
-        .disable_x_mesh()
+    let mut mesh = ctx.configure_mesh();
+    mesh.disable_x_mesh()
         .x_labels(0)
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
-        .y_label_formatter(&y_ticks)
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(242, 242, 242))
-        .bold_line_style(RGBColor(200, 200, 200))
-        .draw()?;
+        .y_label_formatter(&y_ticks);
+    house_mesh(&mut mesh).draw()?;
     let centred = |size: u32, v: VPos| {
         TextStyle::from(("sans-serif", size).into_font()).pos(Pos::new(HPos::Center, v))
     };
@@ -199,12 +195,7 @@ fn draw<DB: DrawingBackend>(
             + Text::new(name.clone(), (0, 8), centred(14, VPos::Top))
     });
     ctx.draw_series(names)?;
-    ctx.configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .draw()?;
+    draw_legend(&mut ctx, SeriesLabelPosition::UpperRight)?;
     Ok(())
 }
 
@@ -231,19 +222,20 @@ mod tests {
         write_bar_svg(&chart(), &path).unwrap();
         let svg = std::fs::read_to_string(&path).unwrap();
         for text in [
-            ">Offensive time<",
-            ">initial geometry<",
-            ">offensive time, s<",
-            ">offensive<",
-            ">head-on<",
-            ">80.0<",
-            ">5.2<",
-            ">40.0<",
-            ">–<",
-            ">A<",
-            ">B<",
+            "Offensive time",
+            "initial geometry",
+            "offensive time, s",
+            "offensive",
+            "head-on",
+            "80.0",
+            "5.2",
+            "40.0",
+            "–",
+            "A",
+            "B",
         ] {
-            assert!(svg.contains(text), "{text} missing");
+            // plotters writes each text on its own line inside <text>.
+            assert!(svg.contains(&format!("\n{text}\n")), "{text} missing");
         }
         // Three bars plus two legend samples in the two series colours.
         let rects = |c: &str| svg.matches(&format!("fill=\"{c}\"")).count();
@@ -255,9 +247,17 @@ mod tests {
     #[test]
     fn bar_spans_fill_80_percent_of_each_group() {
         let c = chart();
-        assert_eq!(c.bar_span(0, 0), (0.1, 0.5));
-        let (x0, x1) = c.bar_span(1, 1);
-        assert!((x0 - 1.5).abs() < 1e-12 && (x1 - 1.9).abs() < 1e-12);
+        for (c_s, (lo, hi)) in [
+            ((0, 0), (0.1, 0.5)),
+            ((0, 1), (0.5, 0.9)),
+            ((1, 1), (1.5, 1.9)),
+        ] {
+            let (x0, x1) = c.bar_span(c_s.0, c_s.1);
+            assert!(
+                (x0 - lo).abs() < 1e-12 && (x1 - hi).abs() < 1e-12,
+                "{c_s:?}"
+            );
+        }
     }
 
     #[test]

@@ -11,6 +11,8 @@
 
 use std::path::Path;
 
+use plotters::chart::MeshStyle;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -254,16 +256,12 @@ fn draw<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, y_lo..y_hi)?;
     let x_ticks = |x: &f64| format!("{}", round_tick(sign * x));
     let y_ticks = |y: &f64| format!("{}", round_tick(*y));
-    ctx.configure_mesh()
-        .x_desc(&chart.x_label)
+    let mut mesh = ctx.configure_mesh();
+    mesh.x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
         .x_label_formatter(&x_ticks)
-        .y_label_formatter(&y_ticks)
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(242, 242, 242))
-        .bold_line_style(RGBColor(200, 200, 200))
-        .draw()?;
+        .y_label_formatter(&y_ticks);
+    house_mesh(&mut mesh).draw()?;
 
     let mut any_label = false;
     for series in &chart.series {
@@ -356,17 +354,38 @@ fn draw<DB: DrawingBackend>(
         ))?;
     }
     if any_label {
-        ctx.configure_series_labels()
-            .position(match chart.legend {
+        draw_legend(
+            &mut ctx,
+            match chart.legend {
                 LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
                 LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
-            })
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()?;
+            },
+        )?;
     }
     Ok(())
+}
+
+/// The mesh style every chart shares: axis-description and tick fonts, grid colours.
+pub(crate) fn house_mesh<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
+    mesh.axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(242, 242, 242))
+        .bold_line_style(RGBColor(200, 200, 200))
+}
+
+/// The legend box every chart shares, at `position`.
+pub(crate) fn draw_legend<'a, DB: DrawingBackend + 'a>(
+    ctx: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    position: SeriesLabelPosition,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    ctx.configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .draw()
 }
 
 /// Runs of consecutive finite points, split at every non-finite point.
