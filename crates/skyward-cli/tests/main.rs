@@ -2743,10 +2743,13 @@ mod combat {
 
     /// One parsed ACMI 2.2 file: global properties (object 0 before the first frame), frames
     /// of `(time, [(id, T components)])`, the events and every object's latest properties.
+    /// One object's `T=` in a frame: its id and components (`None` = unchanged).
+    type ObjectState = (u64, Vec<Option<f64>>);
+
     #[derive(Default)]
     struct Acmi {
         globals: std::collections::HashMap<String, String>,
-        frames: Vec<(f64, Vec<(u64, Vec<Option<f64>>)>)>,
+        frames: Vec<(f64, Vec<ObjectState>)>,
         events: Vec<(String, Vec<u64>, String)>,
         objects: std::collections::HashMap<u64, std::collections::HashMap<String, String>>,
     }
