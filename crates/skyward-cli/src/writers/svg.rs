@@ -11,6 +11,8 @@
 
 use std::path::Path;
 
+use plotters::chart::MeshStyle;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -18,7 +20,7 @@ use super::{invalid_output, output_error};
 use crate::error::CliError;
 
 /// Chart size in pixels (SVG user units).
-const SIZE_PX: (u32, u32) = (960, 600);
+pub(crate) const SIZE_PX: (u32, u32) = (960, 600);
 
 /// Tableau 10: distinct, print- and colour-blind-friendlier than primaries.
 const PALETTE: [RGBColor; 10] = [
@@ -33,6 +35,11 @@ const PALETTE: [RGBColor; 10] = [
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
 ];
+
+/// Palette colour `color` (wrapping around the 10 colours).
+pub(crate) fn palette_color(color: usize) -> RGBColor {
+    PALETTE[color % PALETTE.len()]
+}
 
 /// How a series is drawn; `color` indexes a fixed 10-colour palette (wrapping around).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -77,7 +84,7 @@ impl SeriesStyle {
         | SeriesStyle::Dotted { color }
         | SeriesStyle::Thin { color }
         | SeriesStyle::Markers { color }) = self;
-        PALETTE[color % PALETTE.len()]
+        palette_color(color)
     }
 }
 
@@ -249,16 +256,12 @@ fn draw<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, y_lo..y_hi)?;
     let x_ticks = |x: &f64| format!("{}", round_tick(sign * x));
     let y_ticks = |y: &f64| format!("{}", round_tick(*y));
-    ctx.configure_mesh()
-        .x_desc(&chart.x_label)
+    let mut mesh = ctx.configure_mesh();
+    mesh.x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
         .x_label_formatter(&x_ticks)
-        .y_label_formatter(&y_ticks)
-        .axis_desc_style(("sans-serif", 17))
-        .label_style(("sans-serif", 14))
-        .light_line_style(RGBColor(242, 242, 242))
-        .bold_line_style(RGBColor(200, 200, 200))
-        .draw()?;
+        .y_label_formatter(&y_ticks);
+    house_mesh(&mut mesh).draw()?;
 
     let mut any_label = false;
     for series in &chart.series {
@@ -351,17 +354,38 @@ fn draw<DB: DrawingBackend>(
         ))?;
     }
     if any_label {
-        ctx.configure_series_labels()
-            .position(match chart.legend {
+        draw_legend(
+            &mut ctx,
+            match chart.legend {
                 LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
                 LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
-            })
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()?;
+            },
+        )?;
     }
     Ok(())
+}
+
+/// The mesh style every chart shares: axis-description and tick fonts, grid colours.
+pub(crate) fn house_mesh<'m, 'a, 'b, X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB> {
+    mesh.axis_desc_style(("sans-serif", 17))
+        .label_style(("sans-serif", 14))
+        .light_line_style(RGBColor(242, 242, 242))
+        .bold_line_style(RGBColor(200, 200, 200))
+}
+
+/// The legend box every chart shares, at `position`.
+pub(crate) fn draw_legend<'a, DB: DrawingBackend + 'a>(
+    ctx: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    position: SeriesLabelPosition,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    ctx.configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .draw()
 }
 
 /// Runs of consecutive finite points, split at every non-finite point.
@@ -373,7 +397,7 @@ fn finite_segments(points: &[(f64, f64)]) -> impl Iterator<Item = &[(f64, f64)]>
 
 /// Tick values like 0.30000000000000004 print as 0.3: round to 12 significant digits, and
 /// turn −0 into 0.
-fn round_tick(v: f64) -> f64 {
+pub(crate) fn round_tick(v: f64) -> f64 {
     if v == 0.0 || !v.is_finite() {
         return 0.0;
     }

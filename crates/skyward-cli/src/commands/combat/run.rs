@@ -39,6 +39,13 @@ pub struct RunArgs {
     /// The engagement summary as JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// Fly run INDEX of `combat batch --seed SEED` (its own random stream), e.g. a failed
+    /// run the batch listed; default run 0.
+    #[arg(long = "run", value_name = "INDEX", default_value_t = 0)]
+    run_index: usize,
+    /// The batch seed for `--run` (default: the file's `seed`).
+    #[arg(long)]
+    seed: Option<u64>,
 }
 
 /// `combat run --json`: the summary (times s, altitudes ft) and how the run ended (the JSON
@@ -47,6 +54,7 @@ pub struct RunArgs {
 pub struct RunReport<'a> {
     title: &'a str,
     seed: u64,
+    run: usize,
     completed: bool,
     error: Option<String>,
     #[serde(flatten)]
@@ -59,6 +67,7 @@ impl<'a> RunReport<'a> {
         RunReport {
             title: &setup.title,
             seed: setup.seed,
+            run: 0,
             completed: matches!(run.outcome, Ok(RunEnd::Completed)),
             error: run.outcome.as_ref().err().map(|e| e.to_string()),
             summary: &run.summary,
@@ -97,7 +106,15 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
         ids: ids.clone(),
         error: None,
     };
-    let run = fly_engagement(&setup, &mut tee, &mut printer);
+    // A single run is run `--run` (0) of a batch with `--seed` or the file's seed
+    // (`combat batch --seed S`).
+    let seed = a.seed.unwrap_or(setup.seed);
+    let run = run_engagement(
+        &setup,
+        &mut rng_for_run(seed, a.run_index),
+        &mut tee,
+        &mut printer,
+    );
     if let Some(e) = printer.error.take() {
         return Err(e);
     }
@@ -108,7 +125,11 @@ pub fn run(a: &RunArgs) -> Result<(), CliError> {
     let s = &run.summary;
     if a.json {
         out.finish()?;
-        print_json(&RunReport::new(&setup, &run))?;
+        print_json(&RunReport {
+            seed,
+            run: a.run_index,
+            ..RunReport::new(&setup, &run)
+        })?;
     } else {
         out.line(&format!(
             "{} ({}): {} s in {} steps, {} decisions",
