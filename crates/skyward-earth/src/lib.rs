@@ -29,6 +29,7 @@
 //! ```
 #![warn(missing_docs)]
 
+mod compensated;
 pub mod constants;
 pub mod error;
 pub mod frames;

@@ -19,9 +19,27 @@
 //! there, so a latitude error of δ moves it by ~a δ² only). Valid at the poles (p = 0:
 //! β = ±90°, longitude set to 0) and down to the centre's neighbourhood (not at r = 0).
 //!
-//! **Accuracy.** The iteration converges to below 1e-12 m; a round trip geodetic → ECEF →
-//! geodetic is exact to a few units in the last place of the ECEF coordinates (one ulp at the
-//! earth's radius is 9.3e-10 m), measured ≤ 5e-9 m over −1 km … 100 km at every latitude.
+//! **Accuracy of the output conversions.** [`EarthShape::to_ecef`] and
+//! [`EarthShape::geodetic`] (sphere and ellipsoid) are compensated: they evaluate in
+//! double-double arithmetic ([`twofloat`], error-free sums and products, ~106 bits) so that the
+//! final rounding to `f64` is the only error left. Forward: sin/cos of φ and λ, N, (N + h) and
+//! the products in double-double, rounded once per coordinate. Inverse: the Newton iteration
+//! above gives φ₀ and libm's `atan2` gives λ₀ to a few ulp; one correction step each in
+//! double-double then removes that error: δλ = (y cos λ₀ − x sin λ₀)/(x cos λ₀ + y sin λ₀)
+//! and δφ = −F(φ₀)/F′(φ₀) with F(φ) = p sin φ − z cos φ − e² N sin φ cos φ (zero on the
+//! normal through the point; F′ ≈ p cos φ + z sin φ − e² N cos 2φ is needed to a few digits
+//! only), and h = p cos φ₀ + z sin φ₀ − a√(1 − e² sin² φ₀) in double-double (h is stationary
+//! in φ, so φ₀'s error of ~1e-16 rad moves it by ~1e-26 m). Measured against a 256-bit
+//! reference (astro-float, in the crate's tests) over a dense grid and 20,000 random points,
+//! −1 km … 100 km, every latitude, poles included: every output within 0.5 ulp (+ 1e-20
+//! relative) of the exact value, i.e. the distance between the computed and the exact result
+//! is that of the last rounding alone: ≤ 6.7e-10 m for ECEF (1 ulp of 6.4e6 m is 9.3e-10 m),
+//! and, for the geodetic triple, ≤ 1e-9 m wherever `f64` radians can hold a position that
+//! closely (a longitude |λ| ≥ 2 rad at the equator has an ulp of 2.8e-9 m: there the bound
+//! is that half ulp).
+//!
+//! The hot path ([`EarthShape::local_point`], [`EarthShape::altitude_m`]) stays in `f64`:
+//! within a few ulp (≤ 5e-9 m), which is far inside any dynamics tolerance.
 //!
 //! **Flat earth.** The earth-fixed axes are the north-east-down axes of an origin on the
 //! ground (x north, y east, z down), so the local NED frame is those axes everywhere and the
@@ -31,6 +49,7 @@
 
 use nalgebra::Vector3;
 
+use crate::compensated;
 use crate::constants::{SPHERE_RADIUS_M, WGS84_A_M, WGS84_F};
 use crate::frames::LocalLevel;
 
@@ -117,21 +136,8 @@ impl EarthShape {
                     * origin_latitude_rad.cos(),
                 -g.altitude_m,
             ),
-            Self::Sphere { radius_m } => {
-                let l = LocalLevel::from_angles(g.latitude_rad, g.longitude_rad);
-                -l.down_ecef() * (radius_m + g.altitude_m)
-            }
-            Self::Ellipsoid { a_m, f } => {
-                let e2 = f * (2.0 - f);
-                let l = LocalLevel::from_angles(g.latitude_rad, g.longitude_rad);
-                let n = a_m / (1.0 - e2 * l.sin_lat * l.sin_lat).sqrt();
-                let nh_cos = (n + g.altitude_m) * l.cos_lat;
-                Vector3::new(
-                    nh_cos * l.cos_lon,
-                    nh_cos * l.sin_lon,
-                    (n * (1.0 - e2) + g.altitude_m) * l.sin_lat,
-                )
-            }
+            Self::Sphere { radius_m } => compensated::to_ecef(radius_m, 0.0, g),
+            Self::Ellipsoid { a_m, f } => compensated::to_ecef(a_m, f, g),
         }
     }
 
@@ -230,14 +236,14 @@ impl EarthShape {
                     + r_ecef_m.y / (SPHERE_RADIUS_M * origin_latitude_rad.cos()),
                 altitude_m: -r_ecef_m.z,
             },
-            _ => {
-                let lp = self.local_point(r_ecef_m);
-                let l = &lp.level;
-                Geodetic {
-                    latitude_rad: l.sin_lat.atan2(l.cos_lat),
-                    longitude_rad: l.sin_lon.atan2(l.cos_lon),
-                    altitude_m: lp.altitude_m,
-                }
+            Self::Sphere { radius_m } => compensated::geodetic(
+                radius_m,
+                0.0,
+                r_ecef_m,
+                &ellipsoid_local_point(radius_m, 0.0, r_ecef_m),
+            ),
+            Self::Ellipsoid { a_m, f } => {
+                compensated::geodetic(a_m, f, r_ecef_m, &ellipsoid_local_point(a_m, f, r_ecef_m))
             }
         }
     }

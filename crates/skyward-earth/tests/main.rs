@@ -5,9 +5,13 @@ use nalgebra::Vector3;
 use proptest::prelude::*;
 use skyward_earth::{EarthModel, EarthShape, Geodetic};
 
-/// Round-trip bound, m: a few units in the last place of an ECEF coordinate at the earth's
-/// radius (one ulp of 6.4e6 m is 9.3e-10 m; the forward conversion alone rounds by that much).
+/// Bound on the hot-path altitude ([`EarthShape::altitude_m`], `f64` only), m: a few units
+/// in the last place of an ECEF coordinate at the earth's radius (one ulp of 6.4e6 m is
+/// 9.3e-10 m).
 const ROUND_TRIP_M: f64 = 5e-9;
+/// Round-trip bound of the compensated conversions, m: one rounding each way (each direction
+/// alone is exact to its last rounding, ≤ 1e-9 m: see tests/exact.rs).
+const EXACT_ROUND_TRIP_M: f64 = 2e-9;
 
 fn latitude() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -32,10 +36,10 @@ proptest! {
         let g = Geodetic { latitude_rad: lat, longitude_rad: lon, altitude_m: h };
         let r = shape.to_ecef(&g);
         let back = shape.geodetic(&r);
-        prop_assert!((back.altitude_m - h).abs() <= ROUND_TRIP_M, "h {h} → {}", back.altitude_m);
-        // Latitude error as a distance along the meridian (radius ≥ b − 1 km).
+        prop_assert!((back.altitude_m - h).abs() <= EXACT_ROUND_TRIP_M, "h {h} → {}", back.altitude_m);
+        // Latitude error as a distance along the meridian (radius ≤ 6.4e6 m).
         let dlat_m = (back.latitude_rad - lat).abs() * 6.4e6;
-        prop_assert!(dlat_m <= ROUND_TRIP_M, "lat {lat}: {dlat_m} m");
+        prop_assert!(dlat_m <= EXACT_ROUND_TRIP_M, "lat {lat}: {dlat_m} m");
         // The hot-path altitude equals the full conversion's, also from ECI components.
         prop_assert!((shape.altitude_m(&r) - back.altitude_m).abs() <= ROUND_TRIP_M, "{}", shape.altitude_m(&r) - back.altitude_m);
         let turned = EarthModel::WGS84_ROTATING_J2.ecef_from_eci(1234.5).inverse().transform(&r);
@@ -46,7 +50,7 @@ proptest! {
         }
         // ECEF → geodetic → ECEF.
         let r2 = shape.to_ecef(&back);
-        prop_assert!((r2 - r).norm() <= ROUND_TRIP_M, "{}", (r2 - r).norm());
+        prop_assert!((r2 - r).norm() <= EXACT_ROUND_TRIP_M, "{}", (r2 - r).norm());
     }
 
     #[test]
@@ -58,8 +62,8 @@ proptest! {
         let shape = EarthShape::NESC_SPHERE;
         let r = shape.to_ecef(&Geodetic { latitude_rad: lat, longitude_rad: lon, altitude_m: h });
         let back = shape.geodetic(&r);
-        prop_assert!((back.altitude_m - h).abs() <= ROUND_TRIP_M);
-        prop_assert!((shape.to_ecef(&back) - r).norm() <= ROUND_TRIP_M);
+        prop_assert!((back.altitude_m - h).abs() <= EXACT_ROUND_TRIP_M);
+        prop_assert!((shape.to_ecef(&back) - r).norm() <= EXACT_ROUND_TRIP_M);
     }
 
     #[test]
