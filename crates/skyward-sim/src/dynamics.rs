@@ -28,8 +28,9 @@ pub trait Dynamics {
     type SeedHistory: Copy + Default + core::fmt::Debug;
     /// Working memory of the derivative (memos such as [`crate::six_dof::AirMemo`]), kept by
     /// [`crate::Simulation`] between calls. It may save work but never changes a result: a
-    /// fresh (`Default`) scratch gives the same values bit for bit.
-    type Scratch: Copy + Default + core::fmt::Debug;
+    /// fresh (`Default`) scratch gives the same values bit for bit. (`Clone`, not `Copy`: it
+    /// may own storage, such as a vehicle's [`crate::ModelScratch`].)
+    type Scratch: Clone + Default + core::fmt::Debug;
 
     /// Stage 1: the controls applied over the next step of `dt_s` (s) from the command, the
     /// controls applied over the last step and the cockpit calibrated airspeed `cas_m_s` (m/s).

@@ -65,6 +65,7 @@ pub mod error;
 pub mod loads;
 pub mod measurements;
 pub mod model;
+pub mod model_scratch;
 pub mod models;
 pub mod rigid_body;
 pub mod six_dof;
@@ -81,13 +82,15 @@ pub use control::pilot_model::{PilotImperfections, PilotModel};
 pub use control::Pilot;
 pub use dynamics::Dynamics;
 pub use earth_six_dof::{
-    EarthEnvironment, EarthInitial, EarthOutputs, EarthSixDof, EarthState, InitialRates,
+    EarthEnvironment, EarthInitial, EarthOutputs, EarthScratch, EarthSixDof, EarthState,
+    InitialRates,
 };
 pub use environment::{Environment, Wind, WindLayerNed, G_SEED000_M_S2, MAX_WIND_LAYERS};
 pub use error::{SimError, Stage};
 pub use loads::{BodyLoads, Thrust};
 pub use measurements::Measurements;
 pub use model::{AircraftModel, FlightEnvelope, Inertia};
+pub use model_scratch::ModelScratch;
 pub use models::{Controls, JetTransportSim, TransportModel};
 pub use rigid_body::{MassProperties, MomentEquations};
 pub use six_dof::SixDof;

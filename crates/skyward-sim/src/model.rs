@@ -98,6 +98,19 @@ pub trait AircraftModel {
     /// Stage 4: aerodynamic plus thrust loads, body axes (eq 2-14 plus the thrust vector),
     /// for held controls. Called at every RK stage: must not allocate.
     fn loads_held(&self, flow: &Airflow, air: &AirData, held: &Self::HeldControls) -> BodyLoads;
+    /// [`AircraftModel::loads_held`] with working storage kept by the running simulation
+    /// (see [`crate::ModelScratch`]): a model that needs scratch (a DAVE-ML workspace) keeps it
+    /// there instead of in itself. Same result as `loads_held`. Default: `loads_held`.
+    #[inline(always)]
+    fn loads_held_scratch(
+        &self,
+        _scratch: &mut crate::ModelScratch,
+        flow: &Airflow,
+        air: &AirData,
+        held: &Self::HeldControls,
+    ) -> BodyLoads {
+        self.loads_held(flow, air, held)
+    }
     /// [`AircraftModel::loads_held`] for unheld controls.
     #[inline(always)]
     fn loads(&self, flow: &Airflow, air: &AirData, controls: &Self::Controls) -> BodyLoads {

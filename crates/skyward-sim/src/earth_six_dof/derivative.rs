@@ -7,14 +7,14 @@ use skyward_core::quaternion::quat_derivative;
 use skyward_earth::{EarthPoint, Gravitation};
 
 use crate::airflow::Airflow;
-use crate::earth_six_dof::{EarthSixDof, EarthState, EarthStateDerivative};
+use crate::earth_six_dof::{EarthScratch, EarthSixDof, EarthState, EarthStateDerivative};
 use crate::environment::Wind;
 use crate::error::{finite, SimError, Stage};
 use crate::loads::BodyLoads;
 use crate::model::AircraftModel;
+use crate::model_scratch::ModelScratch;
 use crate::rigid_body::angular_accel_full_rad_s2;
 use crate::six_dof::derivative::with_air;
-use crate::six_dof::AirMemo;
 
 /// One evaluation: the derivative and the stage results behind it (for outputs).
 #[derive(Debug, Clone, Copy)]
@@ -35,14 +35,14 @@ pub struct EarthEvaluation {
     pub derivative: EarthStateDerivative,
 }
 
-/// Stages 2–5 at `(t_s, x)` with held controls; `memo` is stage 2's scratch.
+/// Stages 2–5 at `(t_s, x)` with held controls, with the run's scratch.
 ///
 /// # Errors
 /// The atmosphere rejects the altitude, or a stage produced a non-finite value.
 #[inline(always)]
 pub fn evaluate<M: AircraftModel>(
     d: &EarthSixDof<M>,
-    memo: &mut AirMemo,
+    scratch: &mut EarthScratch,
     t_s: f64,
     x: &EarthState,
     held: &M::HeldControls,
@@ -58,14 +58,17 @@ pub fn evaluate<M: AircraftModel>(
     } else {
         (earth.shape.altitude_m(&x.position_eci_m), None)
     };
+    let EarthScratch { air: memo, model } = scratch;
     with_air!(d.env.atmosphere, memo, altitude_m, t_s, |air| {
-        evaluate_with_air(d, t_s, x, held, altitude_m, point.as_ref(), air)
+        evaluate_with_air(d, model, t_s, x, held, altitude_m, point.as_ref(), air)
     })
 }
 
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn evaluate_with_air<M: AircraftModel>(
     d: &EarthSixDof<M>,
+    model_scratch: &mut ModelScratch,
     t_s: f64,
     x: &EarthState,
     held: &M::HeldControls,
@@ -92,7 +95,7 @@ fn evaluate_with_air<M: AircraftModel>(
     };
     let flow = Airflow::from_body_velocity(altitude_m, &air_velocity_body, &omega_rel_body, &air);
     // 4 loads
-    let loads = d.model.loads_held(&flow, &air, held);
+    let loads = d.model.loads_held_scratch(model_scratch, &flow, &air, held);
     // 5 rigid body
     // (The point is there whenever the gravity is uniform.)
     let gravity_eci_m_s2 = match point {

@@ -35,6 +35,7 @@ use crate::dynamics::Dynamics;
 use crate::environment::Wind;
 use crate::error::{finite, SimError, Stage};
 use crate::model::AircraftModel;
+use crate::model_scratch::ModelScratch;
 use crate::rigid_body::MassProperties;
 use crate::six_dof::AirMemo;
 
@@ -51,6 +52,17 @@ pub struct EarthEnvironment {
     pub atmosphere: AtmosphereModel,
     /// Wind relative to the earth, NED, by geodetic altitude.
     pub wind: Wind,
+}
+
+/// The working memory of a rotating-earth run ([`Dynamics::Scratch`]): the air-data memo and
+/// the vehicle's own scratch (a DAVE-ML workspace), kept by the running simulation so that
+/// the dynamics, vehicle included, is immutable configuration (`Sync`).
+#[derive(Debug, Clone, Default)]
+pub struct EarthScratch {
+    /// Stage 2's one-entry memo.
+    pub air: AirMemo,
+    /// Stage 4's vehicle scratch ([`AircraftModel::loads_held_scratch`]).
+    pub model: ModelScratch,
 }
 
 /// How the initial body rates are given (spec §5.1).
@@ -154,7 +166,7 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     type Controls = M::Controls;
     type Held = M::HeldControls;
     type SeedHistory = ();
-    type Scratch = AirMemo;
+    type Scratch = EarthScratch;
 
     #[inline]
     fn process_controls(
@@ -175,7 +187,7 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     #[inline(always)]
     fn derivative(
         &self,
-        scratch: &mut AirMemo,
+        scratch: &mut EarthScratch,
         t_s: f64,
         x: &EarthState,
         held: &M::HeldControls,
@@ -187,7 +199,7 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     fn seed000_step(
         &self,
         _history: &mut (),
-        _scratch: &mut AirMemo,
+        _scratch: &mut EarthScratch,
         _t_s: f64,
         _x: &EarthState,
         _held: &M::HeldControls,

@@ -9,10 +9,9 @@ use skyward_core::rotation::{euler_from_dcm_body_from_ned, EulerAngles};
 use skyward_earth::Geodetic;
 
 use crate::airflow::Airflow;
-use crate::earth_six_dof::{derivative, EarthSixDof, EarthState};
+use crate::earth_six_dof::{derivative, EarthScratch, EarthSixDof, EarthState};
 use crate::error::SimError;
 use crate::model::AircraftModel;
-use crate::six_dof::AirMemo;
 
 /// One output sample of a rotating-earth run, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,9 +57,9 @@ impl<M: AircraftModel> EarthSixDof<M> {
         x: &EarthState,
         u: &M::Controls,
     ) -> Result<EarthOutputs, SimError> {
-        let mut memo = AirMemo::default();
+        let mut scratch = EarthScratch::default();
         let held = self.model().hold_controls(u);
-        let e = derivative::evaluate(self, &mut memo, t_s, x, &held)?;
+        let e = derivative::evaluate(self, &mut scratch, t_s, x, &held)?;
         let p = &self.env().earth.point(&x.position_eci_m, t_s);
         let ned_from_eci = p.ned_from_eci();
         let velocity_ned_m_s = ned_from_eci.transform(&e.velocity_rel_eci_m_s);

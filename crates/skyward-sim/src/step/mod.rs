@@ -32,11 +32,13 @@
 
 pub mod checks;
 pub mod integrate;
+mod scratch_cell;
 
-use std::cell::Cell;
 use std::sync::Arc;
 
 use skyward_atmos::{AirData, AirspeedLaw, AtmosphereModel};
+
+use scratch_cell::ScratchCell;
 
 use crate::dynamics::Dynamics;
 use crate::environment::Environment;
@@ -115,7 +117,7 @@ impl<D> SimSetup<D> {
 /// A running simulation: shared setup plus current state, time, the controls applied over the
 /// last step and the seed scheme's history, and scratch. [`Simulation::step`] allocates nothing.
 ///
-/// The scratch is in a [`Cell`] so that the measurements (`&self`) fill it as well: a step's
+/// The scratch is in a cell ([`std::cell::Cell`], taken out and put back) so that the measurements (`&self`) fill it as well: a step's
 /// first RK stage then finds the air data the measurement before it computed at the same
 /// state. It is a memo only: a clone, or a fresh simulation at the same state, gives the same
 /// values bit for bit.
@@ -130,7 +132,7 @@ pub struct Simulation<D: Dynamics> {
     /// controls given to the constructor.
     pub applied_controls: D::Controls,
     seed: D::SeedHistory,
-    scratch: Cell<D::Scratch>,
+    scratch: ScratchCell<D::Scratch>,
 }
 
 impl<D: Dynamics> Simulation<D> {
@@ -142,7 +144,7 @@ impl<D: Dynamics> Simulation<D> {
             t_s: 0.0,
             applied_controls: controls,
             seed: D::SeedHistory::default(),
-            scratch: Cell::default(),
+            scratch: ScratchCell::default(),
         }
     }
 
@@ -181,7 +183,7 @@ impl<D: Dynamics> Simulation<D> {
         // 2–5 inside, at every stage; 6 integrate (the seed scheme's history is updated
         // once its derivative succeeded, before the checks, as the listing keeps it). The
         // scratch holds only correct values, so it is kept on error too.
-        let mut scratch = self.scratch.get();
+        let mut scratch = self.scratch.take();
         let next = integrate::integrate(
             d,
             &setup.settings,
@@ -257,7 +259,7 @@ impl<M: AircraftModel> Simulation<SixDof<M>> {
     /// The full (`FULL`) or the control measurements, the air data through the scratch memo.
     #[inline(always)]
     fn measure<const FULL: bool>(&self) -> Result<Measurements, SimError> {
-        let mut memo = self.scratch.get();
+        let mut memo = self.scratch.take();
         let m = Measurements::from_state_for::<FULL>(
             self.env(),
             self.settings().airspeed_law,

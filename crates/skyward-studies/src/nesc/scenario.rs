@@ -570,9 +570,8 @@ impl NescScenario {
             dt_s: self.run.dt_s,
             ..SimSettings::default()
         };
-        // The vehicle's aero workspace is a `RefCell` (scratch), so the setup is shared by
-        // the simulations of one thread only; the check-cases run one after another.
-        #[allow(clippy::arc_with_non_send_sync)]
+        // The vehicle is immutable (its aero workspace is the simulation's scratch): the setup
+        // is `Send + Sync`, shared by simulations on any thread.
         let setup = Arc::new(SimSetup::new(dynamics, settings)?);
         Ok(NescSetup {
             scenario: self.clone(),

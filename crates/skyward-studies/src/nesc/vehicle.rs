@@ -20,11 +20,13 @@
 //! variants of one file: spec §4.1 C_D = 0 in case 1, §4.2 C_D = C_L = C_Y = 0 in cases 2–3
 //! and C_l = C_m = C_n = 0 in case 2).
 //!
-//! The aero model's [`Workspace`] is scratch kept in a `RefCell` (the evaluation needs
-//! somewhere to put intermediate values and must not allocate per call); it never changes a
-//! result: every input is set before each evaluation.
+//! The aero model's [`Workspace`] (where the evaluation puts intermediate values without
+//! allocating per call) is scratch of the running simulation, not of the vehicle: it is kept
+//! in the simulation's [`ModelScratch`] ([`AircraftModel::loads_held_scratch`]), so the vehicle
+//! is immutable and `Sync` (one vehicle flies in simulations on many threads at once). It
+//! never changes a result: every input is set before each evaluation. Without a scratch
+//! ([`AircraftModel::loads_held`]) a fresh workspace is made per call (allocates).
 
-use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -32,7 +34,9 @@ use nalgebra::{Matrix3, Vector3};
 use skyward_atmos::AirData;
 use skyward_core::units::{KG_M2_PER_SLUG_FT2, KG_PER_SLUG, M2_PER_FT2, M_PER_FT, PA_PER_PSF};
 use skyward_daveml::{Model, Workspace};
-use skyward_sim::{AircraftModel, Airflow, BodyLoads, FlightEnvelope, Inertia, Thrust};
+use skyward_sim::{
+    AircraftModel, Airflow, BodyLoads, FlightEnvelope, Inertia, ModelScratch, Thrust,
+};
 
 use crate::nesc::error::NescError;
 
@@ -72,31 +76,15 @@ struct Output {
     fixed: Option<f64>,
 }
 
-/// A vehicle of the check-cases: DAVE-ML aero and inertia (immutable after loading, apart
-/// from the aero workspace, which is scratch).
-#[derive(Debug)]
+/// A vehicle of the check-cases: DAVE-ML aero and inertia (immutable after loading).
+#[derive(Debug, Clone)]
 pub struct DamlVehicle {
     aero: Model,
-    workspace: RefCell<Workspace>,
     feeds: Vec<(usize, Feed, f64)>,
     outputs: [Output; 9],
     mass_kg: f64,
     tensor_kg_m2: Matrix3<f64>,
     cm_wrt_mrc_m: Vector3<f64>,
-}
-
-impl Clone for DamlVehicle {
-    fn clone(&self) -> Self {
-        Self {
-            aero: self.aero.clone(),
-            workspace: RefCell::new(self.aero.workspace()),
-            feeds: self.feeds.clone(),
-            outputs: self.outputs,
-            mass_kg: self.mass_kg,
-            tensor_kg_m2: self.tensor_kg_m2,
-            cm_wrt_mrc_m: self.cm_wrt_mrc_m,
-        }
-    }
 }
 
 /// SI value per unit of `units` (DAVE-ML unit strings) for quantity `what`.
@@ -267,7 +255,6 @@ impl DamlVehicle {
         }
         let tensor_kg_m2 = Matrix3::new(ixx, -ixy, -izx, -ixy, iyy, -iyz, -izx, -iyz, izz);
         Ok(Self {
-            workspace: RefCell::new(aero.workspace()),
             aero,
             feeds,
             outputs,
@@ -333,17 +320,28 @@ impl AircraftModel for DamlVehicle {
     fn process_controls(&self, _c: &(), _a: &(), _cas_m_s: f64, _dt_s: f64) {}
     fn hold_controls(&self, _c: &()) {}
 
+    /// Allocates a workspace per call: the simulations use [`Self::loads_held_scratch`].
     fn loads_held(&self, flow: &Airflow, _air: &AirData, _held: &()) -> BodyLoads {
-        // A second borrow cannot happen (no re-entry); fall back to a fresh workspace.
-        let mut fresh;
-        let mut guard = self.workspace.try_borrow_mut();
-        let ws: &mut Workspace = match guard.as_mut() {
-            Ok(w) => w,
-            Err(_) => {
-                fresh = self.aero.workspace();
-                &mut fresh
-            }
-        };
+        self.loads_in(&mut self.aero.workspace(), flow)
+    }
+
+    #[inline]
+    fn loads_held_scratch(
+        &self,
+        scratch: &mut ModelScratch,
+        flow: &Airflow,
+        _air: &AirData,
+        _held: &(),
+    ) -> BodyLoads {
+        let ws = scratch.get_or_insert_with(|| self.aero.workspace());
+        self.loads_in(ws, flow)
+    }
+}
+
+impl DamlVehicle {
+    /// The loads of `flow`, evaluating the aero model in `ws`.
+    #[inline]
+    fn loads_in(&self, ws: &mut Workspace, flow: &Airflow) -> BodyLoads {
         {
             let inputs = ws.inputs_mut();
             for &(i, feed, to_si) in &self.feeds {

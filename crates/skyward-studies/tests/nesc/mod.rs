@@ -7,7 +7,9 @@ use std::path::Path;
 use skyward_core::units::M_PER_FT;
 use skyward_sim::EarthOutputs;
 use skyward_studies::nesc::reference::{default_data_dir, load_case};
-use skyward_studies::nesc::{bundled_case, check_case, run_on_grid, NescError, NescScenario};
+use skyward_studies::nesc::{
+    bundled_case, check_case, run, run_on_grid, NescError, NescScenario, NescSetup,
+};
 
 fn case(n: u32) -> Vec<(usize, EarthOutputs)> {
     run_on_grid(&bundled_case(n).unwrap()).unwrap()
@@ -168,4 +170,42 @@ fn bad_scenario_input_names_file_line_and_field() {
     assert!(err.to_string().contains("broken.dml:"), "{err}");
     std::fs::remove_dir_all(dir).unwrap();
     let _ = Path::new("");
+}
+
+#[test]
+fn one_setup_flies_on_two_threads_at_once_with_the_same_results() {
+    // The vehicle keeps no scratch of its own (the DAVE-ML workspace is the simulation's):
+    // the setup is Send + Sync and one Arc of it serves simulations on several threads.
+    fn send_sync<T: Send + Sync>() {}
+    send_sync::<skyward_studies::nesc::DamlVehicle>();
+    send_sync::<NescSetup>();
+    // Case 2, the tumbling brick: every aero output and the moment transfer in use.
+    let path = bundled_case(2).unwrap();
+    let setup = NescScenario::load(&path)
+        .unwrap()
+        .setup(path.parent().unwrap())
+        .unwrap();
+    let mut alone: Vec<EarthOutputs> = Vec::new();
+    run(&setup, &mut alone).unwrap();
+    assert_eq!(alone.len(), 301);
+    let both: Vec<Vec<EarthOutputs>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..2)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut out: Vec<EarthOutputs> = Vec::new();
+                    run(&setup, &mut out).unwrap();
+                    out
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for out in &both {
+        assert_eq!(*out, alone);
+    }
+    // The brick tumbles: the pitch rate at 30 s is not its initial value.
+    assert_ne!(
+        alone[300].omega_body_eci_rad_s,
+        alone[0].omega_body_eci_rad_s
+    );
 }
