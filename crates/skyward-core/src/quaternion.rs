@@ -165,6 +165,19 @@ pub fn renormalize(q: &Quaternion<f64>) -> Option<UnitQuaternion<f64>> {
     }
 }
 
+/// [`renormalize`] as `q · (1/|q|)`: one division instead of four (equal to it within
+/// rounding, not bit for bit). The rigid-body states of skyward-sim (flat and rotating earth)
+/// renormalise this way once per step; `None` as for [`renormalize`].
+#[inline]
+pub fn renormalize_by_reciprocal(q: &Quaternion<f64>) -> Option<UnitQuaternion<f64>> {
+    let n = q.norm();
+    if n.is_finite() && n > f64::MIN_POSITIVE {
+        Some(UnitQuaternion::new_unchecked(q * (1.0 / n)))
+    } else {
+        None
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -268,6 +281,20 @@ mod tests {
     #[test]
     fn renormalize_rejects_zero_and_nan() {
         assert!(renormalize(&Quaternion::new(0.0, 0.0, 0.0, 0.0)).is_none());
+        assert!(renormalize_by_reciprocal(&Quaternion::new(0.0, 0.0, 0.0, 0.0)).is_none());
+        assert!(
+            renormalize_by_reciprocal(&Quaternion::new(f64::INFINITY, 0.0, 0.0, 0.0)).is_none()
+        );
+        // q·(1/5): 3·0.2 rounds to 0.6000000000000001, one ulp from q/5 = 0.6.
+        let q34 = Quaternion::new(3.0, 0.0, 4.0, 0.0);
+        let r = renormalize_by_reciprocal(&q34).unwrap();
+        assert_eq!(*r.quaternion(), q34 * 0.2);
+        assert_eq!(r.w, f64::from_bits(0.6_f64.to_bits() + 1));
+        assert_eq!(r.j, 0.8);
+        assert_eq!(
+            *renormalize(&q34).unwrap().quaternion(),
+            Quaternion::new(0.6, 0.0, 0.8, 0.0)
+        );
         assert!(renormalize(&Quaternion::new(f64::NAN, 0.0, 0.0, 0.0)).is_none());
         let q = renormalize(&Quaternion::new(2.0, 0.0, 0.0, 0.0)).unwrap();
         assert_eq!(*q.quaternion(), Quaternion::new(1.0, 0.0, 0.0, 0.0));

@@ -1,8 +1,11 @@
 //! The crate's single error type, [`SimError`], and the pipeline [`Stage`] names it reports.
 
+use nalgebra::Vector3;
 use skyward_atmos::AtmosError;
 use skyward_core::{ReferenceError, SolveError};
 
+use crate::airflow::Airflow;
+use crate::loads::BodyLoads;
 use crate::trim::TrimFailure;
 
 /// A stage of the simulation step that can produce a non-finite value (spec nav4d-707 §3.10;
@@ -163,4 +166,37 @@ pub(crate) fn finite(
             t_s,
         })
     }
+}
+
+/// The error of the first non-finite field of stages 3–5, in stage order (cold path of the
+/// flat and the rotating-earth 6-DOF's derivatives); `accel` is the translational
+/// acceleration with its field name (body or ECI axes). `None` if every field is finite
+/// (only their sum overflowed).
+#[cold]
+#[inline(never)]
+pub(crate) fn first_non_finite(
+    flow: &Airflow,
+    loads: &BodyLoads,
+    accel: (&'static str, &Vector3<f64>),
+    omega_dot_body_rad_s2: &Vector3<f64>,
+    t_s: f64,
+) -> Option<SimError> {
+    let checks = [
+        (Stage::Airflow, "alpha_rad", flow.alpha_rad),
+        (Stage::Airflow, "tas_m_s", flow.tas_m_s),
+        (Stage::Loads, "force_body_n", loads.force_body_n.sum()),
+        (Stage::Loads, "moment_body_n_m", loads.moment_body_n_m.sum()),
+        (Stage::Eom, accel.0, accel.1.sum()),
+        (
+            Stage::Eom,
+            "omega_dot_body_rad_s2",
+            omega_dot_body_rad_s2.sum(),
+        ),
+    ];
+    for (stage, field, value) in checks {
+        if let Err(e) = finite(stage, field, value, t_s) {
+            return Some(e);
+        }
+    }
+    None
 }

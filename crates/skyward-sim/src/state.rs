@@ -4,7 +4,9 @@
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use skyward_core::integrator::OdeState;
-use skyward_core::quaternion::{dcm_from_quat, euler_from_quat, quat_from_euler};
+use skyward_core::quaternion::{
+    dcm_from_quat, euler_from_quat, quat_from_euler, renormalize_by_reciprocal,
+};
 use skyward_core::rotation::EulerAngles;
 
 /// Rigid-body state on a flat, non-rotating earth (spec §3.1, with a quaternion for attitude
@@ -58,14 +60,8 @@ impl AircraftState {
     /// Returns `None` if the quaternion is degenerate (zero or non-finite).
     #[inline]
     pub fn renormalized(&self) -> Option<Self> {
-        // q / |q| as q · (1/|q|): one division instead of four (equal within rounding).
-        let q = self.attitude.quaternion();
-        let n = q.norm();
-        if !(n.is_finite() && n > f64::MIN_POSITIVE) {
-            return None;
-        }
         Some(Self {
-            attitude: UnitQuaternion::new_unchecked(q * (1.0 / n)),
+            attitude: renormalize_by_reciprocal(self.attitude.quaternion())?,
             ..*self
         })
     }

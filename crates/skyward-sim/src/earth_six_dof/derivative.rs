@@ -9,7 +9,7 @@ use skyward_earth::{EarthPoint, Gravitation};
 use crate::airflow::Airflow;
 use crate::earth_six_dof::{EarthScratch, EarthSixDof, EarthState, EarthStateDerivative};
 use crate::environment::Wind;
-use crate::error::{finite, SimError, Stage};
+use crate::error::{first_non_finite, SimError};
 use crate::loads::BodyLoads;
 use crate::model::AircraftModel;
 use crate::model_scratch::ModelScratch;
@@ -109,7 +109,15 @@ fn evaluate_with_air<M: AircraftModel>(
         angular_accel_full_rad_s2(&loads.moment_body_n_m, &x.omega_body_rad_s, &d.mass);
     let attitude_dot = quat_derivative(q.quaternion(), &x.omega_body_rad_s);
     if !(accel_eci_m_s2.sum() + omega_dot_body_rad_s2.sum()).is_finite() {
-        return Err(first_non_finite(&flow, &loads, &accel_eci_m_s2, t_s));
+        if let Some(e) = first_non_finite(
+            &flow,
+            &loads,
+            ("accel_eci_m_s2", &accel_eci_m_s2),
+            &omega_dot_body_rad_s2,
+            t_s,
+        ) {
+            return Err(e);
+        }
     }
     Ok(EarthEvaluation {
         altitude_m,
@@ -125,33 +133,4 @@ fn evaluate_with_air<M: AircraftModel>(
             attitude_dot,
         },
     })
-}
-
-/// The first non-finite field of stages 3–5 (cold path).
-#[cold]
-#[inline(never)]
-fn first_non_finite(
-    flow: &Airflow,
-    loads: &BodyLoads,
-    accel_eci_m_s2: &Vector3<f64>,
-    t_s: f64,
-) -> SimError {
-    let checks = [
-        (Stage::Airflow, "tas_m_s", flow.tas_m_s),
-        (Stage::Airflow, "alpha_rad", flow.alpha_rad),
-        (Stage::Loads, "force_body_n", loads.force_body_n.sum()),
-        (Stage::Loads, "moment_body_n_m", loads.moment_body_n_m.sum()),
-        (Stage::Eom, "accel_eci_m_s2", accel_eci_m_s2.sum()),
-    ];
-    for (stage, field, value) in checks {
-        if let Err(e) = finite(stage, field, value, t_s) {
-            return e;
-        }
-    }
-    SimError::NonFinite {
-        stage: Stage::Eom,
-        field: "omega_dot_body_rad_s2",
-        value: f64::NAN,
-        t_s,
-    }
 }

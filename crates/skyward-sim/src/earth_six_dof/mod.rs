@@ -33,11 +33,12 @@ use skyward_earth::{EarthModel, Geodetic};
 
 use crate::dynamics::Dynamics;
 use crate::environment::Wind;
-use crate::error::{finite, SimError, Stage};
+use crate::error::SimError;
 use crate::model::AircraftModel;
 use crate::model_scratch::ModelScratch;
 use crate::rigid_body::MassProperties;
 use crate::six_dof::AirMemo;
+use crate::step::checks::renormalized_and_finite;
 
 pub use derivative::EarthEvaluation;
 pub use outputs::EarthOutputs;
@@ -216,32 +217,13 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     /// Stage 7: quaternion renormalised, every component finite, geodetic altitude above 0.
     #[inline(always)]
     fn check(&self, t_s: f64, x: EarthState) -> Result<EarthState, SimError> {
-        let Some(next) = x.renormalized() else {
-            return Err(SimError::NonFinite {
-                stage: Stage::Integrate,
-                field: "attitude",
-                value: f64::NAN,
-                t_s,
-            });
-        };
-        finite(
-            Stage::Integrate,
-            "position_eci_m",
-            next.position_eci_m.sum(),
-            t_s,
-        )?;
-        finite(
-            Stage::Integrate,
-            "velocity_eci_m_s",
-            next.velocity_eci_m_s.sum(),
-            t_s,
-        )?;
-        finite(
-            Stage::Integrate,
-            "omega_body_rad_s",
-            next.omega_body_rad_s.sum(),
-            t_s,
-        )?;
+        let next = renormalized_and_finite(t_s, x.renormalized(), |x| {
+            [
+                ("position_eci_m", &x.position_eci_m),
+                ("velocity_eci_m_s", &x.velocity_eci_m_s),
+                ("omega_body_rad_s", &x.omega_body_rad_s),
+            ]
+        })?;
         // Outside the sphere through the equator the altitude is positive: no conversion
         // (the distance from the centre is the same in ECI and ECEF).
         if self

@@ -4,7 +4,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use skyward_core::frames::{Body, Eci, Rotation};
 use skyward_core::integrator::OdeState;
-use skyward_core::quaternion::dcm_from_quat;
+use skyward_core::quaternion::{dcm_from_quat, renormalize_by_reciprocal};
 
 /// Rigid-body state relative to inertial space.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,13 +29,8 @@ impl EarthState {
     /// The same state with a unit quaternion; `None` if it is degenerate.
     #[inline]
     pub fn renormalized(&self) -> Option<Self> {
-        let q = self.attitude.quaternion();
-        let n = q.norm();
-        if !(n.is_finite() && n > f64::MIN_POSITIVE) {
-            return None;
-        }
         Some(Self {
-            attitude: UnitQuaternion::new_unchecked(q * (1.0 / n)),
+            attitude: renormalize_by_reciprocal(self.attitude.quaternion())?,
             ..*self
         })
     }

@@ -9,8 +9,7 @@ use skyward_atmos::AirData;
 use skyward_core::quaternion::{gravity_body_m_s2, quat_derivative, rotate_body_to_ned};
 
 use crate::airflow::Airflow;
-use crate::error::{finite, SimError, Stage};
-use crate::loads::BodyLoads;
+use crate::error::{first_non_finite, SimError};
 use crate::model::AircraftModel;
 use crate::rigid_body::{angular_accel_rad_s2, translational_accel_inv_mass_m_s2};
 use crate::six_dof::{AirMemo, DerivativeContext, Evaluation};
@@ -121,9 +120,13 @@ fn evaluate_with_air<M: AircraftModel>(
     // examined one by one, in stage order, to name the first non-finite one.
     let all = accel_body_m_s2.sum() + omega_dot_body_rad_s2.sum();
     if !all.is_finite() {
-        if let Some(e) =
-            first_non_finite(&flow, &loads, &accel_body_m_s2, &omega_dot_body_rad_s2, t_s)
-        {
+        if let Some(e) = first_non_finite(
+            &flow,
+            &loads,
+            ("accel_body_m_s2", &accel_body_m_s2),
+            &omega_dot_body_rad_s2,
+            t_s,
+        ) {
             return Err(e);
         }
     }
@@ -138,35 +141,4 @@ fn evaluate_with_air<M: AircraftModel>(
             attitude_dot,
         },
     })
-}
-
-/// The error of the first non-finite field of stages 3–5 (cold path of the derivative);
-/// `None` if every field is finite (only their sum overflowed).
-#[cold]
-#[inline(never)]
-fn first_non_finite(
-    flow: &Airflow,
-    loads: &BodyLoads,
-    accel_body_m_s2: &Vector3<f64>,
-    omega_dot_body_rad_s2: &Vector3<f64>,
-    t_s: f64,
-) -> Option<SimError> {
-    let checks = [
-        (Stage::Airflow, "alpha_rad", flow.alpha_rad),
-        (Stage::Airflow, "tas_m_s", flow.tas_m_s),
-        (Stage::Loads, "force_body_n", loads.force_body_n.sum()),
-        (Stage::Loads, "moment_body_n_m", loads.moment_body_n_m.sum()),
-        (Stage::Eom, "accel_body_m_s2", accel_body_m_s2.sum()),
-        (
-            Stage::Eom,
-            "omega_dot_body_rad_s2",
-            omega_dot_body_rad_s2.sum(),
-        ),
-    ];
-    for (stage, field, value) in checks {
-        if let Err(e) = finite(stage, field, value, t_s) {
-            return Some(e);
-        }
-    }
-    None
 }

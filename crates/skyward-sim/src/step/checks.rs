@@ -19,33 +19,13 @@ pub(crate) fn check_six_dof_state(
     t1: f64,
     next: AircraftState,
 ) -> Result<AircraftState, SimError> {
-    // (A `match`, not `ok_or`: the error value is built, and dropped, only on failure.)
-    let Some(next) = next.renormalized() else {
-        return Err(SimError::NonFinite {
-            stage: Stage::Integrate,
-            field: "attitude",
-            value: f64::NAN,
-            t_s: t1,
-        });
-    };
-    finite(
-        Stage::Integrate,
-        "position_ned_m",
-        next.position_ned_m.sum(),
-        t1,
-    )?;
-    finite(
-        Stage::Integrate,
-        "velocity_body_m_s",
-        next.velocity_body_m_s.sum(),
-        t1,
-    )?;
-    finite(
-        Stage::Integrate,
-        "omega_body_rad_s",
-        next.omega_body_rad_s.sum(),
-        t1,
-    )?;
+    let next = renormalized_and_finite(t1, next.renormalized(), |x| {
+        [
+            ("position_ned_m", &x.position_ned_m),
+            ("velocity_body_m_s", &x.velocity_body_m_s),
+            ("omega_body_rad_s", &x.omega_body_rad_s),
+        ]
+    })?;
     if next.altitude_m() <= 0.0 {
         return Err(SimError::GroundContact {
             t_s: t1,
@@ -63,6 +43,33 @@ pub(crate) fn check_six_dof_state(
                 max_rad,
             });
         }
+    }
+    Ok(next)
+}
+
+/// The stage-7 checks every rigid-body state shares (flat and rotating earth): the state
+/// renormalised (`None`: a degenerate quaternion), then its three vector parts finite, named
+/// as `parts` gives them.
+///
+/// # Errors
+/// [`SimError::NonFinite`] for the attitude or the first non-finite part.
+#[inline(always)]
+pub(crate) fn renormalized_and_finite<S>(
+    t1: f64,
+    renormalized: Option<S>,
+    parts: impl Fn(&S) -> [(&'static str, &Vector3<f64>); 3],
+) -> Result<S, SimError> {
+    // (A `match`, not `ok_or`: the error value is built, and dropped, only on failure.)
+    let Some(next) = renormalized else {
+        return Err(SimError::NonFinite {
+            stage: Stage::Integrate,
+            field: "attitude",
+            value: f64::NAN,
+            t_s: t1,
+        });
+    };
+    for (field, v) in parts(&next) {
+        finite(Stage::Integrate, field, v.sum(), t1)?;
     }
     Ok(next)
 }

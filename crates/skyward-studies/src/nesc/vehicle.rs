@@ -67,13 +67,13 @@ const COEFFICIENTS: [(&str, &str); 9] = [
     ("cbar", "referenceWingChord"),
 ];
 
-/// One output of the aero model in SI: index into the model's outputs (or none), scale to SI,
-/// and a fixed value when overridden.
+/// One output of the aero model in SI: index into the model's outputs and scale to SI, or
+/// (absent or overridden: no index) a constant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Output {
     index: Option<usize>,
     to_si: f64,
-    fixed: Option<f64>,
+    constant: f64,
 }
 
 /// A vehicle of the check-cases: DAVE-ML aero and inertia (immutable after loading).
@@ -174,7 +174,7 @@ impl DamlVehicle {
         let mut outputs = [Output {
             index: None,
             to_si: 1.0,
-            fixed: None,
+            constant: 0.0,
         }; 9];
         for (k, ((id, name), kind)) in COEFFICIENTS.iter().zip(kinds).enumerate() {
             let index = aero.output_index(name).or_else(|| aero.output_index(id));
@@ -193,7 +193,7 @@ impl DamlVehicle {
             outputs[k] = Output {
                 index,
                 to_si,
-                fixed: None,
+                constant: 0.0,
             };
         }
         for (key, value) in overrides {
@@ -209,7 +209,8 @@ impl DamlVehicle {
                         ),
                     )
                 })?;
-            outputs[k].fixed = Some(value * outputs[k].to_si);
+            outputs[k].constant = value * outputs[k].to_si;
+            outputs[k].index = None;
         }
         // Inertia: a model with no inputs, evaluated once.
         let mut ws = inertia.workspace();
@@ -277,10 +278,9 @@ impl DamlVehicle {
     #[inline]
     fn output(&self, k: usize, values: &[f64]) -> f64 {
         let o = &self.outputs[k];
-        match (o.fixed, o.index) {
-            (Some(v), _) => v,
-            (None, Some(j)) => values[j] * o.to_si,
-            (None, None) => 0.0,
+        match o.index {
+            Some(j) => values[j] * o.to_si,
+            None => o.constant,
         }
     }
 }
