@@ -32,7 +32,7 @@ impl Big {
     fn f(&self, x: f64) -> BigFloat {
         BigFloat::from_f64(x, P)
     }
-    fn to_f64(&mut self, x: &BigFloat) -> f64 {
+    fn value_f64(&mut self, x: &BigFloat) -> f64 {
         if x.is_zero() {
             return 0.0;
         }
@@ -172,7 +172,7 @@ fn check_point(big: &mut Big, shape: EarthShape, g: &Geodetic, worst: &mut Worst
     let exact = exact_ecef(big, a, f, g);
     let mut d2 = 0.0;
     for (i, e) in exact.iter().enumerate() {
-        let err = big.to_f64(&sub(&big.f(r[i]), e)).abs();
+        let err = big.value_f64(&sub(&big.f(r[i]), e)).abs();
         let beyond = err - half_ulp(r[i]);
         assert!(
             beyond <= SLACK_M,
@@ -188,9 +188,9 @@ fn check_point(big: &mut Big, shape: EarthShape, g: &Geodetic, worst: &mut Worst
     // Inverse, of the f64 point r.
     let back = shape.geodetic(&r);
     let [lat, lon, h] = exact_geodetic(big, a, f, &r);
-    let err_lat = big.to_f64(&sub(&big.f(back.latitude_rad), &lat)).abs();
-    let err_lon = big.to_f64(&sub(&big.f(back.longitude_rad), &lon)).abs();
-    let err_h = big.to_f64(&sub(&big.f(back.altitude_m), &h)).abs();
+    let err_lat = big.value_f64(&sub(&big.f(back.latitude_rad), &lat)).abs();
+    let err_lon = big.value_f64(&sub(&big.f(back.longitude_rad), &lon)).abs();
+    let err_h = big.value_f64(&sub(&big.f(back.altitude_m), &h)).abs();
     // Metres per radian along the meridian and the parallel (bounds, enough for scaling).
     let e2f = f * (2.0 - f);
     let s2 = back.latitude_rad.sin().powi(2);
