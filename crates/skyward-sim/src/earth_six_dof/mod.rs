@@ -33,10 +33,12 @@ use skyward_earth::{EarthModel, Geodetic};
 
 use crate::dynamics::Dynamics;
 use crate::environment::Wind;
-use crate::error::{finite, SimError, Stage};
+use crate::error::SimError;
 use crate::model::AircraftModel;
+use crate::model_scratch::ModelScratch;
 use crate::rigid_body::MassProperties;
 use crate::six_dof::AirMemo;
+use crate::step::checks::renormalized_and_finite;
 
 pub use derivative::EarthEvaluation;
 pub use outputs::EarthOutputs;
@@ -51,6 +53,17 @@ pub struct EarthEnvironment {
     pub atmosphere: AtmosphereModel,
     /// Wind relative to the earth, NED, by geodetic altitude.
     pub wind: Wind,
+}
+
+/// The working memory of a rotating-earth run ([`Dynamics::Scratch`]): the air-data memo and
+/// the vehicle's own scratch (a DAVE-ML workspace), kept by the running simulation so that
+/// the dynamics, vehicle included, is immutable configuration (`Sync`).
+#[derive(Debug, Clone, Default)]
+pub struct EarthScratch {
+    /// Stage 2's one-entry memo.
+    pub air: AirMemo,
+    /// Stage 4's vehicle scratch ([`AircraftModel::loads_held_scratch`]).
+    pub model: ModelScratch,
 }
 
 /// How the initial body rates are given (spec §5.1).
@@ -154,7 +167,7 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     type Controls = M::Controls;
     type Held = M::HeldControls;
     type SeedHistory = ();
-    type Scratch = AirMemo;
+    type Scratch = EarthScratch;
 
     #[inline]
     fn process_controls(
@@ -175,7 +188,7 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     #[inline(always)]
     fn derivative(
         &self,
-        scratch: &mut AirMemo,
+        scratch: &mut EarthScratch,
         t_s: f64,
         x: &EarthState,
         held: &M::HeldControls,
@@ -187,7 +200,7 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     fn seed000_step(
         &self,
         _history: &mut (),
-        _scratch: &mut AirMemo,
+        _scratch: &mut EarthScratch,
         _t_s: f64,
         _x: &EarthState,
         _held: &M::HeldControls,
@@ -204,32 +217,13 @@ impl<M: AircraftModel> Dynamics for EarthSixDof<M> {
     /// Stage 7: quaternion renormalised, every component finite, geodetic altitude above 0.
     #[inline(always)]
     fn check(&self, t_s: f64, x: EarthState) -> Result<EarthState, SimError> {
-        let Some(next) = x.renormalized() else {
-            return Err(SimError::NonFinite {
-                stage: Stage::Integrate,
-                field: "attitude",
-                value: f64::NAN,
-                t_s,
-            });
-        };
-        finite(
-            Stage::Integrate,
-            "position_eci_m",
-            next.position_eci_m.sum(),
-            t_s,
-        )?;
-        finite(
-            Stage::Integrate,
-            "velocity_eci_m_s",
-            next.velocity_eci_m_s.sum(),
-            t_s,
-        )?;
-        finite(
-            Stage::Integrate,
-            "omega_body_rad_s",
-            next.omega_body_rad_s.sum(),
-            t_s,
-        )?;
+        let next = renormalized_and_finite(t_s, x.renormalized(), |x| {
+            [
+                ("position_eci_m", &x.position_eci_m),
+                ("velocity_eci_m_s", &x.velocity_eci_m_s),
+                ("omega_body_rad_s", &x.omega_body_rad_s),
+            ]
+        })?;
         // Outside the sphere through the equator the altitude is positive: no conversion
         // (the distance from the centre is the same in ECI and ECEF).
         if self
