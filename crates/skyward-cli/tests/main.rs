@@ -1352,6 +1352,36 @@ mod issue_14 {
         assert!(25.0 < mean && mean <= worst && worst < 80.0, "{v}");
     }
 
+    /// `nav batch --json` with the bundled Monte Carlo's own sensor noise: the worst step
+    /// outside the decision points is reported; with the default settings the closing window
+    /// swings the bug by far more than 10 kt (65.5 kt in 64 runs, VALIDATION.md), and with
+    /// `[controller] bug_slew = "listing"` (spec §11 item 15) no step exceeds 10 kt (≤ 0.74 kt
+    /// in 64 runs; here 8), every run completed.
+    #[test]
+    fn nav_batch_reports_steps_outside_decisions_and_bug_slew_bounds_them() {
+        let scenario = example_path("examples/nav/monte-carlo.toml");
+        let args = |path: &str| {
+            json(&[
+                "nav", "batch", path, "--runs", "8", "--seed", "2024", "--json", "--quiet",
+            ])
+        };
+        let v = args(&scenario);
+        let outside = v["worst_max_command_step_outside_decisions_kt"]
+            .as_f64()
+            .unwrap();
+        assert!(10.0 < outside && outside <= v["worst_max_command_step_kt"].as_f64().unwrap());
+        let text = std::fs::read_to_string(&scenario).unwrap()
+            + "\n[controller]\nbug_slew = \"listing\"\n";
+        let slewed = tmp("monte-carlo-slew.toml");
+        std::fs::write(&slewed, text).unwrap();
+        let v = args(slewed.to_str().unwrap());
+        let outside = v["worst_max_command_step_outside_decisions_kt"]
+            .as_f64()
+            .unwrap();
+        assert_eq!(v["completed_runs"], 8, "{v}");
+        assert!(outside <= 10.0 && v["worst_max_command_step_kt"].as_f64().unwrap() <= 10.0);
+    }
+
     /// The demo's speed chart marks the controller's decision points (test 1A: top of
     /// descent, deceleration segment, final change).
     #[test]

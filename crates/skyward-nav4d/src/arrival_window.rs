@@ -118,6 +118,22 @@ impl WindowInputs {
         track_rad: f64,
     ) -> Self {
         let segment = profile.segment(d_m);
+        Self::in_segment(
+            segment, profile, ramp_entry, d_m, altitude_m, tas_m_s, track_rad,
+        )
+    }
+
+    /// [`WindowInputs::from_profile`] in a given `segment` (the controller's latched one:
+    /// segments only advance, [`crate::NavState::segment`]).
+    pub fn in_segment(
+        segment: Segment,
+        profile: &DescentProfile,
+        ramp_entry: RampEntry,
+        d_m: f64,
+        altitude_m: f64,
+        tas_m_s: f64,
+        track_rad: f64,
+    ) -> Self {
         let (stg1, stg3, h_init) = match segment {
             Segment::Cruise => (
                 profile.level_to_descent_m(d_m),

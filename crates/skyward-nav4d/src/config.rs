@@ -98,6 +98,18 @@ pub enum FinalChange {
     Ramp,
 }
 
+/// The listing's bug slew limits (spec §11 item 15; [`crate::slew`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BugSlew {
+    /// No limit: each bug shows the cycle's command (the thesis' tables).
+    #[default]
+    Off,
+    /// The speed bug moves at most 0.5625 ft/s TAS and the descent bug at most 1 ft/s per
+    /// navigation update (words CHNGR and VERRT).
+    Listing,
+}
+
 /// Speed used for the 32-s look-ahead of eq 4-2 (spec §8.4, §8.9).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -158,6 +170,8 @@ pub struct ControllerConfig {
     /// above the ~0.02 s at which the stage-2 search's 0.5-ft/s resolution turns T1 and T2
     /// into noise; the ramp's arrival error is about 0.85 of it in Table 5-3).
     pub window_closed_s: f64,
+    /// Bug slew limits (`"off"` or `"listing"`; spec §11 item 15; issue 14).
+    pub bug_slew: BugSlew,
     /// Breakpoint speeds in eq 4-6 (`"mimas"` or `"listing-constant"`; §11 item 2).
     pub breakpoint_speeds: BreakpointSpeeds,
     /// Base MIMAS lines under the overrides (not a file field: the closed loop sets it to
@@ -205,6 +219,7 @@ impl Default for ControllerConfig {
             ramp_entry: RampEntry::Listing,
             final_change: None,
             window_closed_s: 0.25,
+            bug_slew: BugSlew::Off,
             breakpoint_speeds: BreakpointSpeeds::Mimas,
             command_exponent: 2.0,
             stage3_extremes: Stage3Extremes::Listing,

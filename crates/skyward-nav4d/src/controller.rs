@@ -12,13 +12,14 @@ use crate::arrival_window::{
     time_to_go, Bound, DescentAverage, Peaks, WindowInputs, WindowParams, WindowStage,
 };
 use crate::config::{
-    ControllerConfig, ControllerProfile, DistanceMode, FinalChange, LookaheadSpeed,
+    BugSlew, ControllerConfig, ControllerProfile, DistanceMode, FinalChange, LookaheadSpeed,
 };
 use crate::error::NavError;
 use crate::limits::SpeedLimits;
 use crate::profile::{along_route, bearing_rad, straight_line_m, DescentProfile, Route, Segment};
+use crate::slew::{slew_toward, DESCENT_BUG_SLEW_M_S, SPEED_BUG_SLEW_M_S};
 use crate::speed_command::{cockpit_speed, commanded_tas, final_change_ramp_tas, CockpitSpeed};
-use crate::vertical::descent_command;
+use crate::vertical::descent_command_in;
 use crate::wind::WindForecast;
 use serde::{Deserialize, Serialize};
 
@@ -116,6 +117,8 @@ pub struct NavState {
     pub next_route_point: usize,
     /// The final change has begun (the latch of [`crate::FinalChange`]: never undone).
     pub final_change_begun: bool,
+    /// The furthest profile segment reached (PROFL's segment is latched: never goes back).
+    pub segment: Segment,
 }
 
 /// The 4-D navigation controller (immutable once built).
@@ -235,6 +238,14 @@ impl NavController {
         let track_rad = meas.track_rad.unwrap_or(bearing);
         let (h, v) = (meas.altitude_m, meas.tas_m_s);
 
+        // PROFL's segment, latched (issue 14): segments only advance, so a noisy fix near a
+        // boundary (300 ft of position noise is 1/20 nmi) cannot switch the plans back and
+        // forth between SEG2 and SEG3 (the listing re-decides the segment every cycle, and each
+        // return to the ramp brought back its phantom ramp: steps up to 61 kt in monte-carlo.toml).
+        // A fix flown toward the waypoint never goes back, so noise-free runs are unchanged.
+        let segment = profile.segment(d_m).max(state.segment);
+        state.segment = segment;
+
         // PROFL: vertical command.
         let look_v = match self.config.lookahead_speed {
             LookaheadSpeed::Tas => v,
@@ -242,7 +253,8 @@ impl NavController {
                 .ground_speed_m_s
                 .unwrap_or(v + self.wind.along_track_m_s(h, track_rad)),
         };
-        let vert = descent_command(
+        let vert = descent_command_in(
+            segment,
             &profile,
             d_m,
             h,
@@ -252,8 +264,15 @@ impl NavController {
         );
 
         // MXASP / MNASP.
-        let inputs =
-            WindowInputs::from_profile(&profile, self.config.ramp_entry, d_m, h, v, track_rad);
+        let inputs = WindowInputs::in_segment(
+            segment,
+            &profile,
+            self.config.ramp_entry,
+            d_m,
+            h,
+            v,
+            track_rad,
+        );
         let (v25max, v25min) = self.config.breakpoint_speeds_m_s();
         let max_peaks = Peaks {
             current_m_s: self.limits.max_tas_m_s(h),
@@ -314,6 +333,18 @@ impl NavController {
             ),
             _ => cmd.tas_m_s,
         };
+        // The optional slew limits act on the bugs as shown, after every other rule.
+        let (tas_m_s, descent_rate_m_s) = match (self.config.bug_slew, state.last) {
+            (BugSlew::Listing, Some(last)) => (
+                slew_toward(last.commanded_tas_m_s, tas_m_s, SPEED_BUG_SLEW_M_S),
+                slew_toward(
+                    last.commanded_descent_rate_m_s,
+                    vert.descent_rate_m_s,
+                    DESCENT_BUG_SLEW_M_S,
+                ),
+            ),
+            _ => (tas_m_s, vert.descent_rate_m_s),
+        };
         let (mach, cas, cockpit) = cockpit_speed(tas_m_s, h, self.config.cockpit_mach_above_m());
         Ok(Guidance {
             computed_at_s: meas.t_s,
@@ -321,7 +352,7 @@ impl NavController {
             commanded_cas_m_s: cas,
             commanded_mach: mach,
             cockpit,
-            commanded_descent_rate_m_s: vert.descent_rate_m_s,
+            commanded_descent_rate_m_s: descent_rate_m_s,
             target_altitude_m: vert.target_altitude_m,
             distance_to_go_m: d_m,
             segment: vert.segment,

@@ -18,7 +18,8 @@
 //!      ├─► vertical.rs       ḣ_C, eqs 4-1/4-2, never a climb              PROFL
 //!      ├─► arrival_window.rs EPTA/LPTA, 3 stages, eqs 4-6/4-7             MXASP MNASP MXAVR MNAVR
 //!      │     limits.rs (MIMAS lines), wind.rs (forecast ground speed)
-//!      └─► speed_command.rs  eq 4-8, saturation, final change, Mach/KIAS  CMSPC FDESR
+//!      ├─► speed_command.rs  eq 4-8, saturation, final change, Mach/KIAS  CMSPC FDESR
+//!      └─► slew.rs           optional bug slew limits (CHNGR, VERRT words)
 //!  Guidance ─► smoothness.rs  bug step (CAS) between cycles, decision points   (issue 14)
 //! ```
 //!
@@ -55,6 +56,7 @@ pub mod controller;
 pub mod error;
 pub mod limits;
 pub mod profile;
+pub mod slew;
 pub mod smoothness;
 pub mod speed_command;
 pub mod vertical;
@@ -62,7 +64,7 @@ pub mod wind;
 
 pub use arrival_window::{Bound, WindowStage};
 pub use config::{
-    BreakpointSpeeds, ControllerConfig, ControllerProfile, DistanceMode, FinalChange,
+    BreakpointSpeeds, BugSlew, ControllerConfig, ControllerProfile, DistanceMode, FinalChange,
     LookaheadSpeed, RampEntry, Stage3Extremes,
 };
 pub use controller::{Guidance, HorizontalFix, Measurement, NavController, NavState};

@@ -85,11 +85,12 @@ impl Route {
     }
 }
 
-/// Flight segment of the profile (PROFL SEG1/SEG2/SEG3, spec §8.4).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+/// Flight segment of the profile (PROFL SEG1/SEG2/SEG3, spec §8.4), ordered as flown.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Segment {
     /// SEG1: level cruise before top of descent.
+    #[default]
     Cruise,
     /// SEG2: on the descent ramp.
     Descent,

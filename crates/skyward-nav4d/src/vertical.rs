@@ -30,7 +30,28 @@ pub fn descent_command(
     lookahead_s: f64,
     max_descent_rate_m_s: f64,
 ) -> VerticalCommand {
-    let segment = profile.segment(d_m);
+    descent_command_in(
+        profile.segment(d_m),
+        profile,
+        d_m,
+        altitude_m,
+        speed_m_s,
+        lookahead_s,
+        max_descent_rate_m_s,
+    )
+}
+
+/// [`descent_command`] in a given `segment` (the controller's latched one: segments only
+/// advance, [`crate::NavState::segment`]).
+pub fn descent_command_in(
+    segment: Segment,
+    profile: &DescentProfile,
+    d_m: f64,
+    altitude_m: f64,
+    speed_m_s: f64,
+    lookahead_s: f64,
+    max_descent_rate_m_s: f64,
+) -> VerticalCommand {
     let h_wp = profile.waypoint_altitude_m;
     let climb_rate_m_s = match segment {
         Segment::Cruise => 0.0,

@@ -293,6 +293,83 @@ fn regress_issue_14_final_change_is_latched() {
     assert!(listing_b.commanded_tas_m_s - b.commanded_tas_m_s > kt_to_m_s(10.0));
 }
 
+/// Issue 14, noise at a segment boundary: PROFL's segment is latched. A fix 30 m inside the
+/// deceleration segment, then a noisy one 30 m back outside it (300 ft of position noise is
+/// 91 m): the listing would return to the ramp, bring back the phantom ramp of an aircraft
+/// 300 ft above h_wp and move EPTA by more than 5 s (9.66 s at the switch, VALIDATION.md);
+/// latched, the second cycle stays in SEG3 and EPTA moves by the 1/3 s between the cycles
+/// and 60 m at 480 ft/s (0.41 s) only, within 0.1 s.
+#[test]
+fn regress_issue_14_segment_never_goes_back() {
+    let (nav, state) = selected(ControllerConfig::default(), 1080.0);
+    let (h, v) = (ft_to_m(10_300.0), ft_to_m(480.0));
+    let l_dec = ft_to_m(91_940.0);
+    let mut s = state;
+    let inside = nav.cycle(&mut s, &meas(800.0, l_dec - 30.0, h, v)).unwrap();
+    let back = nav
+        .cycle(&mut s, &meas(800.33, l_dec + 30.0, h, v))
+        .unwrap();
+    let mut fresh = state;
+    let listing = nav
+        .cycle(&mut fresh, &meas(800.33, l_dec + 30.0, h, v))
+        .unwrap();
+    println!(
+        "EPTA inside {:.2} s, back out latched {:.2} s, back out as the listing {:.2} s",
+        inside.epta_s, back.epta_s, listing.epta_s
+    );
+    assert_eq!(
+        (inside.segment, back.segment, listing.segment),
+        (
+            Segment::Deceleration,
+            Segment::Deceleration,
+            Segment::Descent
+        )
+    );
+    let flown_s = 0.33 + 60.0 / v;
+    assert!((back.epta_s - inside.epta_s - flown_s).abs() < 0.1);
+    assert!(listing.epta_s - back.epta_s > 5.0);
+}
+
+/// Issue 14, `bug_slew = "listing"` (spec §11 item 15): across the listing's jump at the
+/// deceleration segment (a TAS drop of more than 10 kt, 300 ft above h_wp, ATA inside the
+/// window) the speed bug moves by exactly CHNGR, 0.5625 ft/s, per update; when the flare of
+/// 300 ft / 32 s = 9.4 ft/s ends (back on h_wp) the descent bug moves by VERRT, 1 ft/s. Off,
+/// both bugs jump.
+#[test]
+fn bug_slew_limits_move_the_bugs_by_the_listing_words_per_update() {
+    let l_dec = ft_to_m(91_940.0);
+    let v = ft_to_m(480.0);
+    let three_updates = |bug_slew: BugSlew| {
+        let config = ControllerConfig {
+            bug_slew,
+            ..ControllerConfig::default()
+        };
+        let nav = NavController::new(config, Route::direct(waypoint(1080.0)), WindForecast::None)
+            .unwrap();
+        let mut s = NavState::default();
+        let m0 = meas(0.0, nmi_to_m(95.0), ft_to_m(25_000.0), ft_to_m(835.0));
+        nav.update(&mut s, &m0).unwrap();
+        let high = ft_to_m(10_300.0);
+        let mut at = |t_s: f64, d_m: f64, h_m: f64| nav.update(&mut s, &meas(t_s, d_m, h_m, v));
+        let a = at(885.0, l_dec + 100.0, high).unwrap();
+        let b = at(885.34, l_dec - 100.0, high).unwrap();
+        let c = at(885.68, l_dec - 200.0, ft_to_m(10_000.0)).unwrap();
+        assert!(a.feasible && b.feasible);
+        (
+            (a.commanded_tas_m_s - b.commanded_tas_m_s).abs(),
+            (b.commanded_descent_rate_m_s - c.commanded_descent_rate_m_s).abs(),
+        )
+    };
+    let (speed_jump, descent_jump) = three_updates(BugSlew::Off);
+    println!("off: speed bug {speed_jump:.3} m/s, descent bug {descent_jump:.3} m/s");
+    assert!(speed_jump > kt_to_m_s(10.0));
+    assert!((descent_jump - ft_to_m(300.0) / 32.0).abs() < ft_to_m(0.01));
+    let (speed_step, descent_step) = three_updates(BugSlew::Listing);
+    println!("listing slew: speed bug {speed_step:.5} m/s, descent bug {descent_step:.5} m/s");
+    assert!((speed_step - 0.5625 * M_PER_FT).abs() < 1e-9);
+    assert!((descent_step - 1.0 * M_PER_FT).abs() < 1e-9);
+}
+
 /// Issue 14 item 2: at the switch to the deceleration segment the listing's plans lose the
 /// phantom ramp `(h − h_wp)·cot γ` of an aircraft 300 ft above the waypoint altitude (the
 /// flare): 300 × 19.078 ft = 1,744 m, worth up to 1,744 m / V_f of EPTA and at least 70 % of

@@ -425,6 +425,9 @@ struct ChunkRun {
     index: usize,
     error_s_bits: Option<u64>,
     max_command_step_m_s_bits: Option<u64>,
+    /// The largest step outside the decision points (absent in older chunks: then 0).
+    #[serde(default)]
+    max_command_step_outside_decisions_m_s_bits: Option<u64>,
     failure: Option<String>,
 }
 
@@ -468,6 +471,11 @@ fn nav_batch_chunk(
                 .as_ref()
                 .ok()
                 .map(|f| f.max_command_step_m_s.to_bits()),
+            max_command_step_outside_decisions_m_s_bits: r
+                .outcome
+                .as_ref()
+                .ok()
+                .map(|f| f.max_command_step_outside_decisions_m_s.to_bits()),
             failure: r.outcome.err(),
         })
         .collect();
@@ -493,6 +501,9 @@ fn nav_batch_merge(runs: usize, seed: u64, chunks: Vec<String>) -> PyResult<Stri
                     (Some(error), Some(step), _) => Ok(RunFigures {
                         arrival_error_s: f64::from_bits(error),
                         max_command_step_m_s: f64::from_bits(step),
+                        max_command_step_outside_decisions_m_s: f64::from_bits(
+                            r.max_command_step_outside_decisions_m_s_bits.unwrap_or(0),
+                        ),
                     }),
                     (_, _, Some(f)) => Err(f),
                     _ => Err("run returned nothing".into()),

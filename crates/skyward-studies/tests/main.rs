@@ -1006,7 +1006,7 @@ mod seed001;
 /// navigation cycle (3 Hz) by the runner (`ClosedLoopRun::smoothness`).
 mod command_smoothness {
     use skyward_core::units::{m_s_to_kt, m_to_nmi};
-    use skyward_nav4d::{DecisionPoint, FinalChange, RampEntry};
+    use skyward_nav4d::{BugSlew, DecisionPoint, FinalChange, RampEntry};
     use skyward_studies::seed000::closed_loop::table::table_5_3_setup;
     use skyward_studies::seed000::closed_loop::*;
     use skyward_studies::seed000::table_5_3::table_5_3;
@@ -1160,6 +1160,70 @@ mod command_smoothness {
         println!("largest outside the decision points: {:?}", &worst[..3]);
         assert_eq!(worst.len(), 4 + 15 + 50);
         assert!(worst[0].0 <= 10.0, "{:?}", worst[0]);
+    }
+
+    /// Item 1 in a Monte Carlo batch *with* its sensor noise: the bundled monte-carlo.toml, 64
+    /// runs of its own `[random]` inputs (wind error, 2-kt airspeed and 300-ft position noise,
+    /// pilot delay, weight) and its 20-ft altitude noise, batch seed 2024.
+    ///
+    /// Default settings: PROFL's segment is latched, so no run crosses a segment boundary
+    /// twice (before the latch 300 ft of position noise took 32 of these runs back and forth
+    /// across the deceleration segment and 27 across the top of descent, 23 with their largest
+    /// step there, 7.9–61.0 kt); what is left is the
+    /// closing window: 60 of the 64 runs step by more than 10 kt outside the decision points,
+    /// all but one within 7 nmi of the fix, where EPTA and LPTA are a few seconds apart and
+    /// the noise (≈ 1 s in T1 and T2 a cycle) swings eq 4-8's weights (worst 65.5 kt, run 44,
+    /// 4.85 nmi; VALIDATION.md); run 40's 11.1 kt is 15.15 nmi out.
+    ///
+    /// `bug_slew = "listing"` (spec §11 item 15): every run's steps outside the decision
+    /// points stay ≤ 10 kt (0.74 kt), and every run still arrives within 20 s (the slewed bug
+    /// lags the final change: −18.9 … +1.7 s).
+    #[test]
+    fn issue_14_monte_carlo_with_sensor_noise() {
+        let (sc, base) = bundled("monte-carlo.toml");
+        assert!(base.errors.has_noise());
+        assert_eq!(sc.random.seed, Some(2024));
+        let runs = 64;
+        let mut steps = Vec::new();
+        for i in 0..runs {
+            let mut rng = skyward_batch::rng_for_run(2024, i);
+            let (setup, _) = sample_setup(&base, &sc.random, &mut rng).unwrap();
+            let run = fly(&setup);
+            let count = |d: DecisionPoint| {
+                let n = run.smoothness.decisions.iter();
+                n.filter(|e| e.decision == d).count()
+            };
+            assert_eq!(count(DecisionPoint::TopOfDescent), 1, "run {i}");
+            assert_eq!(count(DecisionPoint::DecelerationSegment), 1, "run {i}");
+            let out = run.smoothness.max_outside_decisions.unwrap();
+            steps.push((i, m_s_to_kt(out.step_m_s), m_to_nmi(out.distance_to_go_m)));
+        }
+        let over: Vec<_> = steps.iter().filter(|s| s.1 > 10.0).collect();
+        let far: Vec<_> = over.iter().filter(|s| s.2 > 7.0).collect();
+        let worst = *steps.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+        println!(
+            "default: {} of {runs} runs step more than 10 kt outside the decision points, \
+             farther than 7 nmi out: {far:?}; worst {:.2} kt (run {}, {:.2} nmi)",
+            over.len(),
+            worst.1,
+            worst.0,
+            worst.2
+        );
+        // Run 40's 11.1 kt at 15.15 nmi is the 20-ft altitude noise on the listing ramp entry.
+        assert_eq!((over.len(), far.len(), far[0].0), (60, 1, 40), "{steps:?}");
+        assert!((worst.1 - 65.5).abs() < 0.5 && worst.0 == 44, "{worst:?}");
+
+        let mut slewed = base.clone();
+        slewed.controller.bug_slew = BugSlew::Listing;
+        let s = run_monte_carlo(&slewed, &sc.random, runs, 2024, BatchHooks::default()).unwrap();
+        let outside_kt = m_s_to_kt(s.worst_max_command_step_outside_decisions_m_s.unwrap());
+        println!(
+            "bug_slew = listing: worst step outside decision points {outside_kt:.2} kt, worst arrival error {:.1} s",
+            s.worst_error_s.unwrap()
+        );
+        assert_eq!(s.completed_runs, runs);
+        assert!(outside_kt <= 10.0, "{outside_kt}");
+        assert!(s.worst_error_s.unwrap() < 20.0);
     }
 
     /// Item 2, documented: the jump of the bug at the switch to the deceleration segment with

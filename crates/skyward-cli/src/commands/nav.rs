@@ -362,6 +362,9 @@ pub struct BatchReport {
     pub mean_max_command_step_kt: Option<f64>,
     /// The largest of those, kt CAS.
     pub worst_max_command_step_kt: Option<f64>,
+    /// The largest over the completed runs of each run's step outside the decision points
+    /// (`nav run`'s `max_command_step_outside_decisions_kt`), kt CAS.
+    pub worst_max_command_step_outside_decisions_kt: Option<f64>,
 }
 
 impl BatchReport {
@@ -381,6 +384,9 @@ impl BatchReport {
             within_10s_fraction: s.within_10s_fraction,
             mean_max_command_step_kt: s.mean_max_command_step_m_s.map(m_s_to_kt),
             worst_max_command_step_kt: s.worst_max_command_step_m_s.map(m_s_to_kt),
+            worst_max_command_step_outside_decisions_kt: s
+                .worst_max_command_step_outside_decisions_m_s
+                .map(m_s_to_kt),
         }
     }
 }
@@ -469,12 +475,13 @@ fn batch_cmd(a: &BatchArgs) -> Result<(), CliError> {
             ))?,
             _ => out.line("arrival error: no run completed")?,
         }
-        if let (Some(mean), Some(worst)) = (
+        if let (Some(mean), Some(worst), Some(outside)) = (
             report.mean_max_command_step_kt,
             report.worst_max_command_step_kt,
+            report.worst_max_command_step_outside_decisions_kt,
         ) {
             out.line(&format!(
-                "largest speed-bug step per run (kt CAS, one navigation cycle to the next): mean {mean:.1} kt, worst {worst:.1} kt"
+                "largest speed-bug step per run (kt CAS, one navigation cycle to the next): mean {mean:.1} kt, worst {worst:.1} kt; outside the decision points worst {outside:.1} kt"
             ))?;
         }
         for line in failure_lines(&report.failures) {

@@ -72,6 +72,9 @@ pub struct MonteCarloSummary {
     pub worst_max_command_step_m_s: Option<f64>,
     /// Each run's largest bug step in index order, m/s CAS (`None` = failed or skipped run).
     pub max_command_steps_m_s: Vec<Option<f64>>,
+    /// The largest over the completed runs of each run's largest step at a cycle that crossed
+    /// no decision point, m/s CAS (the issue-14 smoothness figure; `None` if none completed).
+    pub worst_max_command_step_outside_decisions_m_s: Option<f64>,
     /// The failures, grouped by reason, each with its run indices (replay one with
     /// [`replay_run`]).
     pub failures: Vec<FailureGroup>,
@@ -264,6 +267,8 @@ pub struct RunFigures {
     /// The run's largest cycle-to-cycle change of the speed bug, m/s CAS
     /// ([`ClosedLoopRun::smoothness`]).
     pub max_command_step_m_s: f64,
+    /// Its largest step at a cycle that crossed no decision point, m/s CAS.
+    pub max_command_step_outside_decisions_m_s: f64,
 }
 
 fn one_started_run(
@@ -285,9 +290,12 @@ fn one_started_run(
     let outcome = run_closed_loop(&s, ())
         .and_then(|run| {
             let max_command_step_m_s = run.smoothness.max_step_m_s();
+            let max_command_step_outside_decisions_m_s =
+                run.smoothness.max_step_outside_decisions_m_s();
             run.arrived().map(|a| RunFigures {
                 arrival_error_s: a.arrival_error_s,
                 max_command_step_m_s,
+                max_command_step_outside_decisions_m_s,
             })
         })
         .map_err(|e| e.to_string());
@@ -373,6 +381,7 @@ pub fn summarise_monte_carlo(
     };
     let stats = summary(|f| f.arrival_error_s)?;
     let steps = summary(|f| f.max_command_step_m_s)?;
+    let steps_outside = summary(|f| f.max_command_step_outside_decisions_m_s)?;
     let completed_runs = errors_s.iter().flatten().count();
     Ok(MonteCarloSummary {
         requested_runs: runs,
@@ -388,6 +397,7 @@ pub fn summarise_monte_carlo(
         mean_max_command_step_m_s: steps.as_ref().map(|s| s.mean),
         worst_max_command_step_m_s: steps.as_ref().map(|s| s.max),
         max_command_steps_m_s,
+        worst_max_command_step_outside_decisions_m_s: steps_outside.as_ref().map(|s| s.max),
         failures: group_failures(&all),
     })
 }
