@@ -105,29 +105,14 @@ pub struct WindowInputs {
 }
 
 impl WindowInputs {
-    /// PROFL set-up for the segment at distance to go `d_m` (spec §8.5), with the ramp entry
-    /// on the descent ramp chosen by `ramp_entry` (the listing's measured altitude, or the
-    /// profile altitude for `d_m`).
+    /// PROFL set-up in `segment` (the controller's, latched: segments only advance,
+    /// [`crate::NavState::segment`]; [`DescentProfile::segment`] for a fresh one) at distance
+    /// to go `d_m` (spec §8.5), with the ramp entry on the descent ramp chosen by `ramp_entry`
+    /// (the listing's measured altitude, or the profile altitude for `d_m`).
     #[doc(alias = "PROFL")]
     pub fn from_profile(
         profile: &DescentProfile,
-        ramp_entry: RampEntry,
-        d_m: f64,
-        altitude_m: f64,
-        tas_m_s: f64,
-        track_rad: f64,
-    ) -> Self {
-        let segment = profile.segment(d_m);
-        Self::in_segment(
-            segment, profile, ramp_entry, d_m, altitude_m, tas_m_s, track_rad,
-        )
-    }
-
-    /// [`WindowInputs::from_profile`] in a given `segment` (the controller's latched one:
-    /// segments only advance, [`crate::NavState::segment`]).
-    pub fn in_segment(
         segment: Segment,
-        profile: &DescentProfile,
         ramp_entry: RampEntry,
         d_m: f64,
         altitude_m: f64,
@@ -402,6 +387,7 @@ mod tests {
         (
             WindowInputs::from_profile(
                 &p,
+                p.segment(d_nmi * M_PER_NMI),
                 RampEntry::Listing,
                 d_nmi * M_PER_NMI,
                 ft(h_ft),
@@ -537,6 +523,7 @@ mod tests {
         let (_, p) = setup(&cfg, 10_000.0, 480.0, 40.0);
         let inp = WindowInputs::from_profile(
             &p,
+            p.segment(8.0 * M_PER_NMI),
             RampEntry::Listing,
             8.0 * M_PER_NMI,
             ft(10_000.0),
@@ -551,6 +538,7 @@ mod tests {
         // out of room → command V_f, flagged.
         let inp3 = WindowInputs::from_profile(
             &p,
+            p.segment(ft(1_000.0)),
             RampEntry::Listing,
             ft(1_000.0),
             ft(10_000.0),
@@ -567,6 +555,7 @@ mod tests {
         // now (X_ext = V_f), LPTA holds speed and speeds up late (X_ext = V).
         let inp4 = WindowInputs::from_profile(
             &p,
+            p.segment(5.0 * M_PER_NMI),
             RampEntry::Listing,
             5.0 * M_PER_NMI,
             ft(10_000.0),

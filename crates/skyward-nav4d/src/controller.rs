@@ -19,7 +19,7 @@ use crate::limits::SpeedLimits;
 use crate::profile::{along_route, bearing_rad, straight_line_m, DescentProfile, Route, Segment};
 use crate::slew::{slew_toward, DESCENT_BUG_SLEW_M_S, SPEED_BUG_SLEW_M_S};
 use crate::speed_command::{cockpit_speed, commanded_tas, final_change_ramp_tas, CockpitSpeed};
-use crate::vertical::descent_command_in;
+use crate::vertical::descent_command;
 use crate::wind::WindForecast;
 use serde::{Deserialize, Serialize};
 
@@ -253,9 +253,9 @@ impl NavController {
                 .ground_speed_m_s
                 .unwrap_or(v + self.wind.along_track_m_s(h, track_rad)),
         };
-        let vert = descent_command_in(
-            segment,
+        let vert = descent_command(
             &profile,
+            segment,
             d_m,
             h,
             look_v,
@@ -264,9 +264,9 @@ impl NavController {
         );
 
         // MXASP / MNASP.
-        let inputs = WindowInputs::in_segment(
-            segment,
+        let inputs = WindowInputs::from_profile(
             &profile,
+            segment,
             self.config.ramp_entry,
             d_m,
             h,

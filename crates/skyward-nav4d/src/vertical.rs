@@ -18,34 +18,14 @@ pub struct VerticalCommand {
     pub segment: Segment,
 }
 
-/// Commanded descent rate for distance to go `d_m`, altitude `altitude_m` and the look-ahead
-/// speed `speed_m_s` (TAS in the listing, ground speed optionally), limited to
-/// `max_descent_rate_m_s`.
+/// Commanded descent rate in PROFL's `segment` (the controller's, latched: segments only
+/// advance, [`crate::NavState::segment`]; [`DescentProfile::segment`] for a fresh one) for
+/// distance to go `d_m`, altitude `altitude_m` and the look-ahead speed `speed_m_s` (TAS in
+/// the listing, ground speed optionally), limited to `max_descent_rate_m_s`.
 #[doc(alias = "PROFL")]
 pub fn descent_command(
     profile: &DescentProfile,
-    d_m: f64,
-    altitude_m: f64,
-    speed_m_s: f64,
-    lookahead_s: f64,
-    max_descent_rate_m_s: f64,
-) -> VerticalCommand {
-    descent_command_in(
-        profile.segment(d_m),
-        profile,
-        d_m,
-        altitude_m,
-        speed_m_s,
-        lookahead_s,
-        max_descent_rate_m_s,
-    )
-}
-
-/// [`descent_command`] in a given `segment` (the controller's latched one: segments only
-/// advance, [`crate::NavState::segment`]).
-pub fn descent_command_in(
     segment: Segment,
-    profile: &DescentProfile,
     d_m: f64,
     altitude_m: f64,
     speed_m_s: f64,
@@ -88,7 +68,7 @@ mod tests {
         let v = 700.0 * M_PER_FT;
         let d = p.decel_segment_m + 0.6 * p.ramp_length_m;
         let h = p.profile_altitude_m(d);
-        let c = descent_command(&p, d, h, v, 32.0, MAX);
+        let c = descent_command(&p, p.segment(d), d, h, v, 32.0, MAX);
         assert_eq!(c.segment, Segment::Descent);
         // Spec §10.9 item 7: within 0.1 ft/s.
         assert!((c.descent_rate_m_s - v / 19.078).abs() < 0.1 * M_PER_FT);
@@ -101,8 +81,9 @@ mod tests {
         let v = 700.0 * M_PER_FT;
         let d = p.decel_segment_m + 0.6 * p.ramp_length_m;
         let h = p.profile_altitude_m(d);
-        let on = descent_command(&p, d, h, v, 32.0, MAX).descent_rate_m_s;
-        let high = descent_command(&p, d, h + 100.0 * M_PER_FT, v, 32.0, MAX).descent_rate_m_s;
+        let on = descent_command(&p, p.segment(d), d, h, v, 32.0, MAX).descent_rate_m_s;
+        let high = descent_command(&p, p.segment(d), d, h + 100.0 * M_PER_FT, v, 32.0, MAX)
+            .descent_rate_m_s;
         assert!((high - on - 100.0 * M_PER_FT / 32.0).abs() < 1e-9);
     }
 
@@ -113,9 +94,17 @@ mod tests {
         // 10 s of flight before the ramp end: the look-ahead point is past the end → flare.
         let d = p.decel_segment_m + 10.0 * v;
         let h = p.profile_altitude_m(d);
-        let c = descent_command(&p, d, h, v, 32.0, MAX);
+        let c = descent_command(&p, p.segment(d), d, h, v, 32.0, MAX);
         assert!((c.descent_rate_m_s - (h - p.waypoint_altitude_m) / 32.0).abs() < 1e-9);
-        let c3 = descent_command(&p, 1000.0, p.waypoint_altitude_m + 320.0, v, 32.0, MAX);
+        let c3 = descent_command(
+            &p,
+            p.segment(1000.0),
+            1000.0,
+            p.waypoint_altitude_m + 320.0,
+            v,
+            32.0,
+            MAX,
+        );
         assert_eq!(c3.segment, Segment::Deceleration);
         assert!((c3.descent_rate_m_s - 10.0).abs() < 1e-9);
     }
@@ -125,13 +114,29 @@ mod tests {
         let p = profile();
         let v = 700.0 * M_PER_FT;
         let d = p.decel_segment_m + 0.5 * p.ramp_length_m;
-        let low = descent_command(&p, d, p.waypoint_altitude_m - 1000.0, v, 32.0, MAX);
+        let low = descent_command(
+            &p,
+            p.segment(d),
+            d,
+            p.waypoint_altitude_m - 1000.0,
+            v,
+            32.0,
+            MAX,
+        );
         assert_eq!(low.descent_rate_m_s, 0.0);
-        let seg3_low = descent_command(&p, 10.0, p.waypoint_altitude_m - 500.0, v, 32.0, MAX);
+        let seg3_low = descent_command(
+            &p,
+            p.segment(10.0),
+            10.0,
+            p.waypoint_altitude_m - 500.0,
+            v,
+            32.0,
+            MAX,
+        );
         assert_eq!(seg3_low.descent_rate_m_s, 0.0);
-        let very_high = descent_command(&p, d, 20_000.0, v, 32.0, MAX);
+        let very_high = descent_command(&p, p.segment(d), d, 20_000.0, v, 32.0, MAX);
         assert_eq!(very_high.descent_rate_m_s, MAX);
-        let cruise = descent_command(&p, 1e7, 25_000.0 * M_PER_FT, v, 32.0, MAX);
+        let cruise = descent_command(&p, p.segment(1e7), 1e7, 25_000.0 * M_PER_FT, v, 32.0, MAX);
         assert_eq!(
             (cruise.segment, cruise.descent_rate_m_s),
             (Segment::Cruise, 0.0)
