@@ -1814,6 +1814,8 @@ fn architecture_lists_every_workspace_crate() {
 /// perf-tvc §13.3's reference values for the simple model, and exit 2 naming the flag.
 /// `perf envelope` and the demo's performance section (issue 10 item 5).
 mod perf_envelope;
+/// `perf` options: `--method` on tables, default envelope load factors, part-power SFC.
+mod perf_options;
 
 mod perf {
     use super::*;

@@ -11,7 +11,7 @@ use skyward_aircraft::PointPerformance;
 
 use crate::case::{Case, Constraint};
 use crate::error::PerfError;
-use crate::grid::{is_no_balance, ps_sample, Axis, PointSettings, Progress};
+use crate::grid::{is_no_balance, ps_sample_within, Axis, PointSettings, Progress};
 use crate::point::FlightPoint;
 use crate::quantities::{turn_rate_rad_s, SustainedTurn};
 use crate::G_M_S2;
@@ -180,7 +180,9 @@ pub fn doghouse<A: PointPerformance + Sync + ?Sized>(
         let omega = turn_rate_axis_rad_s.value(rate);
         let n = (1.0 + (omega * line.tas_m_s / G_M_S2).powi(2)).sqrt();
         let point = FlightPoint::new(mach, altitude_m).map_err(|e| at(mach, n, case, e))?;
-        let s = ps_sample(&spec.settings.at(aircraft, point), n, case)
+        let p = spec.settings.at(aircraft, point);
+        // The line's lift limit is the one ps_sample would compute (same Case, same point).
+        let s = ps_sample_within(&p, n, case, line.lift_limit_load_factor)
             .map_err(|e| at(mach, n, case, e))?;
         Ok::<_, PerfError>((s.ps_m_s, s.attainable()))
     })

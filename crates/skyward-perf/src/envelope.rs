@@ -3,17 +3,17 @@
 //! attainable (within C_Lmax, n_max and the q and Mach limits of spec §8).
 //!
 //! Along each altitude row of a [`PsGrid`] the region is a set of Mach intervals; each end is
-//! bracketed by two grid samples and refined by bisection on Mach to [`MACH_TOLERANCE`] with
+//! bracketed by two grid samples and refined (safeguarded Newton on the inside margin) on Mach to [`MACH_TOLERANCE`] with
 //! the full point computation, so the boundary does not depend on the grid spacing. Each end
 //! names what bounds it: [`Constraint::Thrust`] where P_s = 0, or the limit broken just
 //! outside it. The rows are refined in parallel (index order, deterministic).
 
 use skyward_aircraft::PointPerformance;
-use skyward_core::solve::bisect::bisect;
+use skyward_core::solve::bisect::newton_refine;
 
 use crate::case::{Case, Constraint};
 use crate::error::PerfError;
-use crate::grid::{ps_sample, Progress, PsGrid};
+use crate::grid::{lift_limit, ps_sample_within, Progress, PsGrid, PsSample};
 use crate::point::FlightPoint;
 
 /// Width of the final Mach bracket of a boundary.
@@ -102,27 +102,61 @@ pub fn sustained_envelopes<A: PointPerformance + Sync + ?Sized>(
     Ok(out)
 }
 
-/// Inside = sustained and attainable; `None` (inside) or the reason the point is outside.
-fn outside_reason<A: PointPerformance + ?Sized>(
+/// How far inside the sustained envelope a sample is, continuous across both kinds of
+/// boundary: min(P_s [m/s], n_lift − n) where the load factor is attainable (P_s = 0 at a
+/// thrust end, n_lift = n at a C_Lmax end), n_lift − n (< 0) where it needs more than C_Lmax,
+/// −1 where another limit (Mach, q, n_max) is broken. Positive inside.
+fn inside_margin(s: &PsSample, load_factor: f64) -> f64 {
+    let lift_margin = s.lift_limit_load_factor - load_factor;
+    if s.attainable() {
+        s.ps_m_s.min(lift_margin)
+    } else if s.limited_by == Some(Constraint::ClMax) && lift_margin < 0.0 {
+        lift_margin
+    } else {
+        -1.0
+    }
+}
+
+/// The sample at `mach`, `altitude_m` with the early exits of a refinement: a load factor
+/// above the lift limit, or a point outside the Mach or q limits, is outside without its P_s
+/// (the Case-3 optimisation of P_s is the costly part).
+fn refine_sample<A: PointPerformance + ?Sized>(
     aircraft: &A,
     grid: &PsGrid,
     mach: f64,
     altitude_m: f64,
     load_factor: f64,
     case: Case,
-) -> Result<Option<Constraint>, PerfError> {
+) -> Result<PsSample, PerfError> {
     let p = grid
         .spec
         .settings
         .at(aircraft, FlightPoint::new(mach, altitude_m)?);
-    let s = ps_sample(&p, load_factor, case)?;
-    Ok(if !s.attainable() {
+    let n_lift = lift_limit(&p, case)?;
+    if let Err(PerfError::OutsideEnvelope { limit, .. }) =
+        p.point.check_envelope(&aircraft.limits())
+    {
+        if load_factor <= n_lift {
+            return Ok(PsSample {
+                ps_m_s: f64::NAN,
+                nozzle_rad: 0.0,
+                lift_limit_load_factor: n_lift,
+                limited_by: Some(limit),
+            });
+        }
+    }
+    ps_sample_within(&p, load_factor, case, n_lift)
+}
+
+/// Inside = sustained and attainable; `None` (inside) or the reason the sample is outside.
+fn outside_reason(s: &PsSample) -> Option<Constraint> {
+    if !s.attainable() {
         s.limited_by
     } else if s.ps_m_s < 0.0 {
         Some(Constraint::Thrust)
     } else {
         None
-    })
+    }
 }
 
 fn envelope_row<A: PointPerformance + ?Sized>(
@@ -146,27 +180,52 @@ fn envelope_row<A: PointPerformance + ?Sized>(
         let s = grid.sample(alt, m, load, case_index);
         s.attainable() && s.ps_m_s >= 0.0
     };
-    // The end between grid columns `a` (inside) and `b` (outside), refined.
+    // The end between grid columns `a` (inside) and `b` (outside), refined: a root of the
+    // inside margin (continuous across P_s = 0 and C_Lmax ends), bracketed by the two grid
+    // samples, by Newton steps on its secant slope with bisection as the safeguard.
     let refine = |a: usize, b: usize| -> Result<Boundary, PerfError> {
         let (ma, mb) = (spec.mach.value(a), spec.mach.value(b));
-        let sign = |m: f64| -> Result<f64, PerfError> {
-            let reason = outside_reason(aircraft, grid, m, altitude_m, load_factor, case)
-                .map_err(|e| at(m, e))?;
-            Ok(if reason.is_none() { 1.0 } else { -1.0 })
+        let margin_at =
+            |m: usize| inside_margin(grid.sample(alt, m, load, case_index), load_factor);
+        // The inside end counts as positive: a margin of exactly 0 is inside.
+        let (va, vb) = (margin_at(a).max(f64::MIN_POSITIVE), margin_at(b).min(0.0));
+        let guess = if va.is_finite() && vb > -1.0 {
+            ma + (mb - ma) * va / (va - vb)
+        } else {
+            0.5 * (ma + mb)
         };
-        let (lo, hi) = (ma.min(mb), ma.max(mb));
-        let root = bisect(lo, hi, MACH_TOLERANCE, sign).map_err(|e| at(lo, e))?;
+        let mut last = (mb, vb);
+        let margin = |m: f64| -> Result<(f64, f64), PerfError> {
+            let s = refine_sample(aircraft, grid, m, altitude_m, load_factor, case)
+                .map_err(|e| at(m, e))?;
+            let v = inside_margin(&s, load_factor);
+            let v = if outside_reason(&s).is_none() {
+                v.max(f64::MIN_POSITIVE)
+            } else {
+                v.min(0.0)
+            };
+            let slope = (v - last.1) / (m - last.0);
+            last = (m, v);
+            Ok((v, slope))
+        };
+        let ((lo, f_lo), (hi, f_hi)) = if ma < mb {
+            ((ma, va), (mb, vb))
+        } else {
+            ((mb, vb), (ma, va))
+        };
+        let root = newton_refine((lo, f_lo), (hi, f_hi), guess, MACH_TOLERANCE, margin)
+            .map_err(|e| at(lo, e))?;
         // The inside end of the final bracket, and the reason at its outside end.
         let (inside_m, outside_m) = if ma < mb {
             (root.lower, root.upper)
         } else {
             (root.upper, root.lower)
         };
-        let limited_by = outside_reason(aircraft, grid, outside_m, altitude_m, load_factor, case)
+        let s = refine_sample(aircraft, grid, outside_m, altitude_m, load_factor, case)
             .map_err(|e| at(outside_m, e))?;
         Ok(Boundary {
             mach: inside_m,
-            limited_by,
+            limited_by: outside_reason(&s),
         })
     };
     let edge = |m: usize| Boundary {

@@ -7,7 +7,7 @@
 //! difference F_g − F_N (ram drag) acts along the flight path (eqs 81–87, spec §14 item 8).
 
 use skyward_aircraft::{CanardTrim, PointPerformance, Thrust};
-use skyward_core::solve::bisect::bisect;
+use skyward_core::solve::bisect::newton_bisect;
 
 use crate::case::Case;
 use crate::error::PerfError;
@@ -15,6 +15,8 @@ use crate::point::FlightPoint;
 
 /// Bracket of the inner angle-of-attack solve, rad (±80°: far beyond any C_Lmax).
 const ALPHA_BRACKET_RAD: f64 = 80.0 * core::f64::consts::PI / 180.0;
+/// Largest α step, rad, over which the canard lift's secant slope is used in the solve.
+const SECANT_SPAN_RAD: f64 = 0.05;
 /// Width of the final α bracket, rad.
 const ALPHA_TOLERANCE_RAD: f64 = 1e-13;
 
@@ -43,7 +45,8 @@ pub struct Balance {
 /// Case 1) and `thrust` (already scaled by the throttle π).
 ///
 /// Cases 2–3 solve the lift balance (eqs 42/68/74 with n = 1/cos μ)
-/// `q̄·S·C_L,WB(α) + L_c(α) + F_g·sin(δN + τ + α) = n·W` for α by bisection on ±80°, where
+/// `q̄·S·C_L,WB(α) + L_c(α) + F_g·sin(δN + τ + α) = n·W` for α on ±80° (safeguarded Newton,
+/// [`newton_bisect`], from the α of the wing–body and thrust lift alone), where
 /// L_c is the canard lift that trims the nozzle moment at that α (eq 26,
 /// [`PointPerformance::canard_trim`]; 0 for a model without canard trim), and add the canard's
 /// trim drag to the wing–body drag (eq 16).
@@ -96,27 +99,59 @@ pub fn balance<A: PointPerformance + ?Sized>(
             };
             // Where the canard cannot trim (large α with a large nozzle moment, where its drag
             // moment outgrows its lift moment) the residual takes the sign of α: the lift
-            // balance grows with α, so the bisection still closes on a trimmed root.
-            let residual = |alpha_rad: f64| -> Result<f64, PerfError> {
-                let canard_lift_n = match trim(alpha_rad) {
-                    Ok(c) => c.map_or(0.0, |c| c.lift_n),
-                    Err(PerfError::Trim(_)) => return Ok(alpha_rad.signum() * f64::MAX),
+            // balance grows with α, so the bracketed solve still closes on a trimmed root.
+            // The slope is that of the wing–body lift and the thrust lift, plus the canard
+            // lift's secant slope between the last two trimmed iterates closer than
+            // SECANT_SPAN_RAD (0 otherwise).
+            let mut last: Option<(f64, Option<CanardTrim>)> = None;
+            let mut previous_trimmed: Option<(f64, f64)> = None;
+            let mut residual = |alpha_rad: f64| -> Result<(f64, f64), PerfError> {
+                let canard = match trim(alpha_rad) {
+                    Ok(c) => c,
+                    Err(PerfError::Trim(_)) => return Ok((alpha_rad.signum() * f64::MAX, 0.0)),
                     Err(e) => return Err(e),
                 };
-                Ok(qs * aircraft.lift_coefficient(alpha_rad, mach)
+                last = Some((alpha_rad, canard));
+                let canard_lift_n = canard.map_or(0.0, |c| c.lift_n);
+                let epsilon = deflection_rad + alpha_rad;
+                let value = qs * aircraft.lift_coefficient(alpha_rad, mach)
                     + canard_lift_n
-                    + thrust.gross_n * (deflection_rad + alpha_rad).sin()
-                    - lift_n)
+                    + thrust.gross_n * epsilon.sin()
+                    - lift_n;
+                let canard_slope = match previous_trimmed {
+                    // Near iterates only (not the bracket's ends at ±80°).
+                    Some((a, l)) if a != alpha_rad && (alpha_rad - a).abs() < SECANT_SPAN_RAD => {
+                        (canard_lift_n - l) / (alpha_rad - a)
+                    }
+                    _ => 0.0,
+                };
+                previous_trimmed = Some((alpha_rad, canard_lift_n));
+                let slope = qs * aircraft.lift_slope_per_rad(alpha_rad, mach)
+                    + thrust.gross_n * epsilon.cos()
+                    + canard_slope;
+                Ok((value, slope))
             };
-            let root = bisect(
+            // First guess: the wing–body α that carries n·W less the thrust lift at the α of
+            // n·W alone (no canard); Newton from there, bisection as its safeguard.
+            let alpha_wing = aircraft.alpha_rad(lift_n / qs, mach);
+            let guess = aircraft.alpha_rad(
+                (lift_n - thrust.gross_n * (deflection_rad + alpha_wing).sin()) / qs,
+                mach,
+            );
+            let root = newton_bisect(
                 -ALPHA_BRACKET_RAD,
                 ALPHA_BRACKET_RAD,
+                guess,
                 ALPHA_TOLERANCE_RAD,
-                residual,
+                &mut residual,
             )?;
             let alpha_rad = root.x;
             let thrust_aoa_rad = deflection_rad + alpha_rad;
-            let canard = trim(alpha_rad)?;
+            // The trim at the root: the solver's last evaluation when it stopped there.
+            let canard = match last {
+                Some((a, c)) if a == alpha_rad => c,
+                _ => trim(alpha_rad)?,
+            };
             let cl_wing_body = aircraft.lift_coefficient(alpha_rad, mach);
             let (canard_lift_n, canard_drag_n) =
                 canard.map_or((0.0, 0.0), |c| (c.lift_n, c.drag_n));

@@ -199,6 +199,21 @@ pub fn is_no_balance(e: &PerfError) -> bool {
     matches!(e, PerfError::Solve(SolveError::NotBracketed { .. }))
 }
 
+/// The lift-limited load factor of `p` in `case` that [`ps_sample`] checks the load factor
+/// against: at δN = 0 in Cases 1–2, maximised over δN in Case 3 (uncapped by n_max).
+///
+/// # Errors
+/// The solvers' or the canard trim's errors.
+pub fn lift_limit<A: PointPerformance + ?Sized>(
+    p: &PerfPoint<'_, A>,
+    case: Case,
+) -> Result<f64, PerfError> {
+    match case {
+        Case::Traditional | Case::Complete => p.load_factor_at_cl_max(0.0, case),
+        Case::Vectored => Ok(p.lift_limited_load_factor(case)?.0),
+    }
+}
+
 /// P_s of `aircraft` at one point for one load factor and Case, marked with the limit it breaks
 /// (the point's own Mach and q limits first, then C_Lmax and n_max).
 ///
@@ -209,10 +224,20 @@ pub fn ps_sample<A: PointPerformance + ?Sized>(
     load_factor: f64,
     case: Case,
 ) -> Result<PsSample, PerfError> {
-    let n_lift = match case {
-        Case::Traditional | Case::Complete => p.load_factor_at_cl_max(0.0, case)?,
-        Case::Vectored => p.lift_limited_load_factor(case)?.0,
-    };
+    ps_sample_within(p, load_factor, case, lift_limit(p, case)?)
+}
+
+/// [`ps_sample`] with the point's [`lift_limit`] `n_lift` already known (it does not depend
+/// on the load factor, so a grid cell computes it once per Case).
+///
+/// # Errors
+/// As [`ps_sample`].
+pub fn ps_sample_within<A: PointPerformance + ?Sized>(
+    p: &PerfPoint<'_, A>,
+    load_factor: f64,
+    case: Case,
+    n_lift: f64,
+) -> Result<PsSample, PerfError> {
     let unattainable = PsSample {
         ps_m_s: f64::NAN,
         nozzle_rad: 0.0,
@@ -276,9 +301,15 @@ pub fn ps_grid<A: PointPerformance + Sync + ?Sized>(
         let point =
             FlightPoint::new(mach, altitude_m).map_err(|e| at(1.0, Case::Traditional, e))?;
         let p = spec.settings.at(aircraft, point);
+        // The lift limit of each Case, once per cell (it does not depend on n).
+        let n_lift = spec
+            .cases
+            .iter()
+            .map(|&case| lift_limit(&p, case).map_err(|e| at(spec.load_factors[0], case, e)))
+            .collect::<Result<Vec<_>, _>>()?;
         for &n in &spec.load_factors {
-            for &case in &spec.cases {
-                out.push(ps_sample(&p, n, case).map_err(|e| at(n, case, e))?);
+            for (&case, &n_lift) in spec.cases.iter().zip(&n_lift) {
+                out.push(ps_sample_within(&p, n, case, n_lift).map_err(|e| at(n, case, e))?);
             }
         }
         Ok::<_, PerfError>(out)

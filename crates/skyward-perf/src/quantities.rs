@@ -4,7 +4,7 @@
 //! each result the constraint that limits it, by name.
 
 use skyward_aircraft::{PointPerformance, PowerSetting, Thrust};
-use skyward_core::solve::bisect::bisect;
+use skyward_core::solve::bisect::{bisect, newton_refine};
 use skyward_core::SolveError;
 
 use crate::case::{Case, Constraint};
@@ -175,14 +175,32 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
             // The nozzle pushes down harder than C_Lmax lifts: no level flight at all.
             return Ok((None, Constraint::ClMax));
         }
-        if self.balance(n_cap, nozzle_rad, case)?.axial_n >= 0.0 {
+        let axial_cap = self.balance(n_cap, nozzle_rad, case)?.axial_n;
+        if axial_cap >= 0.0 {
             return Ok((Some(n_cap), cap));
         }
-        if n_cap <= 1.0 || self.balance(1.0, nozzle_rad, case)?.axial_n < 0.0 {
+        let axial_1g = if n_cap <= 1.0 {
+            -1.0
+        } else {
+            self.balance(1.0, nozzle_rad, case)?.axial_n
+        };
+        if axial_1g < 0.0 {
             return Ok((None, Constraint::Thrust));
         }
-        let root = bisect(1.0, n_cap, LOAD_FACTOR_TOLERANCE, |n| {
-            Ok::<_, PerfError>(self.balance(n, nozzle_rad, case)?.axial_n)
+        // axial(n) = 0 from the secant guess between 1 g and n_cap; the slope is the drag's,
+        // −W·dC_D/dC_L (the wing–body C_L grows by W/(q̄S) per g; thrust-angle and canard
+        // changes left out).
+        let guess = 1.0 + (n_cap - 1.0) * axial_1g / (axial_1g - axial_cap);
+        let mach = self.point.mach;
+        let h = self.point.pressure_altitude_m;
+        let (lower, upper) = ((1.0, axial_1g), (n_cap, axial_cap));
+        let root = newton_refine(lower, upper, guess, LOAD_FACTOR_TOLERANCE, |n| {
+            let b = self.balance(n, nozzle_rad, case)?;
+            let dcl = 1e-6;
+            let cd = |cl: f64| self.aircraft.drag_coefficient_at(cl, mach, h);
+            let slope = -self.weight_n * (cd(b.cl_wing_body + dcl) - cd(b.cl_wing_body - dcl))
+                / (2.0 * dcl);
+            Ok::<_, PerfError>((b.axial_n, slope))
         })?;
         Ok((Some(root.x), Constraint::Thrust))
     }
@@ -348,7 +366,7 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
     ) -> Result<Option<(f64, f64)>, PerfError> {
         let at_nozzle = |nozzle_rad: f64| -> Result<Option<f64>, PerfError> {
             let full = self.thrust();
-            let axial = |throttle: f64| -> Result<f64, PerfError> {
+            let axial = |throttle: f64| -> Result<(f64, f64), PerfError> {
                 let thrust = Thrust {
                     gross_n: throttle * full.gross_n,
                     net_n: throttle * full.net_n,
@@ -362,15 +380,22 @@ impl<A: PointPerformance + ?Sized> PerfPoint<'_, A> {
                     nozzle_rad,
                     case,
                 )?;
-                Ok(b.axial_n)
+                // d(axial)/dπ at fixed α and drag (Cases 2–3: F_g cos ε − F_g + F_N).
+                let slope = full.gross_n * b.thrust_aoa_rad.cos() - full.gross_n + full.net_n;
+                Ok((b.axial_n, slope))
             };
-            if axial(1.0)? < 0.0 {
+            let axial_full = axial(1.0)?.0;
+            if axial_full < 0.0 {
                 return Ok(None);
             }
-            if axial(0.0)? >= 0.0 {
+            let axial_idle = axial(0.0)?.0;
+            if axial_idle >= 0.0 {
                 return Ok(Some(0.0));
             }
-            Ok(Some(bisect(0.0, 1.0, 1e-12, axial)?.x))
+            // The axial force is nearly linear in π: its secant root first, then Newton.
+            let guess = -axial_idle / (axial_full - axial_idle);
+            let root = newton_refine((0.0, axial_idle), (1.0, axial_full), guess, 1e-12, axial)?;
+            Ok(Some(root.x))
         };
         match case {
             Case::Traditional | Case::Complete => Ok(at_nozzle(0.0)?.map(|t| (t, 0.0))),

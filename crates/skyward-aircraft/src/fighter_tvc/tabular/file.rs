@@ -199,6 +199,29 @@ pub struct EngineTable {
     pub net_thrust_lbf: TableValues,
     /// Specific fuel consumption on net thrust, lbm/(lbf·hr).
     pub sfc_lbm_lbf_hr: TableValues,
+    /// Specific fuel consumption at part power (optional; without it the 100 % SFC is used
+    /// at every throttle).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub part_power_sfc: Option<PartPowerSfc>,
+}
+
+/// Specific fuel consumption at part power (seed 001 Appendix A T02, the "SFC hook"): one
+/// Mach × altitude table (the engine table's axes, rows per Mach) per power setting. The
+/// power is the throttle π of spec §8 in percent (thrust ∝ π); the 100 % slice must equal
+/// [`EngineTable::sfc_lbm_lbf_hr`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartPowerSfc {
+    /// Where the values come from (seed section, data file, seed lines).
+    pub provenance: String,
+    /// The data README's confidence (high, medium, low) or `estimate`.
+    pub confidence: String,
+    /// How cells missing from the recovered data were filled.
+    pub fill: String,
+    /// Power axis, % (strictly increasing, ending at 100).
+    pub power_pct: Vec<f64>,
+    /// SFC on net thrust, lbm/(lbf·hr): `values[power][mach][altitude]`.
+    pub values: Vec<Vec<Vec<f64>>>,
 }
 
 /// Physical ranges of the tabular form.
@@ -225,6 +248,10 @@ pub mod ranges {
     pub const THRUST_LBF: Range = Range::new(0.0, 200_000.0, "lbf");
     /// SFC.
     pub const SFC: Range = Range::new(0.1, 5.0, "lbm/(lbf·hr)");
+    /// SFC at part power (near idle, where the net thrust is small, it grows steeply).
+    pub const SFC_PART_POWER: Range = Range::new(0.1, 20.0, "lbm/(lbf·hr)");
+    /// Part-power axis values, %.
+    pub const POWER_PCT: Range = Range::new(1.0, 100.0, "%");
     /// Lift-dependent drag scale.
     pub const SCALE: Range = Range::new(0.05, 20.0, "");
     /// Canard deflection per unit canard C_L.
@@ -419,6 +446,9 @@ impl Validate for EngineTable {
             ny,
             &ranges::SFC,
         );
+        if let Some(part) = &self.part_power_sfc {
+            part.check(r, &self.sfc_lbm_lbf_hr, nx, ny);
+        }
         if r.len() > before {
             return;
         }
@@ -431,6 +461,71 @@ impl Validate for EngineTable {
                     format!(
                         "at most the gross thrust {} lbf",
                         skyward_data::format::num(gross[i][j])
+                    ),
+                    skyward_data::format::num(row[j]),
+                );
+            }
+        }
+    }
+}
+
+impl PartPowerSfc {
+    /// Check the power axis (ending at 100 %), the shape (one `nx` × `ny` table per power),
+    /// every value on [`ranges::SFC_PART_POWER`], and the 100 % slice against `full`.
+    fn check(&self, r: &mut ValidationReport, full: &TableValues, nx: usize, ny: usize) {
+        let field = "part_power_sfc";
+        axis(
+            r,
+            &format!("{field}.power_pct"),
+            &self.power_pct,
+            &ranges::POWER_PCT,
+        );
+        if let Some(&last) = self.power_pct.last() {
+            if last != 100.0 {
+                r.push(
+                    &format!("{field}.power_pct[{}]", self.power_pct.len() - 1),
+                    "100 (the last power is the full setting)".to_string(),
+                    skyward_data::format::num(last),
+                );
+            }
+        }
+        let values = format!("{field}.values");
+        if self.values.len() != self.power_pct.len() {
+            r.push(
+                &values,
+                format!("{} tables (one per power_pct)", self.power_pct.len()),
+                format!("{} tables", self.values.len()),
+            );
+            return;
+        }
+        let before = r.len();
+        for (k, slice) in self.values.iter().enumerate() {
+            let t = TableValues {
+                provenance: String::new(),
+                confidence: String::new(),
+                fill: String::new(),
+                values: slice.clone(),
+            };
+            table(
+                r,
+                &format!("{values}[{k}]"),
+                &t,
+                nx,
+                ny,
+                &ranges::SFC_PART_POWER,
+            );
+        }
+        if r.len() > before {
+            return;
+        }
+        let top = &self.values[self.values.len() - 1];
+        for (i, row) in top.iter().enumerate() {
+            if let Some(j) = (0..row.len()).find(|&j| (row[j] - full.values[i][j]).abs() > 1e-9) {
+                r.push(
+                    &format!("{values}[{}][{i}][{j}]", self.values.len() - 1),
+                    format!(
+                        "the 100 % SFC sfc_lbm_lbf_hr.values[{i}][{j}] = {}",
+                        skyward_data::format::num(full.values[i][j])
                     ),
                     skyward_data::format::num(row[j]),
                 );

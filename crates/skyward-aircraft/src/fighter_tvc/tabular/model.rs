@@ -3,7 +3,7 @@
 //! the CLI keeps queries inside [`DataRange`]), the calibrated drag polar, and the canard trim
 //! of eq 26 solved in closed form for the canard lift.
 
-use skyward_core::table::{OutOfRange, Table1D, Table2D};
+use skyward_core::table::{OutOfRange, Table1D, Table2D, Table3D};
 use skyward_core::units::{deg_to_rad, KG_PER_LB, M2_PER_FT2, M_PER_FT, N_PER_LBF, PA_PER_PSF};
 use skyward_core::TableError;
 
@@ -12,6 +12,9 @@ use crate::performance::{
     CanardTrim, DataRange, PerformanceLimits, PointPerformance, PowerSetting, Thrust, TrimError,
 };
 
+/// Relative change at which the canard trim's secant-parabola fixed point hands over to the
+/// Newton steps on the tabulated polar.
+const FIXED_POINT_TOLERANCE: f64 = 1e-6;
 /// Seconds per hour.
 const S_PER_HR: f64 = 3600.0;
 
@@ -24,6 +27,9 @@ pub struct EngineModel {
     pub net_n: Table2D,
     /// SFC(M, h), kg/s per N of net thrust.
     pub sfc_kg_s_n: Table2D,
+    /// SFC(π, M, h) at part power (π the throttle, 0…1), kg/s per N of net thrust; `None`
+    /// when the file has no part-power table.
+    pub part_power_sfc_kg_s_n: Option<Table3D>,
     /// Data span.
     pub range: DataRange,
 }
@@ -107,6 +113,24 @@ fn engine(t: &EngineTable, engines: f64) -> Result<EngineModel, TableError> {
             M_PER_FT,
             per_lbf_hr,
         )?,
+        part_power_sfc_kg_s_n: t
+            .part_power_sfc
+            .as_ref()
+            .map(|part| {
+                Table3D::new(
+                    part.power_pct.iter().map(|p| p / 100.0).collect(),
+                    t.mach.clone(),
+                    t.altitude_ft.iter().map(|h| h * M_PER_FT).collect(),
+                    part.values
+                        .iter()
+                        .flatten()
+                        .flatten()
+                        .map(|v| v * per_lbf_hr)
+                        .collect(),
+                    OutOfRange::Clamp,
+                )
+            })
+            .transpose()?,
         range: DataRange {
             mach_min: t.mach[0],
             mach_max: t.mach[t.mach.len() - 1],
@@ -262,17 +286,26 @@ impl PointPerformance for FighterTvc {
     fn fuel_flow_kg_s(&self, thrust_n: f64, power: PowerSetting) -> f64 {
         self.fuel_flow_at_kg_s(thrust_n, 1.0, power, 0.8, 30_000.0 * M_PER_FT)
     }
-    /// SFC(M, h) of the 100 % table times the net thrust; at part power the 100 % SFC is kept
-    /// (the part-power SFC table T02 is low confidence and not loaded).
+    /// The net thrust times SFC(π, M, h) of the part-power table (trilinear, held at its
+    /// ends: below its lowest power the lowest power's SFC) where the file has one, else
+    /// SFC(M, h) of the 100 % table at every throttle. π = 1 gives the 100 % table exactly
+    /// (the part-power table's last slice equals it, checked by validation).
     fn fuel_flow_at_kg_s(
         &self,
         thrust_n: f64,
-        _throttle: f64,
+        throttle: f64,
         power: PowerSetting,
         mach: f64,
         pressure_altitude_m: f64,
     ) -> f64 {
-        thrust_n * at2(&self.engine(power).sfc_kg_s_n, mach, pressure_altitude_m)
+        let e = self.engine(power);
+        let sfc = match &e.part_power_sfc_kg_s_n {
+            Some(part) => part
+                .eval(throttle, mach, pressure_altitude_m)
+                .unwrap_or(f64::NAN),
+            None => at2(&e.sfc_kg_s_n, mach, pressure_altitude_m),
+        };
+        thrust_n * sfc
     }
     fn thrust_angle_rad(&self) -> f64 {
         self.thrust_angle_rad
@@ -361,10 +394,14 @@ impl PointPerformance for FighterTvc {
         };
         // Drag-free first guess; then the quadratic b·L + d·q̄S·(c0 + k·(L/q̄S)²) + M = 0
         // with the polar's secant curvature k at the last C_Lc, root nearest −M/b.
+        // The canard's zero-lift drag coefficient, once (canard_trim_drag_coefficient's
+        // subtrahend, constant at this Mach).
+        let cd_zero = self.canard_drag_coefficient(0.0, mach);
+        let trim_cd = |cl_c: f64| self.canard_drag_coefficient(cl_c, mach) - cd_zero;
         let mut lift_n = -nozzle_moment / b;
         for _ in 0..30 {
             let cl_c = (lift_n / qs).abs().max(1e-3);
-            let k = self.canard_trim_drag_coefficient(cl_c, mach) / (cl_c * cl_c);
+            let k = trim_cd(cl_c) / (cl_c * cl_c);
             let qa = d * k / qs;
             let qc = nozzle_moment;
             let disc = b * b - 4.0 * qa * qc;
@@ -372,7 +409,9 @@ impl PointPerformance for FighterTvc {
                 return Err(fail);
             }
             let next = -2.0 * qc / (b + b.signum() * disc.sqrt());
-            let converged = (next - lift_n).abs() <= 1e-12 * (1.0 + next.abs());
+            // Close enough for the Newton steps below to finish (quadratically) on the
+            // tabulated polar; this fixed point itself converges only linearly.
+            let converged = (next - lift_n).abs() <= FIXED_POINT_TOLERANCE * (1.0 + next.abs());
             lift_n = next;
             if converged {
                 break;
@@ -380,9 +419,7 @@ impl PointPerformance for FighterTvc {
         }
         // Newton on the tabulated polar from there (the parabola is exact only at its
         // secant point).
-        let moment = |l: f64| {
-            b * l + d * qs * self.canard_trim_drag_coefficient(l / qs, mach) + nozzle_moment
-        };
+        let moment = |l: f64| b * l + d * qs * trim_cd(l / qs) + nozzle_moment;
         for _ in 0..30 {
             let f = moment(lift_n);
             let h = 1e-6 * (1.0 + lift_n.abs());
@@ -396,7 +433,7 @@ impl PointPerformance for FighterTvc {
                 break;
             }
         }
-        let drag_n = qs * self.canard_trim_drag_coefficient(lift_n / qs, mach);
+        let drag_n = qs * trim_cd(lift_n / qs);
         let residual = b * lift_n + d * drag_n + nozzle_moment;
         let scale = 1.0 + nozzle_moment.abs() + (b * lift_n).abs() + (d * drag_n).abs();
         if !residual.is_finite() || residual.abs() > 1e-7 * scale {

@@ -20,17 +20,17 @@ use skyward_core::units::{ft_to_m, m_s_to_kt, M_PER_FT, N_PER_LBF};
 use skyward_perf::doghouse::{doghouse, Doghouse, DoghousePoint, DoghouseSpec};
 use skyward_perf::envelope::{sustained_envelopes, Boundary, SustainedEnvelope};
 use skyward_perf::grid::{ps_grid, Axis, PointSettings, PsGrid, PsGridSpec};
-use skyward_perf::{Case, Constraint, Method, NozzleBounds, OptimiserSettings};
+use skyward_perf::{Case, Constraint};
 
 use super::aircraft::{check_power, point_ranges, resolve_aircraft};
-use super::{MethodArg, NozzleArg, PowerArg};
+use super::{optimiser_settings, weight_n, MethodArg, NozzleArg, PowerArg};
 use crate::commands::common::paths::prepare_output_dir;
 use crate::commands::common::perf_charts::{
     case_label, doghouse_chart, envelope_chart, ps_map_chart,
 };
 use crate::error::{CliError, RunError};
 use crate::output::Stdout;
-use crate::ranges::{self, FlagRange};
+use crate::ranges::FlagRange;
 use crate::writers::stream::probe_output_file;
 use crate::writers::{write_svg, Columns, Progress, RecordCsv};
 
@@ -40,6 +40,8 @@ pub const STEPS: FlagRange = FlagRange::closed("--mach-steps", 2.0, 1000.0, "");
 const DEFAULT_ALT_MAX_FT: f64 = 70_000.0;
 /// Default low end of the Mach axis where the aircraft's range starts at 0.
 const DEFAULT_MACH_MIN: f64 = 0.1;
+/// Load factors of the default `--load-factors` below the aircraft's n_max (then n_max).
+pub const DEFAULT_LOAD_FACTORS: [f64; 3] = [1.0, 3.0, 5.0];
 /// Turn-rate values of each doghouse P_s field.
 const DOGHOUSE_TURN_RATES: usize = 60;
 
@@ -73,8 +75,10 @@ pub struct EnvelopeArgs {
     /// Altitude values of the grid, 2…1000.
     #[arg(long = "alt-steps", default_value_t = 100, value_name = "N")]
     pub alt_steps: usize,
-    /// Load factors of the P_s maps and envelopes, comma-separated, each 0 < n ≤ n_max.
-    #[arg(long = "load-factors", value_delimiter = ',', default_value = "1,3,5,9", allow_hyphen_values = true, value_parser = crate::args::finite_f64)]
+    /// Load factors of the P_s maps and envelopes, comma-separated, each 0 < n ≤ n_max
+    /// (default: those of 1, 3, 5 below the aircraft's structural limit n_max, then n_max
+    /// itself: 1,3,5,9 for the F-15, 1,3,5,7.33 for the F-4E).
+    #[arg(long = "load-factors", value_delimiter = ',', allow_hyphen_values = true, value_parser = crate::args::finite_f64)]
     pub load_factors: Vec<f64>,
     /// Pressure altitudes of the doghouse charts, ft, comma-separated.
     #[arg(long = "doghouse-alt-ft", value_delimiter = ',', default_value = "10000,30000", allow_hyphen_values = true, value_parser = crate::args::finite_f64)]
@@ -127,11 +131,16 @@ pub struct EnvelopeResults {
     pub doghouses: Vec<Doghouse>,
 }
 
-fn power_of(arg: PowerArg) -> PowerSetting {
-    match arg {
-        PowerArg::Mil => PowerSetting::Military,
-        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
-    }
+/// The load factors without `--load-factors`: those of [`DEFAULT_LOAD_FACTORS`] below the
+/// structural limit `n_max`, then `n_max` itself (the envelope at the aircraft's own limit,
+/// whatever it is: 9 for the F-15, 7.33 for the F-4E).
+pub fn default_load_factors(n_max: f64) -> Vec<f64> {
+    let mut out: Vec<f64> = DEFAULT_LOAD_FACTORS
+        .into_iter()
+        .filter(|&n| n < n_max)
+        .collect();
+    out.push(n_max);
+    out
 }
 
 fn steps(flag: &'static str, value: usize) -> Result<usize, CliError> {
@@ -198,8 +207,13 @@ pub fn request(
         min_open: true,
         ..FlagRange::closed("--load-factors", 0.0, limits.load_factor_max, "g")
     };
-    let mut load_factors = Vec::with_capacity(args.load_factors.len());
-    for &n in &args.load_factors {
+    let given = if args.load_factors.is_empty() {
+        default_load_factors(limits.load_factor_max)
+    } else {
+        args.load_factors.clone()
+    };
+    let mut load_factors = Vec::with_capacity(given.len());
+    for &n in &given {
         let n = n_range.check(n)?;
         if !load_factors.contains(&n) {
             load_factors.push(n);
@@ -214,10 +228,7 @@ pub fn request(
         .iter()
         .map(|&h| dog_range.check(h).map(ft_to_m))
         .collect::<Result<Vec<_>, _>>()?;
-    let weight_n = match args.weight_lb {
-        Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
-        None => aircraft.weight_n(),
-    };
+    let weight_n = weight_n(aircraft, args.weight_lb)?;
     let axis = |name, lo, hi, n| Axis::new(name, lo, hi, n).map_err(RunError::Perf);
     Ok(EnvelopeRequest {
         grid: PsGridSpec {
@@ -233,16 +244,7 @@ pub fn request(
             settings: PointSettings {
                 power,
                 weight_n,
-                optimiser: OptimiserSettings {
-                    method: match args.method {
-                        MethodArg::Brent => Method::Brent,
-                        MethodArg::Seed => Method::SeedSearch { step_deg: 2 },
-                    },
-                    nozzle: match args.nozzle {
-                        NozzleArg::Unconstrained => NozzleBounds::Unconstrained,
-                        NozzleArg::Hardware => NozzleBounds::Hardware,
-                    },
-                },
+                optimiser: optimiser_settings(args.method, args.nozzle),
             },
         },
         doghouse_altitudes_m,
@@ -607,7 +609,7 @@ fn print_summary(out: &mut Stdout, aircraft: &str, r: &EnvelopeResults) -> Resul
 /// Exit 2 for bad flags (before any computation), 1 for a failed point or output.
 pub fn run(args: &EnvelopeArgs) -> Result<(), CliError> {
     let aircraft = resolve_aircraft(&args.aircraft)?;
-    let power = power_of(args.power);
+    let power = args.power.setting();
     check_power(&aircraft, power)?;
     let (mach_range, alt_range) = point_ranges(&aircraft, power);
     let request = request(args, &*aircraft, power, mach_range, alt_range)?;

@@ -71,6 +71,50 @@ pub enum MethodArg {
     Seed,
 }
 
+impl MethodArg {
+    /// The optimiser of the flag (`seed`: the seed's 2° step, spec §14 item 12).
+    pub fn method(self) -> Method {
+        match self {
+            Self::Brent => Method::Brent,
+            Self::Seed => Method::SeedSearch { step_deg: 2 },
+        }
+    }
+}
+
+impl PowerArg {
+    /// The power setting of the flag.
+    pub fn setting(self) -> PowerSetting {
+        match self {
+            Self::Mil => PowerSetting::Military,
+            Self::MaxAb => PowerSetting::MaxAfterburner,
+        }
+    }
+}
+
+/// The Case-3 optimiser settings of `--method` and `--nozzle` (one place for every `perf`
+/// command).
+pub fn optimiser_settings(method: MethodArg, nozzle: NozzleArg) -> OptimiserSettings {
+    OptimiserSettings {
+        method: method.method(),
+        nozzle: match nozzle {
+            NozzleArg::Unconstrained => NozzleBounds::Unconstrained,
+            NozzleArg::Hardware => NozzleBounds::Hardware,
+        },
+    }
+}
+
+/// The weight of `--weight-lb`, N, checked on [`ranges::PERF_WEIGHT_LB`]; the aircraft's own
+/// without the flag.
+///
+/// # Errors
+/// Exit 2 naming `--weight-lb` and its range.
+pub fn weight_n(aircraft: &dyn PointPerformance, weight_lb: Option<f64>) -> Result<f64, CliError> {
+    Ok(match weight_lb {
+        Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
+        None => aircraft.weight_n(),
+    })
+}
+
 /// Nozzle range flag (`--nozzle`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum NozzleArg {
@@ -194,16 +238,10 @@ fn perf_error(e: PerfError) -> CliError {
 fn point(args: &PointArgs) -> Result<(), CliError> {
     let aircraft = aircraft::resolve_aircraft(&args.aircraft)?;
     let limits = aircraft.limits();
-    let power = match args.power {
-        PowerArg::Mil => PowerSetting::Military,
-        PowerArg::MaxAb => PowerSetting::MaxAfterburner,
-    };
+    let power = args.power.setting();
     aircraft::check_power(&aircraft, power)?;
     let (mach, alt_ft) = aircraft::check_point(&aircraft, power, args.mach, args.alt_ft)?;
-    let weight_n = match args.weight_lb {
-        Some(w) => ranges::PERF_WEIGHT_LB.check(w)? * N_PER_LBF,
-        None => aircraft.weight_n(),
-    };
+    let weight_n = weight_n(aircraft.as_ref(), args.weight_lb)?;
     let flight_point = FlightPoint::new(mach, ft_to_m(alt_ft)).map_err(perf_error)?;
     flight_point.check_envelope(&limits).map_err(perf_error)?;
     let case = Case::from_number(args.case).unwrap_or(Case::Vectored);
@@ -212,16 +250,7 @@ fn point(args: &PointArgs) -> Result<(), CliError> {
         point: flight_point,
         power,
         weight_n,
-        optimiser: OptimiserSettings {
-            method: match args.method {
-                MethodArg::Brent => Method::Brent,
-                MethodArg::Seed => Method::SeedSearch { step_deg: 2 },
-            },
-            nozzle: match args.nozzle {
-                NozzleArg::Unconstrained => NozzleBounds::Unconstrained,
-                NozzleArg::Hardware => NozzleBounds::Hardware,
-            },
-        },
+        optimiser: optimiser_settings(args.method, args.nozzle),
     };
     let load_factor = args
         .load_factor

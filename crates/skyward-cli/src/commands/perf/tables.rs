@@ -1,4 +1,4 @@
-//! `skyward perf tables [--aircraft A] [--json]`: the seed's Tables I–IX, every row, every
+//! `skyward perf tables [--aircraft A] [--method brent|seed] [--json]`: the seed's Tables I–IX, every row, every
 //! Case, both power settings, the seed's value, ours and the difference side by side, then
 //! the acceptance checks of issue 10 item 6 with every entry that misses and why.
 //!
@@ -8,11 +8,11 @@
 
 use clap::Args;
 use serde::Serialize;
-use skyward_perf::OptimiserSettings;
 use skyward_studies::seed001::acceptance::{all_checks, Check};
 use skyward_studies::seed001::tables::{compare, ComparisonRow};
 
 use super::aircraft::resolve_aircraft;
+use super::{optimiser_settings, MethodArg, NozzleArg};
 use crate::error::{CliError, RunError};
 use crate::output::{print_json, Stdout};
 
@@ -22,6 +22,10 @@ pub struct TablesArgs {
     /// Aircraft: a bundled point-performance aircraft or a fighter TOML file.
     #[arg(long, default_value = "f15-stol")]
     pub aircraft: String,
+    /// Case-3 optimiser of the nozzle angle (over the seed's unconstrained ±60°): Brent, or
+    /// the seed's equal-interval search with its quadratic step, to compare the two.
+    #[arg(long, value_enum, default_value_t = MethodArg::Brent)]
+    pub method: MethodArg,
     /// Print the rows as a JSON array.
     #[arg(long)]
     pub json: bool,
@@ -65,7 +69,8 @@ fn misses_of(r: &ComparisonRow, checks: &[Check]) -> Vec<String> {
 /// Run `skyward perf tables`.
 pub fn run(args: &TablesArgs) -> Result<(), CliError> {
     let aircraft = resolve_aircraft(&args.aircraft)?;
-    let rows = compare(aircraft.as_ref(), OptimiserSettings::default())
+    let optimiser = optimiser_settings(args.method, NozzleArg::Unconstrained);
+    let rows = compare(aircraft.as_ref(), optimiser)
         .map_err(|e| CliError::from(RunError::Seed001(Box::new(e))))?;
     let checks = all_checks(&rows);
     if args.json {
