@@ -158,7 +158,7 @@ fn cruise_specific_range_uses_the_part_power_sfc_of_the_file() {
     // 20,000 ft: T = 288.15 − 0.0065·6096 K, a = √(1.4·287.053·T).
     let net_lbf = f64::from(file.reference.engines) * mil.net_thrust_lbf.values[i][k];
     let fuel_lb_hr = throttle_pct / 100.0 * net_lbf * sfc;
-    let t_k = 288.15 - 0.0065 * 6096.0;
+    let t_k: f64 = 288.15 - 0.0065 * 6096.0;
     let tas_kt = 0.8 * (1.4 * 287.053 * t_k).sqrt() / (1852.0 / 3600.0);
     let expected = tas_kt / fuel_lb_hr;
     let sr = j["specific_range_nmi_per_lb"].as_f64().unwrap();

@@ -15,6 +15,26 @@ pub struct Bisection {
     pub evaluations: usize,
 }
 
+/// Whether `f(lower) > 0`, after checking that both end values are finite and differ in sign
+/// (`f > 0` against "not positive").
+fn bracket_sign(
+    (lower, f_lower): (f64, f64),
+    (upper, f_upper): (f64, f64),
+) -> Result<bool, SolveError> {
+    let f_lower = finite_at(lower, f_lower)?;
+    let f_upper = finite_at(upper, f_upper)?;
+    let lower_positive = f_lower > 0.0;
+    if lower_positive == (f_upper > 0.0) {
+        return Err(SolveError::NotBracketed {
+            lower,
+            upper,
+            f_lower,
+            f_upper,
+        });
+    }
+    Ok(lower_positive)
+}
+
 /// Root of `f` on `lower…upper` by bisection, to a final bracket width ≤ `tolerance`.
 ///
 /// The sides are told apart by `f(x) > 0` (an exact zero counts as "not positive"), so the
@@ -32,18 +52,9 @@ where
 {
     Unknown::new("x", lower, upper).check()?;
     positive("tolerance", tolerance)?;
-    let f_lower = finite_at(lower, f(lower)?)?;
-    let f_upper = finite_at(upper, f(upper)?)?;
-    let lower_positive = f_lower > 0.0;
-    if lower_positive == (f_upper > 0.0) {
-        return Err(SolveError::NotBracketed {
-            lower,
-            upper,
-            f_lower,
-            f_upper,
-        }
-        .into());
-    }
+    let f_lower = f(lower)?;
+    let f_upper = f(upper)?;
+    let lower_positive = bracket_sign((lower, f_lower), (upper, f_upper))?;
     let (mut lo, mut hi) = (lower, upper);
     let mut evaluations = 2;
     while hi - lo > tolerance {
@@ -120,18 +131,7 @@ where
 {
     Unknown::new("x", lower, upper).check()?;
     positive("tolerance", tolerance)?;
-    let f_lower = finite_at(lower, f_lower)?;
-    let f_upper = finite_at(upper, f_upper)?;
-    let lower_positive = f_lower > 0.0;
-    if lower_positive == (f_upper > 0.0) {
-        return Err(SolveError::NotBracketed {
-            lower,
-            upper,
-            f_lower,
-            f_upper,
-        }
-        .into());
-    }
+    let lower_positive = bracket_sign((lower, f_lower), (upper, f_upper))?;
     let (mut lo, mut hi) = (lower, upper);
     let mut evaluations = 0;
     let mut x = if guess.is_finite() {

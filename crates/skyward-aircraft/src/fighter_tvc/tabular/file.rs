@@ -533,3 +533,60 @@ impl PartPowerSfc {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use skyward_data::load::parse_toml;
+
+    fn problems_of(file: &FighterTvcFile) -> Vec<String> {
+        let mut r = ValidationReport::new();
+        r.check("f", file);
+        r.problems().iter().map(|p| p.field.clone()).collect()
+    }
+
+    #[test]
+    fn part_power_sfc_is_loaded_and_its_100_percent_slice_is_the_sfc_table() {
+        let file: FighterTvcFile =
+            parse_toml(super::super::F15_STOL_TOML, "f15-stol.toml").unwrap();
+        let mil = &file.engine.military;
+        let part = mil.part_power_sfc.as_ref().expect("f15-stol has T02");
+        // T02's power list (spec: 5 … 100 %), one Mach × altitude table per power.
+        assert_eq!(
+            part.power_pct,
+            [5.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 95.0, 100.0]
+        );
+        assert_eq!(part.values[11], mil.sfc_lbm_lbf_hr.values);
+        // mil_sfc.csv: 10,000 ft, M 0.8, 60 % reads 1.062 (glyph); 95 % 1.009 (read).
+        let (i, k) = (4, 1);
+        assert_eq!((mil.mach[i], mil.altitude_ft[k]), (0.8, 10_000.0));
+        assert_eq!(part.values[6][i][k], 1.062);
+        assert_eq!(part.values[10][i][k], 1.009);
+        // Validation names a 100 % cell that disagrees, a short power axis and a bad end.
+        let mut bad = file.clone();
+        let p = bad.engine.military.part_power_sfc.as_mut().unwrap();
+        p.values[11][2][3] += 0.1;
+        let fields = problems_of(&bad);
+        assert!(
+            fields
+                .iter()
+                .any(|f| f.contains("part_power_sfc.values[11][2][3]")),
+            "{fields:?}"
+        );
+        let mut bad = file.clone();
+        let p = bad.engine.military.part_power_sfc.as_mut().unwrap();
+        p.power_pct[11] = 99.0;
+        p.values.pop();
+        let fields = problems_of(&bad);
+        assert!(
+            fields.iter().any(|f| f.contains("part_power_sfc.values")),
+            "{fields:?}"
+        );
+        assert!(
+            fields
+                .iter()
+                .any(|f| f.contains("part_power_sfc.power_pct[11]")),
+            "{fields:?}"
+        );
+    }
+}
