@@ -13,8 +13,10 @@ pub mod matrix;
 pub mod printouts;
 pub mod run;
 pub mod setup;
+pub mod stepper;
 pub mod summary;
 
 pub use error::EngagementError;
 pub use run::{run_engagement, EngagementRun, EngagementSample, Printout, SideSample};
 pub use setup::{EngagementSetup, SideSetup};
+pub use stepper::{EngagementStepper, ExternalControl, Phase};

@@ -30,26 +30,22 @@
 use nalgebra::Vector3;
 use rand::Rng;
 use serde::Serialize;
-use skyward_aml::command::{ManeuverCommand, ManeuverKind};
-use skyward_aml::dynamics::{self, blackout};
-use skyward_aml::geometry::{relative_geometry, Kinematics, PreviousDeviation, RelativeGeometry};
+use skyward_aml::command::ManeuverKind;
+use skyward_aml::dynamics::blackout;
+use skyward_aml::geometry::RelativeGeometry;
 use skyward_aml::state::FighterState;
-use skyward_aml::tactics::meintl::EngagementTimes;
 use skyward_aml::tactics::statet::CellState;
-use skyward_aml::tactics::thrtl::{self, Throttle};
-use skyward_aml::tactics::{
-    Decision, FlightCondition, OpponentState, OwnState, TacticalAircraft, Tactician,
-};
+use skyward_aml::tactics::Decision;
 use skyward_aml::AmlError;
-use skyward_core::rotation::EulerAngles;
-use skyward_core::units::{m_to_ft, M_PER_FT, N_PER_LBF};
+use skyward_core::units::{M_PER_FT, N_PER_LBF};
 
 use super::error::EngagementError;
 use super::printouts::{
     AircraftData, SideSituation, TacticalSituation, TrialKind, TrialRow, TrialTable,
 };
-use super::setup::{EngagementSetup, SIDE_NAMES};
-use super::summary::{EngagementSummary, SideSummary};
+use super::setup::EngagementSetup;
+use super::stepper::{EngagementStepper, Phase, Side, Snapshot};
+use super::summary::EngagementSummary;
 use crate::sink::{RunEnd, Sink};
 
 /// One aircraft in a time-history sample, SI (earth axes x north, y east, z down).
@@ -125,276 +121,40 @@ pub struct EngagementRun {
     pub samples: usize,
 }
 
-/// Mutable state of one side during the run.
-struct Side {
-    state: FighterState,
-    tactician: Tactician,
-    command: ManeuverCommand,
-    throttle: Throttle,
-    times: EngagementTimes,
-    cell: Option<CellState>,
-    serial: u64,
-    first_weapon_s: Option<f64>,
-    fire: [bool; 3],
-}
-
-/// The same-step snapshot of one aircraft.
-#[derive(Clone, Copy)]
-struct Snapshot {
-    kinematics: Kinematics,
-    euler: EulerAngles,
-    condition: FlightCondition,
-}
-
-fn snapshot(s: &FighterState, setup: &EngagementSetup) -> Result<Snapshot, AmlError> {
-    Ok(Snapshot {
-        kinematics: Kinematics::of(s),
-        euler: s.euler(),
-        condition: FlightCondition::of(s, &setup.dynamics.atmosphere)?,
-    })
-}
-
-/// The geometry seen from aircraft 2 (its view first).
-fn swapped(g: &RelativeGeometry) -> RelativeGeometry {
-    RelativeGeometry {
-        first: g.second,
-        second: g.first,
-        ..*g
-    }
-}
-
 /// Flies one engagement from `setup` with the generator `rng`, handing the time history to
-/// `samples` and the printouts to `printouts` (`()` for none).
+/// `samples` and the printouts to `printouts` (`()` for none): the [`EngagementStepper`] with
+/// both aircraft flown by their tacticians.
 pub fn run_engagement<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
     setup: &EngagementSetup,
     rng: &mut R,
     mut samples: K,
     mut printouts: P,
 ) -> EngagementRun {
-    let mut sides: [Side; 2] = std::array::from_fn(|i| {
-        let s = &setup.sides[i];
-        let mut state = FighterState::new(&s.initial);
-        state.time_s = setup.t_start_s;
-        Side {
-            state,
-            tactician: Tactician::new(s.tactics, setup.pipeline, setup.dt_s, setup.t_start_s),
-            command: s.initial.command,
-            throttle: s.initial.command.throttle,
-            times: EngagementTimes::default(),
-            cell: None,
-            serial: 0,
-            first_weapon_s: None,
-            fire: [false; 3],
+    let mut stepper = EngagementStepper::new(setup, None);
+    let outcome = loop {
+        match stepper.prepare(setup, rng, &mut samples, &mut printouts) {
+            Ok(Phase::Finished) => break Ok(RunEnd::Completed),
+            Ok(Phase::Ready) => {}
+            Err(e) => break Err(e),
         }
-    });
-    let mut summary = EngagementSummary {
-        duration_s: 0.0,
-        steps: 0,
-        min_range_ft: f64::INFINITY,
-        min_range_time_s: setup.t_start_s,
-        decisions: 0,
-        attacker: empty_side(),
-        target: empty_side(),
+        match stepper.advance(setup, None, &mut samples, &mut printouts) {
+            Ok(None) => {}
+            Ok(Some(end)) => break Ok(end),
+            Err(e) => break Err(e),
+        }
     };
-    let mut sample_count = 0usize;
-    let outcome = fly(
-        setup,
-        rng,
-        &mut sides,
-        &mut summary,
-        &mut samples,
-        &mut printouts,
-        &mut sample_count,
-    );
-    for (i, out) in [&mut summary.attacker, &mut summary.target]
-        .into_iter()
-        .enumerate()
-    {
-        let s = &sides[i];
-        out.offensive_time_s = s.times.offensive_s;
-        out.weapon_time_s = s.times.weapon_s;
-        out.first_weapon_time_s = s.first_weapon_s;
-        out.final_altitude_ft = m_to_ft(s.state.altitude_m());
-        out.final_mach = s.state.mach(&setup.dynamics.atmosphere).unwrap_or(f64::NAN);
-    }
-    if !summary.min_range_ft.is_finite() {
-        summary.min_range_ft = 0.0;
-    }
     EngagementRun {
-        summary,
+        summary: stepper.summary(setup),
         outcome,
-        samples: sample_count,
+        samples: stepper.samples(),
     }
-}
-
-fn empty_side() -> SideSummary {
-    SideSummary {
-        offensive_time_s: 0.0,
-        weapon_time_s: [0.0; 3],
-        first_weapon_time_s: None,
-        final_altitude_ft: 0.0,
-        final_mach: 0.0,
-    }
-}
-
-fn fail(i: usize, t_s: f64) -> impl Fn(AmlError) -> EngagementError {
-    move |source| EngagementError::Aircraft {
-        side: SIDE_NAMES[i],
-        t_s,
-        source,
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn fly<R: Rng, K: Sink<EngagementSample>, P: Sink<Printout>>(
-    setup: &EngagementSetup,
-    rng: &mut R,
-    sides: &mut [Side; 2],
-    summary: &mut EngagementSummary,
-    samples: &mut K,
-    printouts: &mut P,
-    sample_count: &mut usize,
-) -> Result<RunEnd, EngagementError> {
-    let dt = setup.dt_s;
-    let mut previous: Option<PreviousDeviation> = None;
-    for k in 0..=setup.steps {
-        let t = setup.t_start_s + k as f64 * dt;
-        // 1 snapshot.
-        let snap = [
-            snapshot(&sides[0].state, setup).map_err(fail(0, t))?,
-            snapshot(&sides[1].state, setup).map_err(fail(1, t))?,
-        ];
-        // 2 RELGN on the current states (λ̇ over the last step).
-        let geo = relative_geometry(&snap[0].kinematics, &snap[1].kinematics, previous.as_ref());
-        previous = Some(PreviousDeviation {
-            first_rad: geo.first.deviation_rad,
-            second_rad: geo.second.deviation_rad,
-            interval_s: dt,
-        });
-        let range_ft = geo.range_m / M_PER_FT;
-        if range_ft < summary.min_range_ft {
-            summary.min_range_ft = range_ft;
-            summary.min_range_time_s = t;
-        }
-        if k == setup.steps {
-            // The state at t_end: its last sample (EQMOTT's values of the last step).
-            let s = sample(t, &geo, sides, &snap);
-            *sample_count += 1;
-            let _ = samples.sample(&s);
-            break;
-        }
-        let views = [geo, swapped(&geo)];
-        for (i, side) in sides.iter_mut().enumerate() {
-            let fire = side.times.accumulate(
-                &views[i].first,
-                geo.range_m,
-                setup.sides[i].aircraft.weapons(),
-                dt,
-            );
-            side.fire = fire.weapons;
-            if fire.any() && side.first_weapon_s.is_none() {
-                side.first_weapon_s = Some(t - setup.t_start_s);
-            }
-        }
-        // 4 decisions, both from the same snapshot.
-        for i in 0..2 {
-            let o = 1 - i;
-            let own_ac = &setup.sides[i].aircraft;
-            let opp_ac = &setup.sides[o].aircraft;
-            let own_state = &sides[i].state;
-            let own = OwnState {
-                kinematics: snap[i].kinematics,
-                euler: snap[i].euler,
-                condition: snap[i].condition,
-                throttle: sides[i].throttle,
-                present: skyward_aml::tactics::trynxt::PresentManeuver::of(&own_state.command),
-                blackout_level: own_state.blackout.enabled.then_some(own_state.blackout.k),
-            };
-            let opponent = OpponentState {
-                kinematics: snap[o].kinematics,
-                roll_rad: snap[o].euler.roll_rad,
-                condition: snap[o].condition,
-                limits: opp_ac.limits(&snap[o].condition).map_err(fail(o, t))?,
-                weapons: opp_ac.weapons(),
-            };
-            let side = &mut sides[i];
-            side.tactician.observe(t, &snap[o].kinematics);
-            let decision = side
-                .tactician
-                .step(t, &own, &opponent, own_ac, rng)
-                .map_err(fail(i, t))?;
-            if let Some(d) = decision {
-                side.serial += 1;
-                side.command = d.command(side.throttle, side.serial);
-                side.cell = Some(d.chosen().cell);
-                summary.decisions += 1;
-                if setup.print_trials {
-                    let _ = printouts.sample(&Printout::Trials(trial_table(i, &d)));
-                }
-            }
-        }
-        // 5–7 dynamics.
-        let mut next = [sides[0].state, sides[1].state];
-        for (i, n) in next.iter_mut().enumerate() {
-            let ac = &setup.sides[i].aircraft;
-            *n = dynamics::step(ac, &sides[i].state, &sides[i].command, &setup.dynamics, dt)
-                .map_err(fail(i, t))?;
-            sanity(ac, &sides[i].state, n, &snap[i]).map_err(fail(i, t))?;
-        }
-        // 3 output at t with EQMOTT's values at t.
-        if k % setup.plot_every_steps == 0 {
-            let mut s = sample(t, &geo, sides, &snap);
-            for (i, side) in s.sides.iter_mut().enumerate() {
-                side.load_factor = next[i].readout.load_factor;
-            }
-            *sample_count += 1;
-            if samples.sample(&s).is_break() {
-                commit(sides, next, summary, k, dt);
-                return Ok(RunEnd::Stopped { t_s: t + dt });
-            }
-        }
-        if k % setup.print_every_steps == 0 {
-            let p = situation(setup, t, &geo, sides, &snap, &next).map_err(fail(0, t))?;
-            let _ = printouts.sample(&p);
-        }
-        // 8 THRTL last.
-        for (i, side) in sides.iter_mut().enumerate() {
-            let path = (-snap[i].kinematics.velocity_ned_m_s.z)
-                .atan2(snap[i].kinematics.velocity_ned_m_s.xy().norm());
-            side.throttle = thrtl::throttle(
-                &views[i],
-                path,
-                side.throttle,
-                setup.sides[i].tactics.throttle_latch,
-            );
-            side.command.throttle = side.throttle;
-        }
-        commit(sides, next, summary, k, dt);
-        if samples.stop_requested() || printouts.stop_requested() {
-            return Ok(RunEnd::Stopped { t_s: t + dt });
-        }
-    }
-    Ok(RunEnd::Completed)
-}
-
-fn commit(
-    sides: &mut [Side; 2],
-    next: [FighterState; 2],
-    summary: &mut EngagementSummary,
-    k: u64,
-    dt: f64,
-) {
-    sides[0].state = next[0];
-    sides[1].state = next[1];
-    summary.steps = k + 1;
-    summary.duration_s = (k + 1) as f64 * dt;
 }
 
 /// Relative tolerance of the sanity checks (rounding, not physics).
 const SANITY_REL: f64 = 1e-9;
 
 /// The per-step physical-sanity checks of the module docs.
-fn sanity(
+pub(super) fn sanity(
     ac: &skyward_aircraft::aml_fighter::AmlFighter,
     before: &FighterState,
     after: &FighterState,
@@ -464,7 +224,7 @@ fn sanity(
     Ok(())
 }
 
-fn sample(
+pub(super) fn sample(
     t: f64,
     geo: &RelativeGeometry,
     sides: &[Side; 2],
@@ -483,7 +243,7 @@ fn sample(
             yaw_rad: snap[i].euler.yaw_rad,
             mach: snap[i].condition.mach,
             load_factor: s.state.readout.load_factor,
-            throttle: s.throttle.position(),
+            throttle: s.command.throttle.position(),
             cell_number: s.cell.map_or(0, |c| u32::from(c.number)),
             cell_value: s.cell.map_or(0.0, |c| c.value),
             offensive: views[i].deviation_rad.abs()
@@ -502,7 +262,7 @@ fn sample(
 }
 
 /// Figures 11 and 12 at `t`: the state at t with EQMOTT's values of the step from t.
-fn situation(
+pub(super) fn situation(
     setup: &EngagementSetup,
     t: f64,
     geo: &RelativeGeometry,
@@ -596,7 +356,7 @@ fn situation(
 
 /// Figure 13 of a decision of side `i` (printed in the cycle it is installed; the time shown
 /// is the decision's first stage, as the report's "FROM CURRENT TIME").
-fn trial_table(i: usize, d: &Decision) -> TrialTable {
+pub(super) fn trial_table(i: usize, d: &Decision) -> TrialTable {
     TrialTable {
         side: ["ATTACKER", "TARGET"][i],
         time_s: d.t_s,
