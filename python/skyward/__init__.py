@@ -8,6 +8,8 @@ messages, JSON keys and CSV column names.
 * ``skyward.nav.run(scenario)``, ``skyward.nav.batch(scenario, runs, seed)``: the 4-D
   controller; ``skyward.distributed.nav_batch(...)`` runs the batch on a Ray cluster with the
   local batch's result bit for bit.
+* ``skyward.combat.AmlEnv(engagement, controlled="attacker")``: a Gymnasium environment, the
+  agent flying one fighter against the AML tactician (``pip install 'skyward[gym]'``).
 
 A scenario is a path, TOML text, or a dict (``skyward.load_toml(path)`` gives one to edit);
 it is validated on use. Summaries are dicts with the CLI's JSON keys; time histories are
@@ -23,6 +25,7 @@ from ._errors import DataError, RunError
 from ._source import load_toml
 from ._vector import airspeed, atmosphere
 from . import b707, nav, distributed
+from . import combat
 
 __all__ = [
     "DataError",
@@ -30,6 +33,7 @@ __all__ = [
     "airspeed",
     "atmosphere",
     "b707",
+    "combat",
     "distributed",
     "load_toml",
     "nav",

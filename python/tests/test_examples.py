@@ -24,3 +24,11 @@ def test_ray_example_matches_local(root):
     pytest.importorskip("ray")
     local, on_ray = load(root, "ray_batch").main(runs=8)
     assert local == on_ray
+
+
+def test_aml_env_example_flies_an_episode(root):
+    pytest.importorskip("gymnasium")
+    total, s = load(root, "aml_env").main(seed=1)
+    # The return with weights +1/-1 is the summary's offensive-time difference.
+    assert total == s["attacker"]["offensive_time_s"] - s["target"]["offensive_time_s"]
+    assert s["steps"] > 0

@@ -11,6 +11,8 @@
 //! that started and failed (exit 1) is returned to Python with the rows computed so far, which
 //! raises `skyward.RunError` with them attached. Long calls release the GIL.
 
+mod combat_env;
+
 use std::path::{Path, PathBuf};
 
 use numpy::{IntoPyArray, PyReadonlyArray1};
@@ -523,5 +525,6 @@ fn _skyward(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nav_batch, m)?)?;
     m.add_function(wrap_pyfunction!(nav_batch_chunk, m)?)?;
     m.add_function(wrap_pyfunction!(nav_batch_merge, m)?)?;
+    m.add_class::<combat_env::CombatStepper>()?;
     Ok(())
 }

@@ -15,6 +15,10 @@
 //! then the final sample at t_end.
 //! ```
 //!
+//! The loop itself is [`super::stepper::EngagementStepper`] (1–4 in `prepare`, 5–8 in
+//! `advance`), which can also take one side's maneuver from outside; [`run_engagement`] steps
+//! it with both sides flown by their tacticians.
+//!
 //! The runner holds no history: samples and printouts go to [`Sink`]s as they are computed,
 //! so an interrupted or failed run keeps what it wrote. Randomisation draws from the one
 //! generator passed in, in a fixed order (attacker's pipeline, then the target's), so a run is
