@@ -134,8 +134,8 @@ pub struct EngagementStepper {
 }
 
 impl EngagementStepper {
-    /// The engagement at t_start, side `controlled` (0 attacker, 1 target; `None`: both
-    /// flown by their tacticians) taking [`ExternalControl`]s.
+    /// The engagement at t_start, side `controlled` (0 attacker, 1 target; `None` or another
+    /// index: both flown by their tacticians) taking [`ExternalControl`]s.
     pub fn new(setup: &EngagementSetup, controlled: Option<usize>) -> Self {
         let sides: [Side; 2] = std::array::from_fn(|i| {
             let s = &setup.sides[i];
@@ -153,6 +153,7 @@ impl EngagementStepper {
                 fire: [false; 3],
             }
         });
+        let controlled = controlled.filter(|&i| i < 2);
         let advice = controlled.map_or_else(ManeuverCommand::default, |i| sides[i].command);
         Self {
             sides,
@@ -167,7 +168,7 @@ impl EngagementStepper {
             },
             previous: None,
             k: 0,
-            controlled: controlled.filter(|&i| i < 2),
+            controlled,
             prepared: None,
             advice,
             advice_fresh: false,
