@@ -32,7 +32,7 @@ use skyward_studies::seed002::{
     EngagementError, EngagementSetup, EngagementStepper, ExternalControl, Phase,
 };
 
-use super::{json_text, py_err, DataError, Source};
+use crate::{json_text, py_err, DataError, Source};
 
 /// Length of the observation vector.
 const OBSERVATION_LEN: usize = 34;
@@ -101,11 +101,9 @@ pub struct CombatStepper {
 }
 
 fn load_setup(src: &Source) -> Result<EngagementSetup, CliError> {
-    let file = match src {
-        Source::File(p) => EngagementFile::load(p),
-        Source::Text { text, name, .. } => EngagementFile::parse(text, name),
-    }
-    .map_err(EngagementError::from)?;
+    let file = src
+        .read(EngagementFile::load, EngagementFile::parse)
+        .map_err(EngagementError::from)?;
     Ok(EngagementSetup::new(&file, src.dir())?)
 }
 
