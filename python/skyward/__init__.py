@@ -13,6 +13,8 @@ messages, JSON keys and CSV column names.
 * ``skyward.combat.run(engagement)``, ``skyward.combat.batch(engagement, runs, seed)``: AML air
   combat; ``skyward.distributed.combat_batch(...)`` on Ray, bit for bit.
 * ``skyward.nesc.run(case)``: a NASA NESC check-case (number 1–10 or a file).
+* ``skyward.combat.AmlEnv(engagement, controlled="attacker")``: a Gymnasium environment, the
+  agent flying one fighter against the AML tactician (``pip install 'skyward[gym]'``).
 
 A scenario is a path, TOML text, a dict, or a :class:`Scenario` (``Scenario.from_path(p)``,
 edited as a dict); an aircraft for ``perf`` is a name, a path or an :class:`Aircraft`

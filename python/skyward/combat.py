@@ -1,5 +1,10 @@
 """One-on-one air combat with the Adaptive Maneuvering Logic (seed 002), as
-``skyward combat …``."""
+``skyward combat …``.
+
+``skyward.combat.AmlEnv(engagement, controlled="attacker", reward=…)`` is a Gymnasium
+environment, the agent flying one fighter against the AML tactician (needs the ``gym`` extra:
+``pip install 'skyward[gym]'``; see :mod:`skyward.combat_env`).
+"""
 
 import json
 
@@ -7,7 +12,7 @@ from . import _skyward
 from ._errors import run_result
 from ._source import source_args
 
-__all__ = ["batch", "batch_chunk", "batch_merge", "batch_plan", "run"]
+__all__ = ["AmlEnv", "batch", "batch_chunk", "batch_merge", "batch_plan", "run"]
 
 
 def run(engagement, base_dir=None):
@@ -47,3 +52,12 @@ def batch_merge(runs, seed, chunks):
     """The batch statistics from chunks covering ``0..runs`` (any order): identical to
     :func:`batch` with the same runs and seed."""
     return json.loads(_skyward.batch_merge("combat", int(runs), int(seed), list(chunks)))
+
+
+def __getattr__(name):
+    # Imported on first use, so that ``skyward.combat`` works without gymnasium installed.
+    if name == "AmlEnv":
+        from .combat_env import AmlEnv
+
+        return AmlEnv
+    raise AttributeError(f"module 'skyward.combat' has no attribute {name!r}")

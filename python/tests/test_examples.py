@@ -36,3 +36,11 @@ def test_perf_sweep_example_plots(root, tmp_path):
     # falls with weight too (the induced drag grows with the lift, i.e. with W).
     assert (light > mid).all() and (mid > heavy).all()
     assert (30_000 * light > 35_000 * mid).all() and (35_000 * mid > 45_000 * heavy).all()
+
+
+def test_aml_env_example_flies_an_episode(root):
+    pytest.importorskip("gymnasium")
+    total, s = load(root, "aml_env").main(seed=1)
+    # The return with weights +1/-1 is the summary's offensive-time difference.
+    assert total == s["attacker"]["offensive_time_s"] - s["target"]["offensive_time_s"]
+    assert s["steps"] > 0

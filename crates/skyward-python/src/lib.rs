@@ -13,6 +13,7 @@
 
 mod chunks;
 mod combat;
+mod combat_env;
 mod nesc;
 mod objects;
 mod perf;
@@ -470,5 +471,6 @@ fn _skyward(m: &Bound<'_, PyModule>) -> PyResult<()> {
     nesc::register(m)?;
     objects::register(m)?;
     perf::register(m)?;
+    m.add_class::<combat_env::CombatStepper>()?;
     Ok(())
 }
