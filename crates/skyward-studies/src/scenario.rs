@@ -12,7 +12,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 use skyward_atmos::AtmosphereModel;
 use skyward_core::units::kt_to_m_s;
-use skyward_data::{check, Validate, ValidationReport};
+use skyward_data::{check, Range, Validate, ValidationReport};
 use skyward_sim::environment::Environment;
 use skyward_sim::error::SimError;
 use skyward_sim::JetTransportSim;
@@ -110,7 +110,8 @@ pub fn exactly_one(r: &mut ValidationReport, field: &str, names: &str, present: 
 }
 
 /// Checks an initial speed given as the fields `mach`, `cas_kt`, `tas_kt` of one table:
-/// exactly one present (reported at `table`), and that one in its range.
+/// exactly one present (reported at `table`), and that one in the transport scenarios'
+/// ranges ([`ranges::MACH`], [`ranges::CAS_KT`], [`ranges::TAS_KT`]).
 pub fn validate_initial_speed(
     r: &mut ValidationReport,
     table: &str,
@@ -118,18 +119,30 @@ pub fn validate_initial_speed(
     cas_kt: Option<f64>,
     tas_kt: Option<f64>,
 ) {
+    validate_speed_within(r, table, [mach, cas_kt, tas_kt], [&MACH, &CAS_KT, &TAS_KT]);
+}
+
+/// The rule of every scenario file's initial speed, with the file's own ranges: of
+/// `[mach, cas_kt, tas_kt]` exactly one present (reported at `table`), and that one within
+/// its range (`ranges` in the same order).
+pub fn validate_speed_within(
+    r: &mut ValidationReport,
+    table: &str,
+    speeds: [Option<f64>; 3],
+    ranges: [&Range; 3],
+) {
     exactly_one(
         r,
         table,
         "mach, cas_kt, tas_kt",
-        &[mach.is_some(), cas_kt.is_some(), tas_kt.is_some()],
+        &speeds.map(|v| v.is_some()),
     );
     r.nested(table, |r| {
-        for (name, value, range) in [
-            ("mach", mach, &MACH),
-            ("cas_kt", cas_kt, &CAS_KT),
-            ("tas_kt", tas_kt, &TAS_KT),
-        ] {
+        for ((name, value), range) in ["mach", "cas_kt", "tas_kt"]
+            .into_iter()
+            .zip(speeds)
+            .zip(ranges)
+        {
             if let Some(v) = value {
                 r.within(name, v, range);
             }

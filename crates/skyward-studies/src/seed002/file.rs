@@ -39,6 +39,8 @@ use skyward_aml::tactics::settings::{QuestionsTable, RecoveryTable, TacticsTable
 use skyward_aml::tactics::Pipeline;
 use skyward_data::{check, DataError, Validate, ValidationReport};
 
+use crate::scenario::validate_speed_within;
+
 /// The physical ranges of the engagement fields, stated once (README "Engagement files").
 pub mod ranges {
     use skyward_data::Range;
@@ -355,27 +357,14 @@ impl Validate for InitialSection {
 }
 
 impl Validate for SpeedSection {
+    /// The shared rule of every scenario file's initial speed (exactly one, in its range).
     fn validate(&self, r: &mut ValidationReport) {
-        let given = [self.mach, self.cas_kt, self.tas_kt]
-            .iter()
-            .filter(|v| v.is_some())
-            .count();
-        if given != 1 {
-            r.push(
-                "",
-                "exactly one of mach, cas_kt, tas_kt",
-                format!("{given} given"),
-            );
-        }
-        for (name, value, range) in [
-            ("mach", self.mach, &MACH),
-            ("cas_kt", self.cas_kt, &CAS_KT),
-            ("tas_kt", self.tas_kt, &TAS_KT),
-        ] {
-            if let Some(v) = value {
-                r.within(name, v, range);
-            }
-        }
+        validate_speed_within(
+            r,
+            "",
+            [self.mach, self.cas_kt, self.tas_kt],
+            [&MACH, &CAS_KT, &TAS_KT],
+        );
     }
 }
 
