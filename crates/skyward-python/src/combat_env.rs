@@ -98,6 +98,8 @@ pub struct CombatStepper {
     status: Status,
     last_observation: Vec<f64>,
     seed: u64,
+    /// The episode's run index in the generator `seed` (`combat run --run`).
+    run: usize,
 }
 
 fn load_setup(src: &Source) -> Result<EngagementSetup, CliError> {
@@ -141,6 +143,7 @@ impl CombatStepper {
         self.stepper = EngagementStepper::new(&self.setup, Some(c));
         self.rng = rng_for_run(seed, run);
         self.seed = seed;
+        self.run = run;
         // Nothing held: the first action installs its maneuver, replacing the file's.
         self.held = (f64::NAN, f64::NAN);
         self.status = Status::Running;
@@ -352,6 +355,7 @@ impl CombatStepper {
             status: Status::Running,
             last_observation: Vec::new(),
             seed,
+            run: 0,
         };
         s.fresh(seed, 0)?;
         Ok(s)
@@ -433,7 +437,7 @@ impl CombatStepper {
         (a, fresh)
     }
 
-    /// The engagement summary so far as `combat run --json` prints it (title, seed,
+    /// The engagement summary so far as `combat run --json` prints it (title, seed, run,
     /// completed, error and the summary's keys).
     fn summary_json(&self) -> PyResult<String> {
         let mut v = serde_json::to_value(self.stepper.summary(&self.setup))
@@ -441,6 +445,7 @@ impl CombatStepper {
         if let Some(m) = v.as_object_mut() {
             m.insert("title".into(), self.setup.title.clone().into());
             m.insert("seed".into(), self.seed.into());
+            m.insert("run".into(), self.run.into());
             m.insert(
                 "completed".into(),
                 matches!(self.status, Status::Truncated).into(),
