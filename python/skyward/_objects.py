@@ -94,6 +94,30 @@ class Scenario(_Document):
     def __init__(self, data=None, base_dir=None, kind=None):
         super().__init__(data, base_dir=base_dir, kind=kind or _guess_kind(data or {}))
 
+    def with_aircraft(self, aircraft, side=None):
+        """A copy flying ``aircraft`` (a :class:`Aircraft`, edited in memory) instead of the
+        file it names: the aircraft goes inline as ``[aircraft.data]`` (nav and fly
+        scenarios) or ``[<side>.aircraft_data]`` (engagements; ``side`` ``"attacker"``,
+        ``"target"`` or ``None`` for both), so a sweep over aircraft data writes no file.
+        The scenario's own ``weight_lb`` still applies."""
+        s = self.copy()
+        data = copy.deepcopy(dict(aircraft))
+        if s.kind == "engagement":
+            sides = ("attacker", "target") if side is None else (side,)
+            for name in sides:
+                if name not in ("attacker", "target"):
+                    raise ValueError(f"side: expected 'attacker', 'target' or None, got {name!r}")
+                s[name].pop("aircraft", None)
+                s[name]["aircraft_data"] = copy.deepcopy(data)
+        elif s.kind in ("nav", "fly"):
+            if side is not None:
+                raise ValueError("side: only engagements have sides")
+            s.setdefault("aircraft", {}).pop("file", None)
+            s["aircraft"]["data"] = data
+        else:
+            raise ValueError(f"a {s.kind!r} scenario names its vehicle files, not an aircraft")
+        return s
+
 
 def _guess_kind(d):
     if "attacker" in d and "target" in d:

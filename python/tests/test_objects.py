@@ -97,3 +97,52 @@ def test_documents_round_trip_as_dicts(root):
     report, history = skyward.nesc.run(t)
     assert report["completed"] and history["time"][-1] == pytest.approx(1.0)
     assert skyward.Scenario.from_toml(s.to_toml(), base_dir=s.base_dir) == s
+
+
+def test_an_edited_aircraft_flies_inline_in_a_scenario(root, cli_json, tmp_path):
+    """Scenario.with_aircraft puts an Aircraft inline: the bundled aircraft inline flies the
+    file's flight bit for bit, and an edited one equals the CLI flying the same edit from a
+    file (and differs from the bundled one)."""
+    path = root / "examples" / "b707" / "cruise-descent.toml"
+    s = skyward.Scenario.from_path(path)
+    s["duration_s"] = 120.0
+    a = skyward.Aircraft.from_path("b707-320b")
+    base_summary, base_history = skyward.b707.fly(s)
+    inline_summary, inline_history = skyward.b707.fly(s.with_aircraft(a))
+    assert inline_summary == base_summary
+    assert all(np.array_equal(base_history[k], inline_history[k]) for k in base_history)
+    # Edit: 10 % less static thrust per engine (maximum and idle), flown inline and by the CLI
+    # from a file.
+    a["engines"]["max_thrust"]["thrust_static_sl_lbf"] *= 0.9
+    a["engines"]["idle_thrust"]["thrust_static_sl_lbf"] *= 0.9
+    edited = s.with_aircraft(a)
+    summary, _ = skyward.b707.fly(edited)
+    f_ac = tmp_path / "b707-less-thrust.toml"
+    f_ac.write_text(a.to_toml())
+    s_file = s.copy()
+    s_file["aircraft"]["file"] = str(f_ac)
+    f = tmp_path / "fly.toml"
+    f.write_text(s_file.to_toml())
+    code, j, err = cli_json("b707", "fly", f)
+    assert code == 0, err
+    assert j == summary
+    assert summary != base_summary
+    # A bad inline field is named where it stands.
+    a["engines"]["max_thrust"]["no_such_field"] = 1.0
+    with pytest.raises(skyward.DataError) as e:
+        skyward.b707.fly(s.with_aircraft(a))
+    assert "[aircraft.data]" in str(e.value) and "no_such_field" in str(e.value)
+
+
+def test_an_edited_fighter_flies_inline_in_an_engagement(root):
+    base = skyward.Scenario.from_path(root / "examples" / "combat" / "offensive.toml")
+    base["run"]["t_end_s"] = 20.0
+    fighter = skyward.Aircraft.from_path("generic-fighter")
+    ref, ref_h = skyward.combat.run(base)
+    inline, inline_h = skyward.combat.run(base.with_aircraft(fighter))
+    assert inline == ref
+    assert np.array_equal(ref_h["range_ft"], inline_h["range_ft"])
+    both = base.with_aircraft(fighter, side="target")
+    assert "aircraft" not in both["target"] and both["attacker"]["aircraft"] == "generic-fighter"
+    with pytest.raises(ValueError):
+        base.with_aircraft(fighter, side="wingman")

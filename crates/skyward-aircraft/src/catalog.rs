@@ -255,7 +255,17 @@ pub fn parse_point_performance(text: &str, file: &str) -> Result<PerfAircraft, D
 /// another model form.
 pub fn load_aml_fighter(name_or_path: &str) -> Result<AmlFighter, DataError> {
     let (file, text) = aircraft_source(name_or_path)?;
-    match parse_aircraft(&text, &file)? {
+    parse_aml_fighter(&text, &file)
+}
+
+/// Parse the TOML text of a `aml_fighter` aircraft file; `file` names it in errors (an
+/// aircraft given inline in a scenario, or edited in memory).
+///
+/// # Errors
+/// As [`load_aml_fighter`].
+pub fn parse_aml_fighter(text: &str, file: &str) -> Result<AmlFighter, DataError> {
+    let file = file.to_string();
+    match parse_aircraft(text, &file)? {
         Aircraft::AmlFighter(a) => Ok(*a),
         other => Err(DataError::Parse {
             file,
@@ -278,7 +288,17 @@ pub fn load_aml_fighter(name_or_path: &str) -> Result<AmlFighter, DataError> {
 /// another model form.
 pub fn load_jet_transport(name_or_path: &str) -> Result<JetTransport, DataError> {
     let (file, text) = aircraft_source(name_or_path)?;
-    match parse_aircraft(&text, &file)? {
+    parse_jet_transport(&text, &file)
+}
+
+/// Parse the TOML text of a `jet_transport` aircraft file; `file` names it in errors (an
+/// aircraft given inline in a scenario, or edited in memory).
+///
+/// # Errors
+/// As [`load_jet_transport`].
+pub fn parse_jet_transport(text: &str, file: &str) -> Result<JetTransport, DataError> {
+    let file = file.to_string();
+    match parse_aircraft(text, &file)? {
         Aircraft::JetTransport(a) => Ok(*a),
         other => Err(DataError::Parse {
             file,

@@ -49,7 +49,8 @@ pub mod schema;
 
 pub use catalog::{
     bundled_point_performance_names, load_aircraft, load_aml_fighter, load_jet_transport,
-    load_point_performance, parse_aircraft, parse_point_performance, Aircraft,
+    load_point_performance, parse_aircraft, parse_aml_fighter, parse_jet_transport,
+    parse_point_performance, Aircraft,
 };
 pub use performance::{
     CanardTrim, DataRange, PerfAircraft, PerformanceLimits, PointPerformance, PowerSetting, Thrust,

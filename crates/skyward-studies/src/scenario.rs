@@ -58,8 +58,14 @@ pub const DEFAULT_DT_S: f64 = 0.02;
 #[serde(deny_unknown_fields)]
 pub struct AircraftRef {
     /// Aircraft file relative to the scenario file (or absolute), or a bundled name
-    /// (`"b707-320b"`) when no such file exists.
+    /// (`"b707-320b"`) when no such file exists. Exactly one of `file` and `data`.
+    #[serde(default)]
     pub file: String,
+    /// The aircraft file's tables inline (`[aircraft.data]`, the whole aircraft document),
+    /// so an aircraft edited in memory (Python's `skyward.Aircraft`) flies without a file.
+    /// Errors in it are reported in `[aircraft.data]`.
+    #[serde(default)]
+    pub data: Option<toml::Table>,
     /// Gross weight, lb (default: the file's).
     #[serde(default)]
     pub weight_lb: Option<f64>,
@@ -67,9 +73,12 @@ pub struct AircraftRef {
 
 impl Validate for AircraftRef {
     fn validate(&self, r: &mut ValidationReport) {
-        if self.file.trim().is_empty() {
-            r.push("file", "an aircraft file or bundled name", "\"\"");
-        }
+        exactly_one(
+            r,
+            "file",
+            "file (an aircraft file or bundled name), data (the aircraft inline)",
+            &[!self.file.trim().is_empty(), self.data.is_some()],
+        );
         if let Some(w) = self.weight_lb {
             r.within("weight_lb", w, &WEIGHT_LB);
         }
@@ -83,13 +92,21 @@ impl AircraftRef {
     /// # Errors
     /// [`SimError::Data`] if the aircraft file fails to load or validate.
     pub fn load(&self, scenario_dir: &Path) -> Result<JetTransportSim, SimError> {
-        let path = scenario_dir.join(&self.file);
-        let source = if path.exists() {
-            path.display().to_string()
-        } else {
-            self.file.clone()
+        let aircraft = match &self.data {
+            Some(table) => {
+                skyward_aircraft::parse_jet_transport(&table.to_string(), "[aircraft.data]")?
+            }
+            None => {
+                let path = scenario_dir.join(&self.file);
+                let source = if path.exists() {
+                    path.display().to_string()
+                } else {
+                    self.file.clone()
+                };
+                skyward_aircraft::load_jet_transport(&source)?
+            }
         };
-        let ac = JetTransportSim::new(skyward_aircraft::load_jet_transport(&source)?);
+        let ac = JetTransportSim::new(aircraft);
         Ok(match self.weight_lb {
             Some(w) => ac.with_weight_lb(w),
             None => ac,

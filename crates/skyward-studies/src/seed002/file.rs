@@ -220,8 +220,14 @@ fn one() -> u64 {
 #[serde(deny_unknown_fields)]
 pub struct SideSection {
     /// Bundled aircraft stem (`"f4e"`, `"generic-fighter"`) or a path relative to the
-    /// engagement file (or absolute).
+    /// engagement file (or absolute). Exactly one of `aircraft` and `aircraft_data`.
+    #[serde(default)]
     pub aircraft: String,
+    /// The aircraft file's tables inline (`[attacker.aircraft_data]`, the whole aircraft
+    /// document), so an aircraft edited in memory (Python's `skyward.Aircraft`) flies
+    /// without a file. Errors in it are reported in `[<side>.aircraft_data]`.
+    #[serde(default)]
+    pub aircraft_data: Option<toml::Table>,
     /// Weight, lb.
     pub weight_lb: f64,
     /// Limit the load factor by the pilot-blackout model HUBLO (spec §4.8).
@@ -333,9 +339,15 @@ impl Validate for RunSection {
 
 impl Validate for SideSection {
     fn validate(&self, r: &mut ValidationReport) {
-        if self.aircraft.trim().is_empty() {
-            r.push("aircraft", "a bundled aircraft name or a file", "\"\"");
-        }
+        crate::scenario::exactly_one(
+            r,
+            "aircraft",
+            "aircraft (a bundled aircraft name or a file), aircraft_data (the aircraft inline)",
+            &[
+                !self.aircraft.trim().is_empty(),
+                self.aircraft_data.is_some(),
+            ],
+        );
         check!(r, within, self.weight_lb, &WEIGHT_LB);
         r.check("initial", &self.initial);
         r.check("tactics", &self.tactics);

@@ -134,6 +134,7 @@ pub fn cell_file(
     let side =
         |aircraft: &str, weight_lb: f64, x_ft: f64, y_ft: f64, heading_deg: f64| SideSection {
             aircraft: aircraft.to_owned(),
+            aircraft_data: None,
             weight_lb,
             blackout_model: false,
             initial: InitialSection {

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use nalgebra::Vector3;
 use skyward_aircraft::aml_fighter::AmlFighter;
-use skyward_aircraft::catalog::load_aml_fighter;
+use skyward_aircraft::catalog::{load_aml_fighter, parse_aml_fighter};
 use skyward_aml::command::ManeuverCommand;
 use skyward_aml::dynamics::{DynamicsSettings, QuaternionStep, TranslationStep, G_SEED002_M_S2};
 use skyward_aml::state::InitialConditions;
@@ -86,7 +86,13 @@ impl EngagementSetup {
             blackout_hysteresis: false,
         };
         let side = |i: usize, s: &SideSection| -> Result<SideSetup, EngagementError> {
-            let aircraft = load_aml_fighter(&aircraft_path(&s.aircraft, dir))?;
+            let aircraft = match &s.aircraft_data {
+                Some(table) => parse_aml_fighter(
+                    &table.to_string(),
+                    &format!("[{}.aircraft_data]", SIDE_NAMES[i]),
+                )?,
+                None => load_aml_fighter(&aircraft_path(&s.aircraft, dir))?,
+            };
             let mut tactics = TacticsSettings {
                 tactics: s.tactics.clone(),
                 questions: s.questions.clone(),
