@@ -146,3 +146,22 @@ def test_an_edited_fighter_flies_inline_in_an_engagement(root):
     assert "aircraft" not in both["target"] and both["attacker"]["aircraft"] == "generic-fighter"
     with pytest.raises(ValueError):
         base.with_aircraft(fighter, side="wingman")
+
+
+def test_trim_takes_an_aircraft_edited_in_memory(cli_json, tmp_path):
+    """b707.trim(aircraft=Aircraft): the bundled aircraft in memory trims as the bundled name;
+    an edited engine equals the CLI trimming the same edit from a file, and with 10 % less
+    static thrust the same level-flight thrust (= drag at γ = 0) needs more throttle."""
+    a = skyward.Aircraft.from_path("b707-320b")
+    ref = skyward.b707.trim(alt_ft=30000, mach=0.8)
+    assert skyward.b707.trim(alt_ft=30000, mach=0.8, aircraft=a) == ref
+    a["engines"]["max_thrust"]["thrust_static_sl_lbf"] *= 0.9
+    edited = skyward.b707.trim(alt_ft=30000, mach=0.8, aircraft=a)
+    f = tmp_path / "b707-edited.toml"
+    f.write_text(a.to_toml())
+    code, j, err = cli_json("b707", "trim", "--alt-ft", 30000, "--mach", 0.8, "--aircraft", f)
+    assert code == 0, err
+    assert j == edited
+    # Same drag, less thrust available: a higher throttle setting for the same thrust.
+    assert edited["thrust_lbf"] == pytest.approx(ref["thrust_lbf"], rel=1e-6)
+    assert edited["throttle"] > ref["throttle"]

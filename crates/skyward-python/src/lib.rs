@@ -393,14 +393,21 @@ pub(crate) fn parse_command(words: &[&str], flags: Vec<String>) -> PyResult<Comm
 
 /// `skyward b707 trim --json` with these flags (e.g. `["--alt-ft", "30000", "--mach", "0.8"]`):
 /// the trim report's JSON. The flags are parsed by the CLI's own parser, so the names, ranges
-/// and messages are the CLI's.
+/// and messages are the CLI's. `aircraft_toml`: an aircraft edited in memory, instead of
+/// `--aircraft`.
 #[pyfunction]
-fn b707_trim(py: Python<'_>, flags: Vec<String>) -> PyResult<String> {
-    let Command::B707(B707Command::Trim(a)) = parse_command(&["b707", "trim"], flags)? else {
+#[pyo3(signature = (flags, aircraft_toml=None))]
+fn b707_trim(
+    py: Python<'_>,
+    flags: Vec<String>,
+    aircraft_toml: Option<String>,
+) -> PyResult<String> {
+    let Command::B707(B707Command::Trim(mut a)) = parse_command(&["b707", "trim"], flags)? else {
         return Err(DataError::new_err(
             "b707 trim: the flags name another command",
         ));
     };
+    a.model.aircraft_toml = aircraft_toml;
     let (report, _) = py.detach(|| trim_report(&a)).map_err(py_err)?;
     json_text(&report)
 }

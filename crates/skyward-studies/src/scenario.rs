@@ -73,9 +73,10 @@ pub struct AircraftRef {
 
 impl Validate for AircraftRef {
     fn validate(&self, r: &mut ValidationReport) {
+        // Reported at the table (it exists, so the message has its line) when neither is given.
         exactly_one(
             r,
-            "file",
+            "",
             "file (an aircraft file or bundled name), data (the aircraft inline)",
             &[!self.file.trim().is_empty(), self.data.is_some()],
         );

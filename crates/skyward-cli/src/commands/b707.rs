@@ -62,6 +62,10 @@ pub struct ModelArgs {
     /// Aircraft file (jet_transport_seed000 model form) or bundled name.
     #[arg(long, value_name = "FILE|NAME", default_value = "b707-320b")]
     pub aircraft: String,
+    /// The aircraft as TOML text instead of `aircraft` (no flag: set by the Python binding
+    /// for an `Aircraft` edited in memory; errors name it `<toml>`).
+    #[arg(skip)]
+    pub aircraft_toml: Option<String>,
     /// Gross weight, lb, 1,000…2,000,000 (default: the command's thesis weight, else the
     /// file's).
     #[arg(long = "weight-lb", value_name = "LB", value_parser = finite_f64, allow_hyphen_values = true)]
@@ -132,7 +136,7 @@ pub struct TrimSpeedArg {
 #[derive(Debug, Args)]
 pub struct TrimArgs {
     #[command(flatten)]
-    model: ModelArgs,
+    pub model: ModelArgs,
     /// Altitude, ft, 0…45,000.
     #[arg(long = "alt-ft", value_parser = finite_f64, allow_hyphen_values = true)]
     alt_ft: f64,
@@ -196,7 +200,10 @@ fn setup(
     // Flags first (cheap, exit 2), then the file.
     let weight_lb = m.weight_lb.map(|w| B707_WEIGHT_LB.check(w)).transpose()?;
     let dt_s = B707_DT_S.check(m.dt_s)?;
-    let aircraft = skyward_aircraft::load_jet_transport(&m.aircraft)?;
+    let aircraft = match &m.aircraft_toml {
+        Some(text) => skyward_aircraft::parse_jet_transport(text, "<toml>")?,
+        None => skyward_aircraft::load_jet_transport(&m.aircraft)?,
+    };
     let mut model = JetTransportSim::new(aircraft);
     if let Some(w) = weight_lb.or(default_weight_lb) {
         model = model.with_weight_lb(w);

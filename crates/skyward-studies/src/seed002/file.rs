@@ -339,9 +339,10 @@ impl Validate for RunSection {
 
 impl Validate for SideSection {
     fn validate(&self, r: &mut ValidationReport) {
+        // Reported at the side's table (it exists, so the message has its line).
         crate::scenario::exactly_one(
             r,
-            "aircraft",
+            "",
             "aircraft (a bundled aircraft name or a file), aircraft_data (the aircraft inline)",
             &[
                 !self.aircraft.trim().is_empty(),
