@@ -264,20 +264,28 @@ pub fn load_aml_fighter(name_or_path: &str) -> Result<AmlFighter, DataError> {
 /// # Errors
 /// As [`load_aml_fighter`].
 pub fn parse_aml_fighter(text: &str, file: &str) -> Result<AmlFighter, DataError> {
-    let file = file.to_string();
-    match parse_aircraft(text, &file)? {
+    match parse_aircraft(text, file)? {
         Aircraft::AmlFighter(a) => Ok(*a),
-        other => Err(DataError::Parse {
+        other => Err(needs_model_form(
             file,
-            line: 0,
-            column: 0,
-            field: "aircraft.model".into(),
-            message: format!(
-                "this command needs an \"{}\" aircraft, found \"{}\"",
-                aml_fighter::MODEL_FORM,
-                other.model_form()
-            ),
-        }),
+            "an",
+            aml_fighter::MODEL_FORM,
+            &other,
+        )),
+    }
+}
+
+/// "This command needs {article} `wanted` aircraft, found `found`'s form", at `aircraft.model`.
+fn needs_model_form(file: &str, article: &str, wanted: &str, found: &Aircraft) -> DataError {
+    DataError::Parse {
+        file: file.to_string(),
+        line: 0,
+        column: 0,
+        field: "aircraft.model".into(),
+        message: format!(
+            "this command needs {article} \"{wanted}\" aircraft, found \"{}\"",
+            found.model_form()
+        ),
     }
 }
 
@@ -297,20 +305,14 @@ pub fn load_jet_transport(name_or_path: &str) -> Result<JetTransport, DataError>
 /// # Errors
 /// As [`load_jet_transport`].
 pub fn parse_jet_transport(text: &str, file: &str) -> Result<JetTransport, DataError> {
-    let file = file.to_string();
-    match parse_aircraft(text, &file)? {
+    match parse_aircraft(text, file)? {
         Aircraft::JetTransport(a) => Ok(*a),
-        other => Err(DataError::Parse {
+        other => Err(needs_model_form(
             file,
-            line: 0,
-            column: 0,
-            field: "aircraft.model".into(),
-            message: format!(
-                "this command needs a \"{}\" aircraft, found \"{}\"",
-                jet_transport::MODEL_FORM,
-                other.model_form()
-            ),
-        }),
+            "a",
+            jet_transport::MODEL_FORM,
+            &other,
+        )),
     }
 }
 
